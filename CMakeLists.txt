@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because VTK's (and PCL's) MPI target asks for it.
+project(cfear VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CFEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CFEAR_BUILD_TOOLS "Build the command-line tools" ON)
+option(CFEAR_BUILD_EXAMPLES "Build the PCL usage examples" ON)
+option(CFEAR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CFEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(CFEAR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree features registration)
+# PCL's config adds -march=native style flags and definitions for its own build; take only
+# what a consumer needs.
+list(REMOVE_ITEM PCL_DEFINITIONS "-march=native")
+
+set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
+include(GNUInstallDirs)
+
+# One library: the radar core (no PCL templates in its headers) and the PCL extension,
+# whose template bodies are instantiated in a few translation units under pcl_ext/src.
+add_library(cfear
+  src/atomic_file.cpp
+  src/text_fields.cpp
+  src/polar_scan.cpp
+  src/pose.cpp
+  src/trajectory_io.cpp
+  src/navtech_png.cpp
+  src/oxford_ground_truth.cpp
+  src/boreas_ground_truth.cpp
+  src/mulran_ground_truth.cpp
+  src/mulran_scan.cpp
+  src/scan_sequence.cpp
+  src/oxford_sequence.cpp
+  src/boreas_sequence.cpp
+  src/mulran_sequence.cpp
+  src/k_strongest.cpp
+  src/synthetic_sequence.cpp
+  pcl_ext/src/radar_k_strongest.cpp
+  pcl_ext/src/polar_cloud.cpp
+  pcl_ext/src/pcd_io.cpp
+)
+add_library(cfear::cfear ALIAS cfear)
+target_include_directories(cfear PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/pcl_ext/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
+target_link_libraries(cfear
+  PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_IO_LIBRARIES}
+  PRIVATE opencv_core opencv_imgcodecs)
+target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
+set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(CFEAR_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CFEAR_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CFEAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CFEAR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/benchmarks)
+endif()
+
+# Install and export as a CMake package: find_package(cfear) -> cfear::cfear.
+
+include(CMakePackageConfigHelpers)
+install(TARGETS cfear EXPORT cfearTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/cfear pcl_ext/include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT cfearTargets NAMESPACE cfear:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
+configure_package_config_file(cmake/cfearConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)

@@ -1,0 +1,32 @@
+#pragma once
+// Trajectory files. In memory a pose is always T_world_scan (the scan's pose in the world,
+// the first scan usually at identity). Formats:
+//   KITTI  : 12 numbers per line, the top 3x4 of T_world_scan, row-major; no timestamps.
+//   TUM    : "t x y z qx qy qz qw", t in seconds (read by evo and most tools).
+//   Boreas : "<us> r11 r12 r13 t1 r21 r22 r23 t2 r31 r32 r33 t3", the Boreas odometry
+//            benchmark layout. pyboreas stores T_rk_r0 (world -> scan), the inverse of our
+//            pose, so the writer inverts and the reader inverts back.
+// Writers are atomic (temporary file + rename) and print enough digits that reading a file
+// back gives the printed values exactly (17 significant digits for the matrix entries).
+#include <string>
+
+#include "cfear/pose.h"
+
+namespace cfear {
+
+enum class TrajectoryFormat { kKitti, kTum, kBoreas };
+
+// "kitti", "tum", "boreas"; throws cfear::Error for anything else.
+TrajectoryFormat trajectoryFormatFromName(const std::string& name);
+std::string trajectoryFormatName(TrajectoryFormat format);
+// File extension convention used by the tools: KITTI and Boreas ".txt", TUM ".tum".
+std::string trajectoryFileSuffix(TrajectoryFormat format);
+
+void writeTrajectory(const std::string& path, const Trajectory& trajectory,
+                     TrajectoryFormat format);
+
+// Throws cfear::Error naming the file and line on a malformed line, non-finite value,
+// or (TUM, Boreas) timestamps that do not increase. KITTI poses get timestamp 0.
+Trajectory readTrajectory(const std::string& path, TrajectoryFormat format);
+
+}  // namespace cfear

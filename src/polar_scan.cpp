@@ -1,0 +1,48 @@
+#include "cfear/polar_scan.h"
+
+#include <cmath>
+
+#include "cfear/error.h"
+
+namespace cfear {
+
+int PolarScan::firstBinAtRange(double min_range_m) const {
+  if (range_resolution_m <= 0.0) return 0;
+  const double b = std::ceil((min_range_m - range_offset_m) / range_resolution_m - 0.5);
+  if (b <= 0.0) return 0;
+  return b >= num_bins ? num_bins : static_cast<int>(b);
+}
+
+double PolarScan::sweepDuration_s() const {
+  if (num_azimuths < 2) return 0.0;
+  const double first_to_last = 1e-6 * static_cast<double>(azimuth_time_us.back() - azimuth_time_us.front());
+  return first_to_last * num_azimuths / (num_azimuths - 1);
+}
+
+std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us) {
+  if (azimuth_time_us.empty()) return 0;
+  return azimuth_time_us.front() + (azimuth_time_us.back() - azimuth_time_us.front()) / 2;
+}
+
+void validatePolarScan(const PolarScan& scan, const std::string& source) {
+  if (scan.num_azimuths <= 0 || scan.num_bins <= 0)
+    throw Error(source, "empty scan (" + std::to_string(scan.num_azimuths) + " azimuths x " +
+                            std::to_string(scan.num_bins) + " bins)");
+  const auto rows = static_cast<std::size_t>(scan.num_azimuths);
+  if (scan.intensity.size() != rows * static_cast<std::size_t>(scan.num_bins) ||
+      scan.azimuth_rad.size() != rows || scan.azimuth_time_us.size() != rows ||
+      scan.valid.size() != rows)
+    throw Error(source, "inconsistent scan: per-azimuth arrays do not match the dimensions");
+  if (!(scan.range_resolution_m > 0.0) || !std::isfinite(scan.range_resolution_m))
+    throw Error(source, "range resolution must be positive");
+  for (std::size_t a = 0; a < rows; ++a) {
+    if (!std::isfinite(scan.azimuth_rad[a]))
+      throw Error(source, "azimuth " + std::to_string(a) + " has a non-finite angle");
+    if (a > 0 && scan.azimuth_time_us[a] <= scan.azimuth_time_us[a - 1])
+      throw Error(source, "azimuth timestamps not strictly increasing at row " + std::to_string(a) +
+                              " (" + std::to_string(scan.azimuth_time_us[a - 1]) + " then " +
+                              std::to_string(scan.azimuth_time_us[a]) + ")");
+  }
+}
+
+}  // namespace cfear

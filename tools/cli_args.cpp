@@ -1,0 +1,74 @@
+#include "cli_args.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "cfear/error.h"
+
+namespace cfear::cli {
+
+Args::Args(int argc, char** argv, const std::vector<std::string>& flags_with_value,
+           const std::vector<std::string>& switches) {
+  auto known = [](const std::vector<std::string>& list, const std::string& f) {
+    return std::find(list.begin(), list.end(), f) != list.end();
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--") {
+      if (arg.size() > 1 && arg[0] == '-' && arg != "-")
+        throw Error("", "unknown option '" + arg + "' (see --help)");
+      positional_.push_back(arg);
+      continue;
+    }
+    std::string value;
+    const auto eq = arg.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    if (known(switches, arg)) {
+      if (inline_value) throw Error("", "option '" + arg + "' takes no value");
+      values_[arg] = "1";
+    } else if (known(flags_with_value, arg)) {
+      if (!inline_value) {
+        if (i + 1 >= argc) throw Error("", "option '" + arg + "' needs a value");
+        value = argv[++i];
+      }
+      values_[arg] = value;
+    } else {
+      throw Error("", "unknown option '" + arg + "' (see --help)");
+    }
+  }
+}
+
+std::string Args::text(const std::string& flag, const std::string& fallback) const {
+  const auto it = values_.find(flag);
+  return it == values_.end() ? fallback : it->second;
+}
+
+int Args::integer(const std::string& flag, int fallback) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(it->second.c_str(), &end, 10);
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || v < -1000000000 || v > 1000000000)
+    throw Error("", "option '" + flag + "' needs a whole number, got '" + it->second + "'");
+  return static_cast<int>(v);
+}
+
+double Args::number(const std::string& flag, double fallback) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw Error("", "option '" + flag + "' needs a number, got '" + it->second + "'");
+  return v;
+}
+
+}  // namespace cfear::cli

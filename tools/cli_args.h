@@ -1,0 +1,26 @@
+#pragma once
+// Minimal strict command-line parsing shared by the tools: every flag must be declared,
+// an unknown flag or a bad value is an error (cfear::Error), never ignored.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cfear::cli {
+
+class Args {
+ public:
+  // `flags_with_value` take one argument ("--k 12" or "--k=12"); `switches` take none.
+  Args(int argc, char** argv, const std::vector<std::string>& flags_with_value,
+       const std::vector<std::string>& switches);
+  bool has(const std::string& flag) const { return values_.count(flag) > 0; }
+  std::string text(const std::string& flag, const std::string& fallback) const;
+  int integer(const std::string& flag, int fallback) const;
+  double number(const std::string& flag, double fallback) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace cfear::cli
