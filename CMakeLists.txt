@@ -27,6 +27,7 @@ if(CFEAR_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree features registration)
 # PCL's config adds -march=native style flags and definitions for its own build; take only
@@ -45,6 +46,7 @@ add_library(cfear
   src/pose.cpp
   src/trajectory_io.cpp
   src/navtech_png.cpp
+  src/png_file.cpp
   src/oxford_ground_truth.cpp
   src/boreas_ground_truth.cpp
   src/mulran_ground_truth.cpp
@@ -68,7 +70,7 @@ target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(cfear
   PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_IO_LIBRARIES}
-  PRIVATE opencv_core opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgcodecs ZLIB::ZLIB)
 target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
 set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

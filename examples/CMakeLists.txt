@@ -1,0 +1,3 @@
+add_executable(example_k_strongest_filter k_strongest_filter.cpp)
+target_link_libraries(example_k_strongest_filter PRIVATE cfear)
+target_compile_options(example_k_strongest_filter PRIVATE ${CFEAR_WARNINGS})

@@ -17,18 +17,27 @@ void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
   int need = z_min < 0 ? 0 : z_min;
   int b = begin;
 #if defined(__SSE2__)
-  while (b + 32 <= end) {
-    const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b));
-    const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b + 16));
+  // v >= need  <=>  max(v, need) == v (unsigned bytes); mask bit i set for such bytes.
+  auto atLeast = [](__m128i v, __m128i thr) {
+    return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, thr), v)));
+  };
+  while (b + 64 <= end) {
+    const auto* p = reinterpret_cast<const __m128i*>(row + b);
+    const __m128i v0 = _mm_loadu_si128(p), v1 = _mm_loadu_si128(p + 1);
+    const __m128i v2 = _mm_loadu_si128(p + 2), v3 = _mm_loadu_si128(p + 3);
     const __m128i thr = _mm_set1_epi8(static_cast<char>(need));
-    // v >= need  <=>  max(v, need) == v (unsigned)
-    const unsigned mask_lo = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(lo, thr), lo)));
-    const unsigned mask_hi = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(hi, thr), hi)));
-    unsigned mask = mask_lo | (mask_hi << 16);
-    while (mask) {
-      const int bin = b + __builtin_ctz(mask);
-      mask &= mask - 1;
-      if (row[bin] >= need) {
+    // One test for 64 bins: the common case is a block of pure noise floor.
+    if (atLeast(_mm_max_epu8(_mm_max_epu8(v0, v1), _mm_max_epu8(v2, v3)), thr) == 0) {
+      b += 64;
+      continue;
+    }
+    const __m128i vs[4] = {v0, v1, v2, v3};
+    for (int q = 0; q < 4; ++q) {
+      unsigned mask = atLeast(vs[q], _mm_set1_epi8(static_cast<char>(need)));
+      while (mask) {
+        const int bin = b + 16 * q + __builtin_ctz(mask);
+        mask &= mask - 1;
+        if (row[bin] < need) continue;  // `need` may have risen within this block
         top.offer(row[bin], bin);
         if (top.full()) {
           need = top.weakest() + 1;
@@ -36,7 +45,7 @@ void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
         }
       }
     }
-    b += 32;
+    b += 64;
   }
 #endif
   for (; b < end; ++b) {

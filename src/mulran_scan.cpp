@@ -1,6 +1,4 @@
 // MulRan's two scan files: polar PNGs without metadata and the raw "ray" CSV.
-#include <sys/stat.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +10,7 @@
 #include "cfear/error.h"
 #include "cfear/navtech_png.h"
 #include "cfear/scan_files.h"
+#include "png_file.h"
 #include "text_fields.h"
 
 namespace cfear {
@@ -36,14 +35,11 @@ void applyMulranSensor(PolarScan& scan, double resolution_override_m) {
 }  // namespace
 
 PolarScan decodeMulranPolarPng(const std::string& path, double resolution_override_m) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw Error(path, "radar scan file not found");
   std::int64_t last_azimuth_ns = 0;
   const std::string stem = stemOf(path);
   if (!detail::parseInt64(stem, last_azimuth_ns) || last_azimuth_ns <= 0)
     throw Error(path, "MulRan scan files must be named by their timestamp in ns");
-  const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw Error(path, "not a readable PNG image (corrupt or truncated)");
+  const cv::Mat image = detail::readPngChecked(path);
   if (image.type() != CV_8UC1) throw Error(path, "expected an 8-bit single-channel image");
   if (image.rows != kMulranBins || image.cols != kMulranAzimuths)
     throw Error(path, "image is " + std::to_string(image.rows) + " x " + std::to_string(image.cols) +

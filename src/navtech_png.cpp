@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
-#include <sys/stat.h>
 
 #include "cfear/atomic_file.h"
 #include "cfear/error.h"
+#include "png_file.h"
 
 namespace cfear {
 
@@ -34,10 +34,7 @@ std::string listOf(const std::vector<int>& values) {
 
 PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allowed_bins,
                            bool flag_is_valid) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw Error(path, "radar scan file not found");
-  const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw Error(path, "not a readable PNG image (corrupt or truncated)");
+  const cv::Mat image = detail::readPngChecked(path);
   if (image.type() != CV_8UC1)
     throw Error(path, "expected an 8-bit single-channel image, found " +
                           std::to_string(image.channels()) + " channel(s) of depth " +

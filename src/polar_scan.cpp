@@ -21,7 +21,8 @@ double PolarScan::sweepDuration_s() const {
 
 std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us) {
   if (azimuth_time_us.empty()) return 0;
-  return azimuth_time_us.front() + (azimuth_time_us.back() - azimuth_time_us.front()) / 2;
+  // Halves round up, as Oxford's ground truth does (checked on all 11 real scans).
+  return azimuth_time_us.front() + (azimuth_time_us.back() - azimuth_time_us.front() + 1) / 2;
 }
 
 void validatePolarScan(const PolarScan& scan, const std::string& source) {

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data from ../shared/data beside the project; tests skip with a message when absent.
+get_filename_component(CFEAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(cfear_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE cfear GTest::gtest_main opencv_core opencv_imgcodecs)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${CFEAR_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    CFEAR_SHARED_DATA_DIR="${CFEAR_SHARED_DATA_DIR}"
+    CFEAR_TOOLS_DIR="$<TARGET_FILE_DIR:cfear_convert>"
+    CFEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+cfear_test(test_trajectory_io)
+cfear_test(test_ground_truth)
+cfear_test(test_polar_scan)
+cfear_test(test_dataset_readers)
+cfear_test(test_k_strongest)
+cfear_test(test_bad_input)
+cfear_test(test_convert_tool)
+add_dependencies(test_convert_tool cfear_convert)
+add_dependencies(test_bad_input cfear_convert)
+
+# A tiny project that find_package(cfear)s the installed tree proves the package exports.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

@@ -3,6 +3,7 @@
 // into place only when every scan converted, so a failure leaves no partial output.
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +42,7 @@ options:
   --z-min Z            minimum intensity, 0..255 (default 60)
   --min-distance M     ignore bins closer than M metres (default 2.5)
   --resolution M       override the dataset's range resolution (m/bin)
+  --limit N            convert only the first N scans
   --no-gt              do not read or write ground truth
   --force              write into an output folder that already has files
   --quiet              no progress output
@@ -69,7 +71,7 @@ struct Staging {
 
 int run(int argc, char** argv) {
   const cfear::cli::Args args(
-      argc, argv, {"--dataset", "--k", "--z-min", "--min-distance", "--resolution"},
+      argc, argv, {"--dataset", "--k", "--z-min", "--min-distance", "--resolution", "--limit"},
       {"--synthetic", "--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
@@ -124,6 +126,10 @@ int run(int argc, char** argv) {
 
   const auto kind = cfear::datasetKindFromName(args.text("--dataset", "auto"));
   const auto sequence = cfear::openScanSequence(input, kind, options);
+  const int limit = args.integer("--limit", 0);
+  if (args.has("--limit") && limit < 1) throw cfear::Error("", "--limit must be at least 1");
+  const std::size_t num_scans =
+      limit > 0 ? std::min<std::size_t>(limit, sequence->size()) : sequence->size();
 
   staging.stage_dir = staging.final_existed
                           ? staging.final_dir / (".cfear_convert.partial." + std::to_string(::getpid()))
@@ -137,9 +143,9 @@ int run(int argc, char** argv) {
   filter.setParams(filter_params);
   const auto encoding = args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
   pcl::PointCloud<cfear::PointRadar> cloud;
-  cfear::cli::Progress progress(sequence->size(), "converting", quiet);
+  cfear::cli::Progress progress(num_scans, "converting", quiet);
   std::size_t total_points = 0;
-  for (std::size_t i = 0; i < sequence->size(); ++i) {
+  for (std::size_t i = 0; i < num_scans; ++i) {
     if (g_interrupted) throw cfear::Error("", "interrupted; no output written");
     const cfear::PolarScan scan = sequence->read(i);
     if (args.has("--dense"))
@@ -153,18 +159,20 @@ int run(int argc, char** argv) {
   progress.finish();
   std::string gt_note = "no ground truth";
   if (sequence->groundTruth()) {
-    cfear::writeTrajectory((staging.stage_dir / "ground_truth.tum").string(), *sequence->groundTruth(),
+    const cfear::Trajectory gt(sequence->groundTruth()->begin(),
+                               sequence->groundTruth()->begin() + num_scans);
+    cfear::writeTrajectory((staging.stage_dir / "ground_truth.tum").string(), gt,
                            cfear::TrajectoryFormat::kTum);
-    cfear::writeTrajectory((staging.stage_dir / "ground_truth_kitti.txt").string(),
-                           *sequence->groundTruth(), cfear::TrajectoryFormat::kKitti);
+    cfear::writeTrajectory((staging.stage_dir / "ground_truth_kitti.txt").string(), gt,
+                           cfear::TrajectoryFormat::kKitti);
     gt_note = std::string("ground truth from ") +
               (synthetic ? "the generator" : sequence->groundTruthPath()) + " -> ground_truth.tum";
   }
   staging.commit();
   std::printf("cfear_convert: %zu %s scans -> %s (%s, mean %.0f points/scan) in %.1f s; %s\n",
-              sequence->size(), cfear::datasetKindName(sequence->kind()).c_str(),
+              num_scans, cfear::datasetKindName(sequence->kind()).c_str(),
               staging.final_dir.string().c_str(), args.has("--dense") ? "dense" : "k-strongest",
-              static_cast<double>(total_points) / sequence->size(), progress.elapsed_s(),
+              static_cast<double>(total_points) / num_scans, progress.elapsed_s(),
               gt_note.c_str());
   return 0;
 }

@@ -3,7 +3,7 @@
 //
 // Scan timestamp convention (used by every reader, writer, trajectory and tool):
 //   PolarScan::timestamp_us is the middle of the sweep, (t_first + t_last) / 2 of the
-//   azimuth timestamps, in microseconds since the UNIX epoch. This is exactly the
+//   azimuth timestamps rounded half up, in microseconds since the UNIX epoch. This is exactly the
 //   `source_timestamp` that Oxford's radar_odometry.csv gives for a scan (checked on
 //   the real files), and the instant to which motion compensation refers the scan.
 //   Datasets name their files differently (Oxford: first azimuth, Boreas: azimuth 199,

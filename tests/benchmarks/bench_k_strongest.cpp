@@ -1,0 +1,60 @@
+// Median time of the k-strongest filter on a real Oxford scan (400 x 3768), with PNG
+// decoding timed separately. Single thread. Run:
+//   build/tests/benchmarks/bench_k_strongest --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "cfear/k_strongest.h"
+#include "cfear/pcl/point_types.h"
+#include "cfear/pcl/radar_k_strongest.h"
+#include "cfear/scan_files.h"
+
+namespace {
+
+std::string scanPath() {
+  const char* env = std::getenv("CFEAR_DATA_DIR");
+  return std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) + "/oxford_tiny/radar/1547131046353776.png";
+}
+
+void BM_DecodeOxfordPng(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cfear::decodeOxfordScan(scanPath()));
+}
+
+void BM_KStrongestBins(benchmark::State& state) {
+  const auto scan = cfear::decodeOxfordScan(scanPath());
+  for (auto _ : state) benchmark::DoNotOptimize(cfear::kStrongestBins(scan, {}));
+}
+
+// The odometry's entry point: kernel plus conversion to Cartesian points.
+void BM_RadarKStrongestFilterScan(benchmark::State& state) {
+  const auto scan = cfear::decodeOxfordScan(scanPath());
+  cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
+  pcl::PointCloud<cfear::PointRadar> cloud;
+  for (auto _ : state) {
+    filter.filterScan(scan, cloud);
+    benchmark::DoNotOptimize(cloud.data());
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+}
+
+}  // namespace
+
+BENCHMARK(BM_DecodeOxfordPng)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KStrongestBins)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RadarKStrongestFilterScan)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  if (!std::filesystem::exists(scanPath())) {
+    std::fprintf(stderr, "bench_k_strongest: error: %s: real Oxford scan not found (set CFEAR_DATA_DIR)\n",
+                 scanPath().c_str());
+    return 1;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

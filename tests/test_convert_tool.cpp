@@ -1,0 +1,84 @@
+// cfear_convert end to end: real Oxford scans to PCD files that PCL reads back, with the
+// ground truth as a trajectory, and the synthetic demo sequence.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <pcl/io/pcd_io.h>
+
+#include "cfear/k_strongest.h"
+#include "cfear/pcl/pcd_io.h"
+#include "cfear/scan_sequence.h"
+#include "cfear/trajectory_io.h"
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+using cfear::test::dataPath;
+
+namespace {
+
+int runTool(const std::string& arguments) {
+  const std::string cmd = std::string(CFEAR_TOOLS_DIR) + "/cfear_convert " + arguments + " > /dev/null 2>&1";
+  return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+TEST(ConvertTool, RealOxfordSequenceToPcd) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  cfear::test::TempFolder dir("convert");
+  const fs::path out = dir.path / "pcd";
+  ASSERT_EQ(runTool(dataPath("oxford_tiny") + " " + out.string()), 0);
+  const auto seq = cfear::openScanSequence(dataPath("oxford_tiny"));
+  for (std::size_t i = 0; i < seq->size(); ++i) {
+    const fs::path pcd = out / (seq->entry(i).name + ".pcd");
+    ASSERT_TRUE(fs::exists(pcd)) << pcd;
+    // Any PCL program reads it: the fields are declared in the header.
+    pcl::PCLPointCloud2 blob;
+    ASSERT_EQ(pcl::io::loadPCDFile(pcd.string(), blob), 0);
+    std::vector<std::string> names;
+    for (const auto& f : blob.fields) names.push_back(f.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "intensity", "time_offset_s"}));
+    pcl::PointCloud<cfear::PointRadar> cloud;
+    cfear::loadPcd(pcd.string(), cloud);
+    EXPECT_EQ(cloud.size(), cfear::kStrongestBins(seq->read(i), {}).size());
+  }
+  const auto gt = cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
+  ASSERT_EQ(gt.size(), 11u);
+  EXPECT_EQ(gt[1].timestamp_us, 1547131046732448);
+  EXPECT_NEAR(gt[1].pose(0, 3), 2.402550, 1e-9);
+  EXPECT_EQ(cfear::readTrajectory((out / "ground_truth_kitti.txt").string(), cfear::TrajectoryFormat::kKitti).size(),
+            11u);
+  // Nothing temporary is left behind.
+  for (const auto& e : fs::directory_iterator(dir.path))
+    EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
+}
+
+TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  cfear::test::TempFolder dir("dense");
+  const fs::path out = dir.path / "pcd";
+  ASSERT_EQ(runTool(dataPath("oxford_tiny") + " " + out.string() + " --dense --limit 1"), 0);
+  pcl::PointCloud<cfear::PointRadar> cloud;
+  cfear::loadPcd((out / "1547131046353776.pcd").string(), cloud);
+  EXPECT_EQ(cloud.height, 400u);
+  EXPECT_EQ(cloud.width, 3768u);
+  // The real scan's brightest bin (136) survives the round trip.
+  float max_intensity = 0;
+  for (const auto& p : cloud) max_intensity = std::max(max_intensity, p.intensity);
+  EXPECT_EQ(max_intensity, 136.0f);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 3);  // 1 pcd + 2 gt
+}
+
+TEST(ConvertTool, SyntheticDemoSequence) {
+  cfear::test::TempFolder dir("synthetic");
+  const fs::path out = dir.path / "demo";
+  ASSERT_EQ(runTool("--synthetic " + out.string()), 0);
+  const auto gt = cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
+  ASSERT_EQ(gt.size(), 20u);
+  // 10 m/s at 4 Hz: about 2.5 m between scans, 47.5 m in all.
+  EXPECT_NEAR(cfear::pathLength_m(gt), 47.5, 0.5);
+  std::size_t pcds = 0;
+  for (const auto& e : fs::directory_iterator(out)) pcds += e.path().extension() == ".pcd";
+  EXPECT_EQ(pcds, 20u);
+}
+
+}  // namespace

@@ -1,0 +1,308 @@
+// Trajectory files (KITTI, TUM, Boreas) and the pose helpers they rely on. Evaluation
+// compares files written by one run with files written by another tool, so round trips must
+// not lose a bit, and a malformed file must fail loudly with the file and line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cfear/error.h"
+#include "cfear/pose.h"
+#include "cfear/trajectory_io.h"
+
+namespace fs = std::filesystem;
+using cfear::TrajectoryFormat;
+
+namespace {
+
+// One fresh folder per test (tests may run in parallel processes: pid + test name).
+class TrajectoryIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           ("cfear_trajio_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string writeText(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  fs::path dir_;
+};
+
+// Non-trivial 3-D rotations (all three angles non-zero, some beyond +-pi/2), translations of
+// kilometre scale with many significant digits, and UNIX-microsecond stamps (~1.5e15 us,
+// more digits than a float holds and close to the limit of seconds-as-double).
+cfear::Trajectory sampleTrajectory() {
+  cfear::Trajectory t;
+  for (int i = 0; i < 20; ++i) {
+    cfear::StampedPose p;
+    p.timestamp_us = 1547131046353776LL + 250123LL * i + (i % 3);
+    p.pose = cfear::poseFromXyzRpy(1234.56789 * std::sin(0.3 * i) + 0.1, -987.654321 * i / 7.0,
+                                   3.14159 * std::cos(i), 0.3 + 0.1 * i, -0.7 + 0.05 * i,
+                                   -3.0 + 0.31 * i);
+    t.push_back(p);
+  }
+  return t;
+}
+
+bool bitwiseEqual(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+  for (int i = 0; i < 16; ++i)
+    if (std::memcmp(&a.data()[i], &b.data()[i], sizeof(double)) != 0) return false;
+  return true;
+}
+
+std::vector<std::string> readLines(const std::string& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+// The exception must be cfear::Error and its message must contain `needle` (file:line).
+void expectErrorContaining(const std::function<void()>& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning " << needle;
+  } catch (const cfear::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+        << "message '" << e.what() << "' does not contain '" << needle << "'";
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+  }
+}
+
+const std::string kIdentityRows = "1 0 0 0 0 1 0 0 0 0 1 0";
+
+}  // namespace
+
+TEST_F(TrajectoryIo, KittiRoundTripIsBitwiseExact) {
+  const auto in = sampleTrajectory();
+  cfear::writeTrajectory(path("k.txt"), in, TrajectoryFormat::kKitti);
+  const auto out = cfear::readTrajectory(path("k.txt"), TrajectoryFormat::kKitti);
+  ASSERT_EQ(out.size(), in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_TRUE(bitwiseEqual(out[i].pose, in[i].pose)) << "pose " << i;
+    EXPECT_EQ(out[i].timestamp_us, 0) << "KITTI has no timestamps";
+  }
+}
+
+TEST_F(TrajectoryIo, TumRoundTripKeepsStampsAndTranslationExactly) {
+  const auto in = sampleTrajectory();
+  cfear::writeTrajectory(path("t.tum"), in, TrajectoryFormat::kTum);
+  const auto out = cfear::readTrajectory(path("t.tum"), TrajectoryFormat::kTum);
+  ASSERT_EQ(out.size(), in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_EQ(out[i].timestamp_us, in[i].timestamp_us) << "pose " << i;
+    for (int r = 0; r < 3; ++r) EXPECT_EQ(out[i].pose(r, 3), in[i].pose(r, 3)) << "pose " << i;
+    // The rotation passes through a quaternion (the TUM format itself); exact to rounding.
+    EXPECT_LT((out[i].pose.topLeftCorner<3, 3>() - in[i].pose.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(),
+              1e-15)
+        << "pose " << i;
+  }
+}
+
+// The file holds the inverse pose, so reading inverts a second time: the rotation (a
+// transpose) comes back bitwise, the translation -R(-R^T t) only to rounding (a few ulps).
+// No printing can avoid that; what must hold exactly is the printed inverse (next test).
+TEST_F(TrajectoryIo, BoreasRoundTripIsExactUpToTheDoubleInversion) {
+  const auto in = sampleTrajectory();
+  cfear::writeTrajectory(path("b.txt"), in, TrajectoryFormat::kBoreas);
+  const auto out = cfear::readTrajectory(path("b.txt"), TrajectoryFormat::kBoreas);
+  ASSERT_EQ(out.size(), in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_EQ(out[i].timestamp_us, in[i].timestamp_us) << "pose " << i;
+    const Eigen::Matrix3d r_out = out[i].pose.topLeftCorner<3, 3>(), r_in = in[i].pose.topLeftCorner<3, 3>();
+    EXPECT_EQ(r_out, r_in) << "pose " << i;
+    const Eigen::Vector3d t_out = out[i].pose.topRightCorner<3, 1>(), t_in = in[i].pose.topRightCorner<3, 1>();
+    EXPECT_LE((t_out - t_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon() * t_in.norm())
+        << "pose " << i;
+    EXPECT_EQ(out[i].pose.row(3), in[i].pose.row(3)) << "pose " << i;
+  }
+}
+
+// pyboreas stores T_rk_r0 (world -> scan); the file must hold the inverse of our pose.
+TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
+  const auto in = sampleTrajectory();
+  cfear::writeTrajectory(path("b.txt"), in, TrajectoryFormat::kBoreas);
+  const auto lines = readLines(path("b.txt"));
+  ASSERT_EQ(lines.size(), in.size());
+  for (std::size_t i : {std::size_t{0}, std::size_t{7}, in.size() - 1}) {
+    std::istringstream tokens(lines[i]);
+    std::string stamp;
+    tokens >> stamp;
+    EXPECT_EQ(stamp, std::to_string(in[i].timestamp_us));
+    const Eigen::Matrix4d inv = cfear::rigidInverse(in[i].pose);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) {
+        std::string token;
+        ASSERT_TRUE(tokens >> token) << "line " << i;
+        EXPECT_EQ(std::strtod(token.c_str(), nullptr), inv(r, c)) << "line " << i << " entry " << r << c;
+      }
+    std::string extra;
+    EXPECT_FALSE(tokens >> extra) << "13 fields expected";
+  }
+  // Reading gives back exactly the inverse of the printed numbers (no digits lost).
+  const auto out = cfear::readTrajectory(path("b.txt"), TrajectoryFormat::kBoreas);
+  for (std::size_t i = 0; i < in.size(); ++i)
+    EXPECT_TRUE(bitwiseEqual(out[i].pose, cfear::rigidInverse(cfear::rigidInverse(in[i].pose)))) << i;
+}
+
+// Seconds with exactly 6 decimals keep microseconds exact and are what evo expects.
+TEST_F(TrajectoryIo, TumStampsAreSecondsWithSixDecimals) {
+  cfear::Trajectory t(3);
+  t[0].timestamp_us = 1547131046480034;
+  t[1].timestamp_us = 1547131047000001;  // leading zeros in the fraction must stay
+  t[2].timestamp_us = 1547131048000000;
+  cfear::writeTrajectory(path("t.tum"), t, TrajectoryFormat::kTum);
+  const auto lines = readLines(path("t.tum"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].substr(0, 18), "1547131046.480034 ");
+  EXPECT_EQ(lines[1].substr(0, 18), "1547131047.000001 ");
+  EXPECT_EQ(lines[2].substr(0, 18), "1547131048.000000 ");
+  for (const auto& l : lines) EXPECT_TRUE(std::regex_search(l, std::regex("^[0-9]+\\.[0-9]{6} "))) << l;
+}
+
+TEST_F(TrajectoryIo, MalformedKittiNamesFileAndLine) {
+  const std::string good = kIdentityRows + "\n";
+  for (const std::string& bad :
+       {std::string("1 0 0 0 0 1 0 0 0 0 1"), std::string("1 0 0 0 0 1 0 0 0 0 1 0 7"),
+        std::string("1 0 0 x 0 1 0 0 0 0 1 0"), std::string("1 0 0 nan 0 1 0 0 0 0 1 0"),
+        std::string("1 0 0 inf 0 1 0 0 0 0 1 0"), std::string("1 0 0 0 0 1 0 0 0 0 1 0abc")}) {
+    const auto p = writeText("k.txt", good + good + bad + "\n" + good);
+    expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kKitti); }, p + ":3:");
+  }
+}
+
+TEST_F(TrajectoryIo, MalformedTumNamesFileAndLine) {
+  // A comment and a blank line first: line numbers must count physical lines.
+  const std::string head = "# t x y z qx qy qz qw\n\n";
+  for (const std::string& bad : {
+           std::string("3.0 0 0 0 0 0 0"),        // 7 fields
+           std::string("3.0 0 0 0 0 0 0 1 5"),    // 9 fields
+           std::string("3.0 0 zero 0 0 0 0 1"),   // non-numeric
+           std::string("3.0 0 0 NaN 0 0 0 1"),    // NaN
+           std::string("3.0 0 0 0 0 0 0 -inf"),   // inf
+           std::string("1.0 0 0 0 0 0 0 1"),      // stamp goes back
+           std::string("2.0 0 0 0 0 0 0 1"),      // stamp repeats
+           std::string("3.0 0 0 0 0 0 0 0.9")}) {  // non-unit quaternion
+    const auto p = writeText("t.tum", head + "2.0 0 0 0 0 0 0 1\n" + bad + "\n");
+    expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kTum); }, p + ":4:");
+  }
+  const auto p = writeText("t.tum", "1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n3.0 0 0 0 0 0 2 0\n");
+  expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kTum); }, p + ":3:");
+}
+
+TEST_F(TrajectoryIo, MalformedBoreasNamesFileAndLine) {
+  const std::string good1 = "1547131046353776 " + kIdentityRows + "\n";
+  const std::string good2 = "1547131046606586 " + kIdentityRows + "\n";
+  for (const std::string& bad : std::vector<std::string>{
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1",           // 12 fields
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 0 0",       // 14 fields
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 zero",      // non-numeric
+           "1547131046858560 1 0 0 nan 0 1 0 0 0 0 1 0",       // NaN
+           "1547131046858560 1 0 0 inf 0 1 0 0 0 0 1 0",       // inf
+           "1547131046353776 " + kIdentityRows,                // stamp goes back
+           "1547131046606586 " + kIdentityRows,                // stamp repeats
+           "1547131046858560.5 " + kIdentityRows}) {           // stamp is not integer us
+    const auto p = writeText("b.txt", good1 + good2 + bad + "\n");
+    expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kBoreas); }, p + ":3:");
+  }
+}
+
+TEST_F(TrajectoryIo, MissingFileNamesTheFile) {
+  const auto p = path("does_not_exist.txt");
+  for (auto f : {TrajectoryFormat::kKitti, TrajectoryFormat::kTum, TrajectoryFormat::kBoreas})
+    expectErrorContaining([&] { cfear::readTrajectory(p, f); }, p);
+}
+
+TEST_F(TrajectoryIo, FormatNames) {
+  for (auto f : {TrajectoryFormat::kKitti, TrajectoryFormat::kTum, TrajectoryFormat::kBoreas})
+    EXPECT_EQ(cfear::trajectoryFormatFromName(cfear::trajectoryFormatName(f)), f);
+  EXPECT_EQ(cfear::trajectoryFileSuffix(TrajectoryFormat::kTum), ".tum");
+  EXPECT_EQ(cfear::trajectoryFileSuffix(TrajectoryFormat::kKitti), ".txt");
+  for (const char* bad : {"", "kitty", "euroc", "tum "})
+    EXPECT_THROW(cfear::trajectoryFormatFromName(bad), cfear::Error) << "'" << bad << "'";
+}
+
+// A failed write must leave nothing behind (no partial result, no temporary file).
+TEST_F(TrajectoryIo, WriteIntoMissingFolderThrowsAndLeavesNoFile) {
+  const auto target = path("no_such_folder/out.txt");
+  EXPECT_THROW(cfear::writeTrajectory(target, sampleTrajectory(), TrajectoryFormat::kKitti),
+               cfear::Error);
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_FALSE(fs::exists(path("no_such_folder")));
+  EXPECT_TRUE(fs::is_empty(dir_)) << "something was left in " << dir_;
+}
+
+TEST_F(TrajectoryIo, SuccessfulWritesLeaveNoTemporaryFiles) {
+  for (auto f : {TrajectoryFormat::kKitti, TrajectoryFormat::kTum, TrajectoryFormat::kBoreas}) {
+    const auto p = path("traj_" + cfear::trajectoryFormatName(f) + cfear::trajectoryFileSuffix(f));
+    cfear::writeTrajectory(p, sampleTrajectory(), f);
+    cfear::writeTrajectory(p, sampleTrajectory(), f);  // overwriting goes through rename too
+    EXPECT_EQ(readLines(p).size(), sampleTrajectory().size());
+  }
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    ++files;
+    EXPECT_NE(e.path().filename().string().rfind(".tmp.", 0), 0u) << "leftover " << e.path();
+  }
+  EXPECT_EQ(files, 3);
+}
+
+// ---- pose.h: the conventions the formats and ground-truth readers rely on. ----
+
+TEST(Pose, PlanarPoseAndToPlanarAreInverse) {
+  const auto q = cfear::toPlanar(cfear::planarPose(3.5, -2.25, 2.9));
+  EXPECT_DOUBLE_EQ(q.x_m, 3.5);
+  EXPECT_DOUBLE_EQ(q.y_m, -2.25);
+  EXPECT_NEAR(q.yaw_rad, 2.9, 1e-15);
+}
+
+// Oxford's SDK convention R = Rz(yaw) Ry(pitch) Rx(roll): a pure yaw of +90 deg maps x to y,
+// and with both yaw and pitch the order matters, so check one mixed case against the product.
+TEST(Pose, XyzRpyIsZyxIntrinsic) {
+  const Eigen::Matrix4d T = cfear::poseFromXyzRpy(1, 2, 3, 0, 0, M_PI / 2);
+  EXPECT_TRUE((T.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_EQ(Eigen::Vector3d(T.topRightCorner<3, 1>()), Eigen::Vector3d(1, 2, 3));
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d R = cfear::poseFromXyzRpy(0, 0, 0, 0.1, 0.2, 0.3).topLeftCorner<3, 3>();
+  EXPECT_TRUE(R.isApprox(expected, 1e-15));
+}
+
+TEST(Pose, RigidInversePathLengthAndRelativeToFirst) {
+  const auto t = sampleTrajectory();
+  for (const auto& p : t)
+    EXPECT_TRUE((cfear::rigidInverse(p.pose) * p.pose).isApprox(Eigen::Matrix4d::Identity(), 1e-12));
+  cfear::Trajectory line(4);
+  for (int i = 0; i < 4; ++i) line[i].pose = cfear::planarPose(3.0 * i, 4.0 * i, 0.2 * i);
+  EXPECT_DOUBLE_EQ(cfear::pathLength_m(line), 15.0);  // three steps of a 3-4-5 triangle
+  EXPECT_EQ(cfear::pathLength_m({}), 0.0);
+  const auto rel = cfear::relativeToFirst(t);
+  ASSERT_EQ(rel.size(), t.size());
+  EXPECT_TRUE(rel[0].pose.isApprox(Eigen::Matrix4d::Identity(), 1e-12));
+  EXPECT_EQ(rel[5].timestamp_us, t[5].timestamp_us);
+  // Relative motion between two poses is unchanged by re-basing.
+  EXPECT_TRUE((cfear::rigidInverse(rel[4].pose) * rel[5].pose)
+                  .isApprox(cfear::rigidInverse(t[4].pose) * t[5].pose, 1e-9));
+  EXPECT_NEAR(cfear::pathLength_m(rel), cfear::pathLength_m(t), 1e-6);
+}

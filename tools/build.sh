@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Configures and builds (Release; CFEAR_SANITIZE=1 for an ASan+UBSan build in build-sanitize).
+# Prints the build folder on the last line.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/tools/install_deps.sh"
+if [ "${CFEAR_SANITIZE:-0}" = 1 ]; then
+  build=${CFEAR_BUILD_DIR:-$root/build-sanitize}
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCFEAR_SANITIZE=ON)
+else
+  build=${CFEAR_BUILD_DIR:-$root/build}
+  flags=(-DCMAKE_BUILD_TYPE=Release)
+fi
+cmake -S "$root" -B "$build" "${flags[@]}" >/dev/null
+cmake --build "$build" -j"$(nproc)" >&2
+echo "$build"

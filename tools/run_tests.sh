@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds in Release and runs every test through ctest.
+# CFEAR_SANITIZE=1 tools/run_tests.sh runs the same suite under ASan + UBSan.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$("$root/tools/build.sh" | tail -n 1)
+cd "$build"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --output-on-failure -j"$(nproc)"
