@@ -51,8 +51,10 @@ std::vector<Eigen::Vector2d> filteredPoints(const cfear::PolarScan& scan) {
 // 1 m bucket grid.
 double meanNearestDistance(const std::vector<Eigen::Vector2d>& target,
                            const std::vector<Eigen::Vector2d>& source, const Eigen::Matrix4d& T) {
-  auto key = [](int ix, int iy) { return (static_cast<long long>(ix) << 32) ^ (iy & 0xffffffffLL); };
-  std::unordered_map<long long, std::vector<Eigen::Vector2d>> grid;
+  auto key = [](int ix, int iy) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) | static_cast<std::uint32_t>(iy);
+  };
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> grid;
   for (const auto& p : target) grid[key(std::floor(p.x()), std::floor(p.y()))].push_back(p);
   double sum = 0;
   for (const auto& p : source) {

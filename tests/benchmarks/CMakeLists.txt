@@ -1,5 +1,5 @@
 get_filename_component(CFEAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 add_executable(bench_k_strongest bench_k_strongest.cpp)
-target_link_libraries(bench_k_strongest PRIVATE cfear benchmark::benchmark)
+target_link_libraries(bench_k_strongest PRIVATE cfear benchmark::benchmark opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_k_strongest PRIVATE CFEAR_SHARED_DATA_DIR="${CFEAR_SHARED_DATA_DIR}")
 target_compile_options(bench_k_strongest PRIVATE ${CFEAR_WARNINGS})

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cfear/k_strongest.h"
 #include "cfear/pcl/point_types.h"
@@ -21,6 +22,11 @@ std::string scanPath() {
 
 void BM_DecodeOxfordPng(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cfear::decodeOxfordScan(scanPath()));
+}
+
+// OpenCV's decoder alone, to show what the reader adds (chunk checks, metadata, copy).
+void BM_OpenCvImreadOnly(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cv::imread(scanPath(), cv::IMREAD_UNCHANGED));
 }
 
 void BM_KStrongestBins(benchmark::State& state) {
@@ -43,6 +49,7 @@ void BM_RadarKStrongestFilterScan(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_DecodeOxfordPng)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenCvImreadOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KStrongestBins)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RadarKStrongestFilterScan)->Unit(benchmark::kMillisecond);
 
