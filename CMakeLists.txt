@@ -33,6 +33,9 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree featur
 # PCL's config adds -march=native style flags and definitions for its own build; take only
 # what a consumer needs.
 list(REMOVE_ITEM PCL_DEFINITIONS "-march=native")
+# VTK renders trajectory plots and result images offscreen (cfear_render, a later issue).
+# Debian's VTK 9.1 is built for X11 only: offscreen rendering needs an X server (Xvfb).
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 IOImage)
 
 set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)
