@@ -59,7 +59,15 @@ add_library(cfear
   src/boreas_sequence.cpp
   src/mulran_sequence.cpp
   src/k_strongest.cpp
-  src/synthetic_sequence.cpp
+  src/cartesian_image.cpp
+  src/sim/motion_profile.cpp
+  src/sim/path_index.cpp
+  src/sim/world.cpp
+  src/sim/world_builder.cpp
+  src/sim/sensor_preset.cpp
+  src/sim/radar_simulator.cpp
+  src/sim/simulated_sequence.cpp
+  src/sim/sequence_writer.cpp
   pcl_ext/src/radar_k_strongest.cpp
   pcl_ext/src/polar_cloud.cpp
   pcl_ext/src/pcd_io.cpp
@@ -73,7 +81,7 @@ target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(cfear
   PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_IO_LIBRARIES}
-  PRIVATE opencv_core opencv_imgcodecs ZLIB::ZLIB)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
 set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

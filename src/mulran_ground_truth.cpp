@@ -42,6 +42,11 @@ Trajectory mulranPlanarTrajectory(const std::vector<MulranPoseRow>& rows,
                                      [](const MulranPoseRow& r, std::int64_t v) { return r.t_ns < v; });
     if (hi == rows.end() || (hi == rows.begin() && hi->t_ns != t))
       throw Error(csv_path, "scan time " + std::to_string(t) + " ns is outside the pose file's span");
+    if (hi->t_ns == t) {  // a pose exactly at the scan time is taken as it is
+      const Planar q = toPlanar(hi->pose);
+      poses.push_back({t / 1000, planarPose(q.x_m, q.y_m, q.yaw_rad)});
+      continue;
+    }
     const MulranPoseRow& b = *hi;
     const MulranPoseRow& a = hi == rows.begin() ? *hi : *(hi - 1);
     const double s = b.t_ns == a.t_ns ? 0.0 : static_cast<double>(t - a.t_ns) / (b.t_ns - a.t_ns);

@@ -1,5 +1,8 @@
 // MulRan: sensor_data/radar/polar/<ns>.png (or a folder of <ns>.csv ray files) and
 // global_pose.csv at the sequence root.
+#include <cmath>
+
+#include "cfear/dataset_constants.h"
 #include "cfear/error.h"
 #include "cfear/ground_truth.h"
 #include "cfear/scan_files.h"
@@ -20,13 +23,13 @@ class MulranSequence : public ScanSequence {
     std::string gt_path = folder + "/global_pose.csv";
     if (!detail::isFile(gt_path)) gt_path = folder + "/gt/global_pose.csv";
     if (options.load_ground_truth && detail::isFile(gt_path) && !entries_.empty()) {
-      // Poses at the scans' mid-sweep times: the last azimuth minus half a nominal sweep,
-      // which is exactly what decodeMulranPolarPng assigns.
+      // Poses at the scans' mid-sweep times, computed from the file name exactly as
+      // decodeMulranPolarPng assigns azimuth times (whole microseconds).
       std::vector<std::int64_t> times_ns;
       for (const auto& e : entries_) {
         std::int64_t name_ns = 0;
         detail::parseInt64(e.name, name_ns);
-        times_ns.push_back(name_ns - midSweepToLastNs());
+        times_ns.push_back((name_ns / 1000 - midSweepToLast_us()) * 1000);
       }
       ground_truth_ = mulranPlanarTrajectory(readMulranGlobalPose(gt_path), times_ns, gt_path);
       ground_truth_path_ = gt_path;
@@ -39,7 +42,11 @@ class MulranSequence : public ScanSequence {
   }
 
  private:
-  static std::int64_t midSweepToLastNs() { return 124687500; }  // (399 / 2) azimuths * 625 us
+  // Last azimuth minus mid-sweep: 399 periods of 625 us, less the rounded-up half of them.
+  static std::int64_t midSweepToLast_us() {
+    const std::int64_t first_to_last = std::llround((kMulranAzimuths - 1) * kNominalSweep_s * 1e6 / kMulranAzimuths);
+    return first_to_last - (first_to_last + 1) / 2;
+  }
   SequenceOptions options_;
   bool ray_csv_ = false;
 };

@@ -23,8 +23,11 @@ cfear_test(test_dataset_readers)
 cfear_test(test_k_strongest)
 cfear_test(test_bad_input)
 cfear_test(test_convert_tool)
+cfear_test(test_simulator)
+cfear_test(test_simulate_tool)
 add_dependencies(test_convert_tool cfear_convert)
 add_dependencies(test_bad_input cfear_convert)
+add_dependencies(test_simulate_tool cfear_simulate)
 
 # A tiny project that find_package(cfear)s the installed tree proves the package exports.
 add_test(NAME install_consumer

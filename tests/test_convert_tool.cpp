@@ -1,5 +1,5 @@
 // cfear_convert end to end: real Oxford scans to PCD files that PCL reads back, with the
-// ground truth as a trajectory, and the synthetic demo sequence.
+// ground truth as a trajectory, and the simulated demo drive.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -68,17 +68,17 @@ TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 3);  // 1 pcd + 2 gt
 }
 
-TEST(ConvertTool, SyntheticDemoSequence) {
-  cfear::test::TempFolder dir("synthetic");
+TEST(ConvertTool, SimulatedDemoSequence) {
+  cfear::test::TempFolder dir("simulated");
   const fs::path out = dir.path / "demo";
-  ASSERT_EQ(runTool("--synthetic " + out.string()), 0);
+  ASSERT_EQ(runTool("--simulate urban --length-m 100 " + out.string()), 0);
   const auto gt = cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
-  ASSERT_EQ(gt.size(), 20u);
-  // 10 m/s at 4 Hz: about 2.5 m between scans, 47.5 m in all.
-  EXPECT_NEAR(cfear::pathLength_m(gt), 47.5, 0.5);
+  ASSERT_GT(gt.size(), 10u);
+  // The drive is 100 m long; the last scan is taken within one sweep of its end.
+  EXPECT_NEAR(cfear::pathLength_m(gt), 100.0, 4.0);
   std::size_t pcds = 0;
   for (const auto& e : fs::directory_iterator(out)) pcds += e.path().extension() == ".pcd";
-  EXPECT_EQ(pcds, 20u);
+  EXPECT_EQ(pcds, gt.size());
 }
 
 }  // namespace

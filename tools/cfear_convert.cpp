@@ -14,10 +14,11 @@
 #include "cfear/pcl/polar_cloud.h"
 #include "cfear/pcl/radar_k_strongest.h"
 #include "cfear/scan_sequence.h"
-#include "cfear/synthetic_sequence.h"
+#include "cfear/sim/simulated_sequence.h"
 #include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "progress.h"
+#include "staged_output.h"
 
 namespace fs = std::filesystem;
 
@@ -27,7 +28,7 @@ volatile std::sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
 const char* kUsage = R"(usage: cfear_convert <dataset folder> <output folder> [options]
-       cfear_convert --synthetic <output folder> [options]
+       cfear_convert --simulate SCENE <output folder> [--length-m M] [--seed N] [options]
 
 Writes <output folder>/<scan name>.pcd for every scan (binary PCD, PointRadar fields
 x y z intensity time_offset_s) and, when the dataset has ground truth,
@@ -35,7 +36,10 @@ ground_truth.tum (TUM) and ground_truth_kitti.txt (KITTI), one pose per scan.
 
 options:
   --dataset NAME       auto (default), oxford, boreas or mulran
-  --synthetic          convert a small generated Oxford-format sequence (the demo)
+  --simulate SCENE     convert a simulated Oxford drive instead (urban, suburban, highway,
+                       forest, corridor), rendered in memory
+  --length-m M         length of the simulated drive (default 200)
+  --seed N             seed of the simulated drive (default 7)
   --dense              save the whole polar scan as an organized cloud (azimuths x bins)
   --ascii              ASCII PCD instead of binary
   --k N                bins kept per azimuth (default 12)
@@ -49,38 +53,19 @@ options:
   --help               this text
 )";
 
-struct Staging {
-  fs::path final_dir, stage_dir;
-  bool final_existed = false;
-  bool done = false;
-  ~Staging() {
-    std::error_code ec;
-    if (!done && !stage_dir.empty()) fs::remove_all(stage_dir, ec);
-  }
-  void commit() {
-    if (!final_existed) {
-      fs::rename(stage_dir, final_dir);
-    } else {
-      for (const auto& item : fs::directory_iterator(stage_dir))
-        fs::rename(item.path(), final_dir / item.path().filename());
-      fs::remove(stage_dir);
-    }
-    done = true;
-  }
-};
-
 int run(int argc, char** argv) {
   const cfear::cli::Args args(
-      argc, argv, {"--dataset", "--k", "--z-min", "--min-distance", "--resolution", "--limit"},
-      {"--synthetic", "--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
+      argc, argv,
+      {"--dataset", "--k", "--z-min", "--min-distance", "--resolution", "--limit", "--simulate", "--length-m", "--seed"},
+      {"--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
     return 0;
   }
-  const bool synthetic = args.has("--synthetic");
+  const bool simulated = args.has("--simulate");
   const auto& pos = args.positional();
-  if (pos.size() != (synthetic ? 1u : 2u))
-    throw cfear::Error("", synthetic ? "--synthetic takes exactly one output folder (see --help)"
+  if (pos.size() != (simulated ? 1u : 2u))
+    throw cfear::Error("", simulated ? "--simulate takes exactly one output folder (see --help)"
                                      : "expected a dataset folder and an output folder (see --help)");
   cfear::KStrongestParams filter_params;
   filter_params.k = args.integer("--k", 12);
@@ -97,45 +82,24 @@ int run(int argc, char** argv) {
     throw cfear::Error("", "--resolution must be positive");
   const bool quiet = args.has("--quiet");
 
-  Staging staging;
-  staging.final_dir = fs::path(pos.back());
-  std::error_code ec;
-  staging.final_existed = fs::exists(staging.final_dir, ec);
-  if (staging.final_existed) {
-    if (!fs::is_directory(staging.final_dir, ec))
-      throw cfear::Error(staging.final_dir.string(), "output exists and is not a folder");
-    if (!fs::is_empty(staging.final_dir, ec) && !args.has("--force"))
-      throw cfear::Error(staging.final_dir.string(),
-                         "output folder is not empty (use --force to overwrite)");
-  }
+  cfear::cli::StagedOutput output(pos.back(), args.has("--force"));
 
-  std::string input = synthetic ? "" : pos[0];
-  fs::path synthetic_dir;
-  if (synthetic) {
-    synthetic_dir = fs::temp_directory_path() / ("cfear_synthetic." + std::to_string(::getpid()));
-    cfear::writeSyntheticOxfordSequence(synthetic_dir.string(), {});
-    input = synthetic_dir.string();
+  std::unique_ptr<cfear::ScanSequence> sequence;
+  if (simulated) {
+    cfear::sim::SimulationParams sim;
+    sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
+    sim.length_m = args.number("--length-m", 200.0);
+    sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+    sequence = std::make_unique<cfear::sim::SimulatedSequence>(sim);
+  } else {
+    sequence = cfear::openScanSequence(pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")), options);
   }
-  struct RemoveOnExit {
-    fs::path dir;
-    ~RemoveOnExit() {
-      std::error_code e;
-      if (!dir.empty()) fs::remove_all(dir, e);
-    }
-  } synthetic_cleanup{synthetic_dir};
-
-  const auto kind = cfear::datasetKindFromName(args.text("--dataset", "auto"));
-  const auto sequence = cfear::openScanSequence(input, kind, options);
   const int limit = args.integer("--limit", 0);
   if (args.has("--limit") && limit < 1) throw cfear::Error("", "--limit must be at least 1");
   const std::size_t num_scans =
       limit > 0 ? std::min<std::size_t>(limit, sequence->size()) : sequence->size();
 
-  staging.stage_dir = staging.final_existed
-                          ? staging.final_dir / (".cfear_convert.partial." + std::to_string(::getpid()))
-                          : fs::path(staging.final_dir.string() + ".partial." + std::to_string(::getpid()));
-  fs::create_directories(staging.stage_dir, ec);
-  if (ec) throw cfear::Error(staging.stage_dir.string(), "cannot create folder (" + ec.message() + ")");
+  const fs::path stage = output.begin();
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -153,7 +117,7 @@ int run(int argc, char** argv) {
     else
       filter.filterScan(scan, cloud);
     total_points += cloud.size();
-    cfear::savePcdAtomically((staging.stage_dir / (scan.name + ".pcd")).string(), cloud, encoding);
+    cfear::savePcdAtomically((stage / (scan.name + ".pcd")).string(), cloud, encoding);
     progress.update(i + 1);
   }
   progress.finish();
@@ -161,17 +125,17 @@ int run(int argc, char** argv) {
   if (sequence->groundTruth()) {
     const cfear::Trajectory gt(sequence->groundTruth()->begin(),
                                sequence->groundTruth()->begin() + num_scans);
-    cfear::writeTrajectory((staging.stage_dir / "ground_truth.tum").string(), gt,
+    cfear::writeTrajectory((stage / "ground_truth.tum").string(), gt,
                            cfear::TrajectoryFormat::kTum);
-    cfear::writeTrajectory((staging.stage_dir / "ground_truth_kitti.txt").string(), gt,
+    cfear::writeTrajectory((stage / "ground_truth_kitti.txt").string(), gt,
                            cfear::TrajectoryFormat::kKitti);
     gt_note = std::string("ground truth from ") +
-              (synthetic ? "the generator" : sequence->groundTruthPath()) + " -> ground_truth.tum";
+              (simulated ? "the simulator" : sequence->groundTruthPath()) + " -> ground_truth.tum";
   }
-  staging.commit();
+  output.commit();
   std::printf("cfear_convert: %zu %s scans -> %s (%s, mean %.0f points/scan) in %.1f s; %s\n",
               num_scans, cfear::datasetKindName(sequence->kind()).c_str(),
-              staging.final_dir.string().c_str(), args.has("--dense") ? "dense" : "k-strongest",
+              output.destination().string().c_str(), args.has("--dense") ? "dense" : "k-strongest",
               static_cast<double>(total_points) / num_scans, progress.elapsed_s(),
               gt_note.c_str());
   return 0;

@@ -1,0 +1,19 @@
+#pragma once
+// A polar scan drawn as a top-down Cartesian image (sensor at the centre, x up, y left, as
+// a driver sees the road ahead), for looking at scans and comparing simulated with real.
+#include <string>
+
+#include "cfear/polar_scan.h"
+
+namespace cfear {
+
+struct CartesianImageParams {
+  int size_px = 800;          // square image
+  double half_width_m = 80;   // metres from the centre to the image edge
+  bool mark_filtered = true;  // draw the k-strongest points in red over the gray scan
+};
+
+// Writes a PNG (atomically); throws cfear::Error naming the file on failure.
+void writeCartesianImage(const PolarScan& scan, const std::string& path, const CartesianImageParams& params = {});
+
+}  // namespace cfear

@@ -1,0 +1,41 @@
+#pragma once
+// A simulated drive as a ScanSequence: scans are rendered on demand by read(i), so the
+// odometry, tests and benchmarks run on kilometres of driving without writing files; the
+// ground truth is the exact pose at each scan timestamp.
+#include <memory>
+#include <string>
+
+#include "cfear/scan_sequence.h"
+#include "cfear/sim/motion_profile.h"
+#include "cfear/sim/radar_simulator.h"
+#include "cfear/sim/world.h"
+
+namespace cfear::sim {
+
+struct SimulationParams {
+  Scene scene = Scene::kUrban;
+  double length_m = 2000.0;      // generated drive length (ignored with a trajectory)
+  std::uint32_t seed = 7;
+  std::string sensor = "oxford";  // sensor preset
+  std::string trajectory_csv;    // Oxford radar_odometry.csv to drive along (optional)
+  std::size_t max_scans = 0;     // > 0 stops after this many scans
+  RadarModel radar;
+};
+
+class SimulatedSequence : public ScanSequence {
+ public:
+  explicit SimulatedSequence(const SimulationParams& params);
+  PolarScan read(std::size_t i) const override;
+  const RadarSimulator& simulator() const { return *simulator_; }
+  const MotionProfile& profile() const { return profile_; }
+  const World& world() const { return world_; }
+  const SimulationParams& params() const { return params_; }
+
+ private:
+  SimulationParams params_;
+  MotionProfile profile_;
+  World world_;
+  std::unique_ptr<RadarSimulator> simulator_;
+};
+
+}  // namespace cfear::sim
