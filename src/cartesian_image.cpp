@@ -46,7 +46,7 @@ void writeCartesianImage(const PolarScan& scan, const std::string& path, const C
   cv::putText(colour, std::to_string(static_cast<int>(params.half_width_m)) + " m", {n - 70, n - 12},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1);
   AtomicFile file(path);
-  if (!cv::imwrite(file.tempPath(), colour)) throw Error(path, "cannot write PNG");
+  if (!cv::imwrite(file.tempPath(), colour, {cv::IMWRITE_JPEG_QUALITY, 88})) throw Error(path, "cannot write image");
   file.commit();
 }
 

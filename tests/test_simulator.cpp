@@ -217,3 +217,39 @@ TEST(Simulator, RejectsBadParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+// Moving vehicles change what the radar sees between otherwise identical drives; the static
+// world (and so every scan without vehicles) stays the same.
+TEST(Simulator, MovingVehiclesAppearInTheScans) {
+  SimulationParams still = shortDrive("oxford", 40);
+  still.scene = cfear::sim::Scene::kHighway;
+  SimulationParams busy = still;
+  busy.radar.moving_vehicles = 30;
+  const SimulatedSequence a(still), b(busy);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.size(); i += 5) differing += a.read(i).intensity != b.read(i).intensity;
+  EXPECT_GT(differing, 0u);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ((*a.groundTruth())[i].pose, (*b.groundTruth())[i].pose);
+}
+
+TEST(Simulator, CorridorScansLookAlikeAlongTheTrack) {
+  SimulationParams p = shortDrive("oxford", 60);
+  p.scene = cfear::sim::Scene::kCorridor;
+  p.length_m = 300;
+  const SimulatedSequence sim(p);
+  // Only the two tunnel walls: every filtered point lies 4 m to the side of the track.
+  const auto scan = sim.read(40);
+  std::size_t near_wall = 0, kept = 0;
+  for (const auto& k : cfear::kStrongestBins(scan, {})) {
+    const double r = scan.binRange_m(k.bin);
+    const double lateral = std::abs(r * std::sin(scan.azimuth_rad[k.azimuth]));
+    ++kept;
+    near_wall += std::abs(lateral - 4.0) < 0.8;
+  }
+  EXPECT_GT(near_wall, 0.85 * kept);  // the rest: sidelobes, ghosts and noise above z_min
+}
+
+}  // namespace

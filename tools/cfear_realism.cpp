@@ -54,8 +54,8 @@ int run(int argc, char** argv) {
   }
   const std::filesystem::path out(args.positional()[1]);
   std::filesystem::create_directories(out);
-  cfear::writeCartesianImage(real->read(0), (out / "real_oxford_scan.png").string());
-  cfear::writeCartesianImage(sim.read(40), (out / "simulated_oxford_scan.png").string());
+  cfear::writeCartesianImage(real->read(0), (out / "real_oxford_scan.jpg").string());
+  cfear::writeCartesianImage(sim.read(40), (out / "simulated_oxford_scan.jpg").string());
   auto row = [](const char* label, double a, double b, const char* fmt) {
     std::printf("| %s | ", label);
     std::printf(fmt, a);

@@ -8,12 +8,13 @@
 namespace cfear {
 
 struct CartesianImageParams {
-  int size_px = 800;          // square image
+  int size_px = 640;          // square image
   double half_width_m = 80;   // metres from the centre to the image edge
   bool mark_filtered = true;  // draw the k-strongest points in red over the gray scan
 };
 
-// Writes a PNG (atomically); throws cfear::Error naming the file on failure.
+// Writes the image (PNG or JPEG by the extension, atomically); throws cfear::Error naming
+// the file on failure.
 void writeCartesianImage(const PolarScan& scan, const std::string& path, const CartesianImageParams& params = {});
 
 }  // namespace cfear

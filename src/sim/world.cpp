@@ -17,7 +17,7 @@ const Material& material(MaterialId id) {
       {118, 0.0, 0.0},   // pole: a cylinder always faces the radar
       {92, 0.3, 0.2},    // fence: open mesh lets some energy through
       {88, 0.55, 0.0},   // vegetation: hedges and bushes are partly transparent
-      {108, 0.0, 0.7},   // guard rail: metal, grazing incidence on a highway
+      {108, 0.6, 0.7},   // guard rail: metal, but low: the radar sees over most of it
       {100, 0.0, 0.4},   // tunnel wall: concrete
       {96, 0.1, 0.0},    // tree trunk
       {125, 0.0, 0.8},   // sign: flat metal plate
