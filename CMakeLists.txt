@@ -28,6 +28,8 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
+# FLANN's headers (compiled into our k-d tree instantiations) call LZ4 directly.
+find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree features registration)
 # PCL's config adds -march=native style flags and definitions for its own build; take only
@@ -60,6 +62,8 @@ add_library(cfear
   src/mulran_sequence.cpp
   src/k_strongest.cpp
   src/cartesian_image.cpp
+  src/surface_feature.cpp
+  src/scan_registration.cpp
   src/sim/motion_profile.cpp
   src/sim/path_index.cpp
   src/sim/world.cpp
@@ -71,6 +75,11 @@ add_library(cfear
   pcl_ext/src/radar_k_strongest.cpp
   pcl_ext/src/polar_cloud.cpp
   pcl_ext/src/pcd_io.cpp
+  pcl_ext/src/motion_compensation.cpp
+  pcl_ext/src/surface_transform.cpp
+  pcl_ext/src/grid_normal_estimation.cpp
+  pcl_ext/src/hash_grid_search.cpp
+  pcl_ext/src/point_to_distribution_registration.cpp
 )
 add_library(cfear::cfear ALIAS cfear)
 target_include_directories(cfear PUBLIC
@@ -81,6 +90,7 @@ target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(cfear
   PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_IO_LIBRARIES}
+         ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES} ${LZ4_LIBRARY}
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
 set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,214 @@
+#pragma once
+// HashGridSearch: exact neighbour search in the x-y plane on a hashed grid, as a
+// pcl::search::Search.
+//
+// CFEAR's registration asks, for each of ~200 current features and each keyframe, for the
+// single nearest keyframe feature within the association radius (2-4 m, cfear_method.md
+// step 4); the 2024 paper replaced the k-d tree there with a hash table, which made 10
+// keyframes affordable. With cells about as large as that radius a query reads 1-4 cells,
+// and building is two passes over the points. Radar features are planar (z = 0), so z is
+// ignored: distances are 2-D.
+//
+// PCL users plug it in wherever a pcl::search::Search<PointT>::Ptr is taken. The
+// registration calls the non-virtual inline nearestWithin()/forEachWithin() instead.
+//
+// Points are stored grouped by cell in flat x / y / index arrays (cell -> [begin, end)),
+// so a query streams contiguous floats. Non-finite points (pcl::isFinite false) are not
+// stored. Points too far out to hash (|coordinate| / cell_size >= 2^30) are kept in a short
+// list that every query scans, so no finite point is ever lost.
+#include <pcl/common/point_tests.h>
+#include <pcl/search/search.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cfear {
+
+template <typename PointT>
+class HashGridSearch : public pcl::search::Search<PointT> {
+ public:
+  using Base = pcl::search::Search<PointT>;
+  using PointCloud = typename Base::PointCloud;
+  using PointCloudConstPtr = typename Base::PointCloudConstPtr;
+  using IndicesConstPtr = pcl::IndicesConstPtr;
+  using Ptr = std::shared_ptr<HashGridSearch<PointT>>;
+  using ConstPtr = std::shared_ptr<const HashGridSearch<PointT>>;
+
+  // The by-index and whole-cloud overloads of the base stay visible.
+  using Base::nearestKSearch;
+  using Base::radiusSearch;
+  using Base::getInputCloud;
+  using Base::getIndices;
+
+  // Sorted results by default, unlike PCL's KdTree: the registration and the tests rely on
+  // a deterministic order (distance, then index).
+  explicit HashGridSearch(double cell_size_m = 3.0, bool sorted_results = true);
+  ~HashGridSearch() override = default;
+
+  // Rebuilds the grid if a cloud is set. Throws std::invalid_argument unless > 0 and finite.
+  void setCellSize(double cell_size_m);
+  double getCellSize() const { return cell_size_m_; }
+
+  // Builds the grid in O(n). With indices, only those points are searchable; returned
+  // indices always refer to `cloud`. Out-of-range indices are ignored.
+  void setInputCloud(const PointCloudConstPtr& cloud,
+                     const IndicesConstPtr& indices = IndicesConstPtr()) override;
+
+  // Exact k nearest (2-D), always sorted by (squared distance, index); fewer than k if the
+  // cloud has fewer searchable points. A non-finite query finds nothing.
+  int nearestKSearch(const PointT& point, int k, pcl::Indices& k_indices,
+                     std::vector<float>& k_sqr_distances) const override;
+
+  // All points with squared distance <= radius^2 (PCL's BruteForce rule; radius <= 0 finds
+  // nothing). With max_nn > 0 the max_nn nearest are kept, whether or not results are sorted.
+  int radiusSearch(const PointT& point, double radius, pcl::Indices& k_indices,
+                   std::vector<float>& k_sqr_distances, unsigned int max_nn = 0) const override;
+
+  // Hot path of the registration: the nearest point with squared distance <= radius^2
+  // (ties: lower index; radius <= 0 finds nothing). `index` refers to the input cloud.
+  // Reads only the cells the disc overlaps.
+  bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const {
+    const float r2 = radius * radius;
+    bool found = false;
+    float best_d2 = r2;
+    pcl::index_t best_id = 0;
+    visitDisc(x, y, radius, [&](std::size_t j) {
+      const float dx = xs_[j] - x, dy = ys_[j] - y;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < best_d2 || (d2 == best_d2 && (!found || ids_[j] < best_id))) {
+        found = true;
+        best_d2 = d2;
+        best_id = ids_[j];
+      }
+    });
+    if (found) {
+      index = best_id;
+      sqr_distance = best_d2;
+    }
+    return found;
+  }
+
+  // Calls f(index, sqr_distance) for every point with squared distance <= radius^2, in no
+  // particular order (grid features gather each centroid's points this way).
+  template <typename F>
+  void forEachWithin(float x, float y, float radius, F&& f) const {
+    const float r2 = radius * radius;
+    visitDisc(x, y, radius, [&](std::size_t j) {
+      const float dx = xs_[j] - x, dy = ys_[j] - y;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 <= r2) f(static_cast<int>(ids_[j]), d2);
+    });
+  }
+
+  std::size_t numPoints() const { return ids_.size(); }  // searchable points
+  std::size_t numCells() const { return num_cells_; }    // occupied cells
+
+ protected:
+  using Base::indices_;
+  using Base::input_;
+  using Base::sorted_results_;
+
+ private:
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t begin, end;  // entries of the cell in xs_ / ys_ / ids_
+  };
+  static constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
+  // Keeps cell coordinates in 31 bits, so two pack into a key that is never kEmptyKey.
+  static constexpr double kMaxCell = 1073741824.0;  // 2^30
+  // Queries grow their cell windows by this much so that float rounding of distances and of
+  // cell assignment can never hide a point that is within the radius.
+  static constexpr double kRelativeSlack = 1e-5;
+
+  // Ordered by (squared distance, index): the tie rule of every query.
+  struct Neighbour {
+    float sqr_distance;
+    pcl::index_t index;
+    bool operator<(const Neighbour& o) const {
+      return sqr_distance < o.sqr_distance || (sqr_distance == o.sqr_distance && index < o.index);
+    }
+  };
+
+  void build();
+  // Offers entry j to a max-heap of at most k neighbours.
+  void offer(std::size_t j, float qx, float qy, std::size_t k, std::vector<Neighbour>& heap) const;
+  // k nearest by rings of cells around the query's cell (qcx, qcy); false if it gave up
+  // because probing empty cells would cost more than a linear scan.
+  bool ringSearch(float qx, float qy, std::int64_t qcx, std::int64_t qcy, std::size_t k,
+                  std::vector<Neighbour>& heap) const;
+
+  bool cellOf(double v, std::int64_t& c) const {
+    const double s = std::floor(v * inv_cell_);
+    if (!(std::fabs(s) < kMaxCell)) return false;  // also rejects NaN
+    c = static_cast<std::int64_t>(s);
+    return true;
+  }
+  static std::uint64_t keyOf(std::int64_t cx, std::int64_t cy) {
+    const auto offset = static_cast<std::int64_t>(kMaxCell);
+    return (static_cast<std::uint64_t>(cx + offset) << 32) | static_cast<std::uint64_t>(cy + offset);
+  }
+  std::size_t slotOf(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> slot_shift_);  // Fibonacci hashing
+  }
+  const Slot* findCell(std::int64_t cx, std::int64_t cy) const {
+    const std::uint64_t key = keyOf(cx, cy);
+    for (std::size_t i = slotOf(key);; i = (i + 1) & slot_mask_) {
+      if (slots_[i].key == key) return &slots_[i];
+      if (slots_[i].key == kEmptyKey) return nullptr;
+    }
+  }
+  // Occupied cells [lo, hi] that an interval [v - r, v + r] can touch; false if none.
+  static bool clipRange(double a, double b, std::int64_t cmin, std::int64_t cmax, std::int64_t& lo,
+                        std::int64_t& hi) {
+    if (!(b >= static_cast<double>(cmin) && a <= static_cast<double>(cmax))) return false;
+    lo = a < static_cast<double>(cmin) ? cmin : static_cast<std::int64_t>(a);
+    hi = b > static_cast<double>(cmax) ? cmax : static_cast<std::int64_t>(b);
+    return true;
+  }
+
+  // Calls visit(j) for every stored entry j that may lie within `radius` of (x, y): the
+  // entries of the cells the disc overlaps, plus the unhashable list.
+  template <typename Visit>
+  void visitDisc(double x, double y, double radius, Visit&& visit) const {
+    if (!(radius > 0)) return;  // also rejects NaN
+    for (std::size_t j = num_gridded_; j < ids_.size(); ++j) visit(j);
+    if (num_gridded_ == 0) return;
+    const double r = radius * (1 + kRelativeSlack) + slack_m_;
+    std::int64_t x0, x1, y0, y1;
+    if (!clipRange(std::floor((x - r) * inv_cell_), std::floor((x + r) * inv_cell_), min_cx_, max_cx_,
+                   x0, x1) ||
+        !clipRange(std::floor((y - r) * inv_cell_), std::floor((y + r) * inv_cell_), min_cy_, max_cy_,
+                   y0, y1))
+      return;
+    // A huge radius over a sparse grid: streaming every entry is cheaper than probing cells.
+    if (static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) > static_cast<double>(num_cells_)) {
+      for (std::size_t j = 0; j < num_gridded_; ++j) visit(j);
+      return;
+    }
+    for (std::int64_t cx = x0; cx <= x1; ++cx)
+      for (std::int64_t cy = y0; cy <= y1; ++cy)
+        if (const Slot* s = findCell(cx, cy))
+          for (std::size_t j = s->begin; j < s->end; ++j) visit(j);
+  }
+
+  double cell_size_m_;
+  double inv_cell_;
+  double slack_m_ = 0;  // absolute slack for cell windows, scaled to the cloud's extent
+  std::vector<Slot> slots_;  // open addressing, power-of-two size, load <= 1/2
+  std::size_t slot_mask_ = 0;
+  int slot_shift_ = 63;
+  std::vector<float> xs_, ys_;
+  std::vector<pcl::index_t> ids_;  // original cloud index of each entry
+  std::size_t num_gridded_ = 0;    // entries [0, num_gridded_) are in cells, the rest unhashable
+  std::size_t num_cells_ = 0;
+  std::int64_t min_cx_ = 0, max_cx_ = -1, min_cy_ = 0, max_cy_ = -1;  // occupied bounding box
+};
+
+}  // namespace cfear
+
+#ifdef PCL_NO_PRECOMPILE
+#include "cfear/pcl/impl/hash_grid_search.hpp"
+#endif

@@ -1,0 +1,260 @@
+#pragma once
+#include <pcl/common/transforms.h>
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <cmath>
+#include <type_traits>
+
+#include "cfear/pcl/grid_normal_estimation.h"
+#include "cfear/pcl/hash_grid_search.h"
+#include "cfear/pcl/point_to_distribution_registration.h"
+#include "cfear/pcl/surface_transform.h"
+
+namespace cfear {
+namespace detail {
+
+// The keyframe feature lookups behind the solver's FeatureIndex interface.
+class HashGridFeatureIndex : public FeatureIndex {
+ public:
+  explicit HashGridFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means, float cell_m) : grid_(cell_m) {
+    grid_.setInputCloud(means);
+  }
+  bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const override {
+    return grid_.nearestWithin(x, y, radius, index, sqr_distance);
+  }
+
+ private:
+  HashGridSearch<pcl::PointXYZ> grid_;
+};
+
+class KdTreeFeatureIndex : public FeatureIndex {
+ public:
+  explicit KdTreeFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means) { tree_.setInputCloud(means); }
+  bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const override {
+    pcl::PointXYZ q(x, y, 0.0f);
+    if (tree_.radiusSearch(q, radius, indices_, distances_, 1) == 0) return false;
+    index = indices_[0];
+    sqr_distance = distances_[0];
+    return true;
+  }
+
+ private:
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  mutable pcl::Indices indices_;
+  mutable std::vector<float> distances_;
+};
+
+inline Planar planarOf(const Eigen::Matrix4f& T) {
+  return {T(0, 3), T(1, 3), std::atan2(T(1, 0), T(0, 0))};
+}
+
+template <typename PointT>
+bool allFinite(const pcl::PointCloud<PointT>& cloud) {
+  for (const auto& p : cloud)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+  return true;
+}
+
+// Transforms a cloud; surface points also get their normal and covariance rotated.
+template <typename PointT>
+void transformCloud(const pcl::PointCloud<PointT>& in, pcl::PointCloud<PointT>& out, const Eigen::Matrix4f& T) {
+  if constexpr (std::is_same_v<PointT, PointSurface>) {
+    transformSurfaceCloud(in, out, T);
+  } else {
+    pcl::transformPointCloud(in, out, T);
+  }
+}
+
+}  // namespace detail
+
+template <typename PointSource, typename PointTarget>
+struct PointToDistributionRegistration<PointSource, PointTarget>::Keyframe {
+  PointCloudTargetConstPtr cloud;
+  Eigen::Matrix4f pose;
+  std::vector<SurfaceFeature> features;
+  std::unique_ptr<FeatureIndex> index;
+};
+
+template <typename PointSource, typename PointTarget>
+PointToDistributionRegistration<PointSource, PointTarget>::PointToDistributionRegistration() {
+  reg_name_ = "PointToDistributionRegistration";
+  lazy_tree_.reset(new LazyKdTree<PointTarget>);
+  this->setSearchMethodTarget(lazy_tree_);
+  setRegistrationParams(RegistrationParams());
+}
+
+template <typename PointSource, typename PointTarget>
+PointToDistributionRegistration<PointSource, PointTarget>::~PointToDistributionRegistration() = default;
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setRegistrationParams(const RegistrationParams& params) {
+  params_ = params;
+  // The settings PCL users already call are the base class's members; keep them the truth.
+  max_iterations_ = params.max_outer;
+  corr_dist_threshold_ = params.radius_m;
+  euclidean_fitness_epsilon_ = params.relative_cost_epsilon;
+  transformation_epsilon_ = params.translation_epsilon_m * params.translation_epsilon_m;
+}
+
+template <typename PointSource, typename PointTarget>
+RegistrationParams PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams() const {
+  RegistrationParams p = params_;
+  p.max_outer = max_iterations_;
+  // setMaxCorrespondenceDistance scales the whole radius schedule (4 / 2 / 1.5 m at 2 m).
+  const double scale = corr_dist_threshold_ / params_.radius_m;
+  p.radius_m = corr_dist_threshold_;
+  p.first_radius_m = params_.first_radius_m * scale;
+  p.fine_radius_m = params_.fine_radius_m * scale;
+  p.relative_cost_epsilon = euclidean_fitness_epsilon_;
+  p.translation_epsilon_m = std::sqrt(std::max(transformation_epsilon_, 0.0));
+  return p;
+}
+
+template <typename PointSource, typename PointTarget>
+template <typename PointT>
+bool PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
+    const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features) const {
+  features.clear();
+  if constexpr (std::is_same_v<PointT, PointSurface>) {
+    for (const auto& p : cloud) features.push_back(fromPointSurface(p));
+  } else {
+    GridNormalEstimation<PointT, PointSurface> estimator;
+    estimator.setParams(feature_params_);
+    // Non-owning pointer: the estimator only reads the cloud during compute().
+    estimator.setInputCloud(typename pcl::PointCloud<PointT>::ConstPtr(&cloud, [](const pcl::PointCloud<PointT>*) {}));
+    pcl::PointCloud<PointSurface> surface;
+    estimator.compute(surface);
+    for (const auto& p : surface) features.push_back(fromPointSurface(p));
+  }
+  return !features.empty();
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setInputTarget(const PointCloudTargetConstPtr& cloud) {
+  keyframes_.clear();
+  single_target_ = true;
+  keyframes_from_target_valid_ = false;  // features are computed at align(), with the settings then
+  Base::setInputTarget(cloud);
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::clearKeyframes() {
+  keyframes_.clear();
+  single_target_ = false;
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(const PointCloudTargetConstPtr& cloud,
+                                                                            const Eigen::Matrix4f& pose) {
+  if (single_target_) clearKeyframes();
+  auto kf = std::make_unique<Keyframe>();
+  kf->cloud = cloud;
+  kf->pose = pose;
+  if (cloud && detail::allFinite(*cloud)) extractFeatures(*cloud, kf->features);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr means(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& f : kf->features) means->push_back(pcl::PointXYZ(f.mean.x(), f.mean.y(), 0.0f));
+  if (search_ == NeighbourSearch::kKdTree && !means->empty())
+    kf->index = std::make_unique<detail::KdTreeFeatureIndex>(means);
+  else
+    kf->index = std::make_unique<detail::HashGridFeatureIndex>(means, static_cast<float>(params_.first_radius_m));
+  keyframes_.push_back(std::move(kf));
+  rebuildMergedTarget();
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::rebuildMergedTarget() {
+  // pcl::Registration needs one target cloud (for getFitnessScore and the callback): all
+  // keyframes in the world frame.
+  typename PointCloudTarget::Ptr merged(new PointCloudTarget);
+  PointCloudTarget moved;
+  for (const auto& kf : keyframes_) {
+    if (!kf->cloud) continue;
+    detail::transformCloud(*kf->cloud, moved, kf->pose);
+    *merged += moved;
+  }
+  Base::setInputTarget(merged);
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::align(PointCloudSource& output, const Matrix4& guess) {
+  result_ = RegistrationResult();
+  result_.reason = StopReason::kInvalidInput;  // stays so if the base class refuses the input
+  result_.pose = detail::planarOf(guess);
+  converged_ = false;
+  final_transformation_ = guess;
+  transformation_ = guess;
+  Base::align(output, guess);
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
+                                                                                      const Matrix4& guess) {
+  converged_ = false;
+  final_transformation_ = guess;
+  transformation_ = guess;
+  nr_iterations_ = 0;
+  result_ = RegistrationResult();
+  result_.pose = detail::planarOf(guess);
+  auto finish = [&]() {
+    detail::transformCloud(*input_, output, final_transformation_);
+  };
+  // Bad input never throws out of align(): it is reported as the stop reason.
+  if (!guess.allFinite() || !input_ || input_->empty() || !target_ || target_->empty() ||
+      !detail::allFinite(*input_) || !detail::allFinite(*target_)) {
+    result_.reason = StopReason::kInvalidInput;
+    if (guess.allFinite() && input_) finish();
+    return;
+  }
+  if (single_target_ && !keyframes_from_target_valid_) {
+    const PointCloudTargetConstPtr target = target_;
+    addKeyframe(target, Eigen::Matrix4f::Identity());
+    single_target_ = true;  // addKeyframe switched to keyframe mode; this is still one target
+    keyframes_from_target_valid_ = true;
+  }
+  extractFeatures(*input_, source_features_);
+  std::vector<KeyframeView> views;
+  for (const auto& kf : keyframes_)
+    if (!kf->features.empty()) views.push_back({&kf->features, detail::planarOf(kf->pose), kf->index.get()});
+
+  IterationCallback callback;
+  if (update_visualizer_) {
+    callback = [&](const Planar& x, const std::vector<Correspondence>& matches) {
+      const Eigen::Matrix4f T = (planarPose(x.x_m, x.y_m, x.yaw_rad)).cast<float>();
+      PointCloudSource moved;
+      detail::transformCloud(*input_, moved, T);
+      pcl::Indices src, tgt;
+      // Indices name points of the clouds only when the clouds are the features themselves.
+      if constexpr (std::is_same_v<PointSource, PointSurface> && std::is_same_v<PointTarget, PointSurface>) {
+        std::vector<std::size_t> offset(keyframes_.size(), 0);
+        for (std::size_t k = 1; k < keyframes_.size(); ++k) offset[k] = offset[k - 1] + keyframes_[k - 1]->cloud->size();
+        for (const auto& m : matches) {
+          src.push_back(m.source);
+          tgt.push_back(static_cast<int>(offset[m.keyframe] + m.target));
+        }
+      }
+      update_visualizer_(moved, src, *target_, tgt);
+    };
+  }
+  if (source_features_.empty() || views.empty()) {
+    result_.reason = StopReason::kTooFewCorrespondences;
+    finish();
+    return;
+  }
+  result_ = registerToKeyframes(source_features_, views, detail::planarOf(guess), getRegistrationParams(), callback);
+  nr_iterations_ = result_.outer_iterations;
+  converged_ = result_.converged;
+  if (converged_) {
+    // Replace the planar part of the guess; its z, roll and pitch stay.
+    const double dyaw = result_.pose.yaw_rad - detail::planarOf(guess).yaw_rad;
+    Matrix4 T = guess;
+    T.template topLeftCorner<3, 3>() = Eigen::AngleAxisf(static_cast<float>(dyaw), Eigen::Vector3f::UnitZ()).toRotationMatrix() *
+                              guess.template topLeftCorner<3, 3>();
+    T(0, 3) = static_cast<float>(result_.pose.x_m);
+    T(1, 3) = static_cast<float>(result_.pose.y_m);
+    final_transformation_ = T;
+    transformation_ = T;
+  }
+  finish();
+}
+
+}  // namespace cfear

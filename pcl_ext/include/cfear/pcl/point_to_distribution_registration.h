@@ -1,0 +1,115 @@
+#pragma once
+// PointToDistributionRegistration: CFEAR's registration as a drop-in pcl::Registration.
+//
+//   cfear::PointToDistributionRegistration<pcl::PointXYZI, pcl::PointXYZI> reg;  // was ICP
+//   reg.setInputSource(scan);
+//   reg.setInputTarget(previous_scan);
+//   reg.align(aligned, guess);
+//   if (reg.hasConverged()) use(reg.getFinalTransformation());
+//
+// Plain clouds (PointXYZI, PointRadar, ...) get their surface features computed with
+// GridNormalEstimation; PointSurface clouds are used as they are; addKeyframe() registers
+// against several targets at fixed poses (the scan-to-multi-keyframe problem). The math is in
+// cfear/scan_registration.h. Base settings map as follows:
+//   setMaximumIterations        outer (re-association) iterations, default 8
+//   setMaxCorrespondenceDistance association radius after the first iteration (first: 2x)
+//   setTransformationEpsilon    squared translation change that ends the outer loop
+//   setEuclideanFitnessEpsilon  relative cost decrease that ends the loops
+//   getFitnessScore             as in PCL (mean squared nearest distance), with a k-d tree
+//                               that is built only when it is called
+// Work is in the x-y plane: z, roll and pitch of the guess are returned unchanged.
+#include <pcl/registration/registration.h>
+
+#include <memory>
+#include <vector>
+
+#include "cfear/pcl/lazy_kdtree.h"
+#include "cfear/pcl/point_types.h"
+#include "cfear/scan_registration.h"
+#include "cfear/surface_feature.h"
+
+namespace cfear {
+
+template <typename PointSource, typename PointTarget>
+class PointToDistributionRegistration : public pcl::Registration<PointSource, PointTarget, float> {
+ public:
+  using Base = pcl::Registration<PointSource, PointTarget, float>;
+  using typename Base::Matrix4;
+  using PointCloudSource = typename Base::PointCloudSource;
+  using PointCloudTarget = typename Base::PointCloudTarget;
+  using PointCloudTargetConstPtr = typename Base::PointCloudTargetConstPtr;
+  using Ptr = std::shared_ptr<PointToDistributionRegistration<PointSource, PointTarget>>;
+  using ConstPtr = std::shared_ptr<const PointToDistributionRegistration<PointSource, PointTarget>>;
+
+  enum class NeighbourSearch { kHashGrid, kKdTree };
+
+  PointToDistributionRegistration();
+  ~PointToDistributionRegistration() override;
+
+  void setRegistrationParams(const RegistrationParams& params);
+  RegistrationParams getRegistrationParams() const;
+  // Surface features of plain (non-PointSurface) clouds.
+  void setFeatureParams(const SurfaceFeatureParams& params) { feature_params_ = params; }
+  const SurfaceFeatureParams& getFeatureParams() const { return feature_params_; }
+  // The hash grid (default) or FLANN's k-d tree for the feature lookups.
+  void setNeighbourSearch(NeighbourSearch search) { search_ = search; }
+
+  // A single target, at identity (as PCL users expect); clears the keyframes.
+  void setInputTarget(const PointCloudTargetConstPtr& cloud) override;
+  // Several targets at fixed poses T_world_keyframe: the source is registered to all.
+  void addKeyframe(const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose);
+  void clearKeyframes();
+  std::size_t getNumberOfKeyframes() const { return keyframes_.size(); }
+
+  // align() as in pcl::Registration; these also report empty or missing clouds (which the
+  // base class refuses before any work) as invalid input, with the guess as the result.
+  void align(PointCloudSource& output) { align(output, Matrix4::Identity()); }
+  void align(PointCloudSource& output, const Matrix4& guess);
+
+  // After align(): why it stopped, the 3x3 covariance of (x, y, yaw), and more.
+  StopReason getStopReason() const { return result_.reason; }
+  const RegistrationResult& getResult() const { return result_; }
+  Eigen::Matrix3d getCovariance() const { return result_.covariance; }
+  // Whether the k-d tree behind getFitnessScore() has been built (only on demand).
+  bool isFitnessTreeBuilt() const { return lazy_tree_->isBuilt(); }
+  // The surface features the last align() used for the source.
+  const std::vector<SurfaceFeature>& getSourceFeatures() const { return source_features_; }
+
+ protected:
+  using Base::converged_;
+  using Base::corr_dist_threshold_;
+  using Base::euclidean_fitness_epsilon_;
+  using Base::final_transformation_;
+  using Base::input_;
+  using Base::max_iterations_;
+  using Base::nr_iterations_;
+  using Base::reg_name_;
+  using Base::target_;
+  using Base::transformation_;
+  using Base::transformation_epsilon_;
+  using Base::update_visualizer_;
+
+  void computeTransformation(PointCloudSource& output, const Matrix4& guess) override;
+
+ private:
+  struct Keyframe;
+  void rebuildMergedTarget();
+  template <typename PointT>
+  bool extractFeatures(const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features) const;
+
+  RegistrationParams params_;
+  SurfaceFeatureParams feature_params_;
+  NeighbourSearch search_ = NeighbourSearch::kHashGrid;
+  std::vector<std::unique_ptr<Keyframe>> keyframes_;
+  bool single_target_ = false;
+  bool keyframes_from_target_valid_ = false;
+  std::vector<SurfaceFeature> source_features_;
+  RegistrationResult result_;
+  typename LazyKdTree<PointTarget>::Ptr lazy_tree_;
+};
+
+}  // namespace cfear
+
+#ifdef PCL_NO_PRECOMPILE
+#include "cfear/pcl/impl/point_to_distribution_registration.hpp"
+#endif
