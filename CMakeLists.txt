@@ -64,6 +64,9 @@ add_library(cfear
   src/cartesian_image.cpp
   src/surface_feature.cpp
   src/scan_registration.cpp
+  src/drift_metric.cpp
+  src/radar_odometry.cpp
+  src/odometry_config.cpp
   src/sim/motion_profile.cpp
   src/sim/path_index.cpp
   src/sim/world.cpp

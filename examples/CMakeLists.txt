@@ -1,3 +1,6 @@
 add_executable(example_k_strongest_filter k_strongest_filter.cpp)
 target_link_libraries(example_k_strongest_filter PRIVATE cfear)
 target_compile_options(example_k_strongest_filter PRIVATE ${CFEAR_WARNINGS})
+add_executable(example_registration registration.cpp)
+target_link_libraries(example_registration PRIVATE cfear)
+target_compile_options(example_registration PRIVATE ${CFEAR_WARNINGS})

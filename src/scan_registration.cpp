@@ -168,6 +168,7 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
   Eigen::Vector3d x(guess.x_m, guess.y_m, guess.yaw_rad);
   Problem problem{params.cost, {params.loss, params.loss_scale}, {}};
   std::vector<Correspondence> matches;
+  Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();
   Eigen::Matrix3d H_final = Eigen::Matrix3d::Zero();
   double previous_cost = -1;
   LossType previous_loss = params.loss;
@@ -216,8 +217,10 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
       result.converged = false;
       return result;
     }
-    const Eigen::Vector2d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(normal_scatter).eigenvalues();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> scatter(normal_scatter);
+    const Eigen::Vector2d spread = scatter.eigenvalues();
     result.normal_spread = spread(1) > 0 ? spread(0) / spread(1) : 0.0;
+    weak_direction = scatter.eigenvectors().col(0);
 
     // Levenberg-Marquardt on (t_x, t_y, yaw).
     const Eigen::Vector3d x_start = x;
@@ -281,6 +284,9 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
   result.covariance = lu.isInvertible() ? Eigen::Matrix3d(lu.inverse() * (2.0 * result.cost / dof))
                                         : Eigen::Matrix3d::Constant(INFINITY);
   if (result.normal_spread < params.min_normal_spread) {
+    const Eigen::Vector2d t_est(x(0), x(1)), t_guess(guess.x_m, guess.y_m);
+    const Eigen::Vector2d t = t_est + weak_direction * weak_direction.dot(t_guess - t_est);
+    result.constrained_pose = {t.x(), t.y(), result.pose.yaw_rad};
     result.reason = StopReason::kDegenerate;
     result.converged = false;
     result.pose = guess;

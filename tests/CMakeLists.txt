@@ -27,9 +27,13 @@ cfear_test(test_simulator)
 cfear_test(test_simulate_tool)
 cfear_test(test_grid_normal_estimation)
 cfear_test(test_registration)
+cfear_test(test_odometry)
+cfear_test(test_hash_grid_search)
+cfear_test(test_odometry_tool)
 add_dependencies(test_convert_tool cfear_convert)
 add_dependencies(test_bad_input cfear_convert)
 add_dependencies(test_simulate_tool cfear_simulate)
+add_dependencies(test_odometry_tool cfear_odometry)
 
 # A tiny project that find_package(cfear)s the installed tree proves the package exports.
 add_test(NAME install_consumer

@@ -6,11 +6,11 @@
 #include <pcl/search/brute_force.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/impl/extract_clusters.hpp>
-
+// The template body, so the test needs no libpcl_segmentation.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <pcl/segmentation/impl/extract_clusters.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -29,8 +29,8 @@ using Neighbours = std::vector<std::pair<float, int>>;  // (squared distance, in
 // The definition: every finite point (of `indices` if given) with its 2-D squared distance,
 // computed as the grid computes it, ordered by (distance, index).
 template <typename PointT>
-Neighbours allByDistance(const pcl::PointCloud<PointT>& cloud, const pcl::Indices* indices, float qx,
-                         float qy) {
+Neighbours allByDistance(const pcl::PointCloud<PointT>& cloud, const pcl::Indices* indices,
+                         float qx, float qy) {
   Neighbours all;
   const auto consider = [&](int i) {
     const PointT& p = cloud[i];
@@ -71,7 +71,8 @@ void expectMatchesReference(const cfear::HashGridSearch<PointT>& grid,
                             const pcl::PointCloud<PointT>& cloud, const pcl::Indices* indices,
                             float qx, float qy, const std::vector<int>& ks,
                             const std::vector<double>& radii) {
-  SCOPED_TRACE(::testing::Message() << "query (" << qx << ", " << qy << "), cell " << grid.getCellSize());
+  SCOPED_TRACE(::testing::Message()
+               << "query (" << qx << ", " << qy << "), cell " << grid.getCellSize());
   const Neighbours all = allByDistance(cloud, indices, qx, qy);
   PointT q{};
   q.x = qx;
@@ -79,7 +80,8 @@ void expectMatchesReference(const cfear::HashGridSearch<PointT>& grid,
   pcl::Indices idx{7, 7};
   std::vector<float> d2{1, 1};
   for (int k : ks) {
-    ASSERT_EQ(grid.nearestKSearch(q, k, idx, d2), static_cast<int>(std::min<std::size_t>(k, all.size())));
+    ASSERT_EQ(grid.nearestKSearch(q, k, idx, d2),
+              static_cast<int>(std::min<std::size_t>(k, all.size())));
     ASSERT_EQ(zipped(idx, d2), firstK(all, k)) << "k = " << k;
   }
   for (double r : radii) {
@@ -88,12 +90,15 @@ void expectMatchesReference(const cfear::HashGridSearch<PointT>& grid,
     const Neighbours hot = within(all, static_cast<float>(r));
     int i = -1;
     float d = -1;
-    ASSERT_EQ(grid.nearestWithin(qx, qy, static_cast<float>(r), i, d), !hot.empty()) << "radius = " << r;
+    ASSERT_EQ(grid.nearestWithin(qx, qy, static_cast<float>(r), i, d), !hot.empty())
+        << "radius = " << r;
     if (!hot.empty()) {
       ASSERT_EQ(std::make_pair(d, i), hot.front()) << "radius = " << r;
     }
     Neighbours each;
-    grid.forEachWithin(qx, qy, static_cast<float>(r), [&](int j, float dj) { each.push_back({dj, j}); });
+    grid.forEachWithin(qx, qy, static_cast<float>(r), [&](int j, float dj) {
+      each.push_back({dj, j});
+    });
     std::sort(each.begin(), each.end());
     ASSERT_EQ(each, hot) << "radius = " << r;
   }
@@ -110,7 +115,8 @@ Cloud::Ptr uniformCloud(int n, float half, unsigned seed) {
 
 // Points of the cloud, random points around it, points exactly on cell corners, and points
 // far outside (the last two beyond the hashable range of 2^30 cells).
-std::vector<std::pair<float, float>> queriesFor(const Cloud& cloud, float half, float cell, unsigned seed) {
+std::vector<std::pair<float, float>> queriesFor(const Cloud& cloud, float half, float cell,
+                                                unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.5f * half, 1.5f * half);
   std::vector<std::pair<float, float>> q;
@@ -118,7 +124,9 @@ std::vector<std::pair<float, float>> queriesFor(const Cloud& cloud, float half, 
     q.push_back({cloud[i].x, cloud[i].y});
   for (int i = 0; i < 20; ++i) q.push_back({u(rng), u(rng)});
   for (int i = -2; i <= 2; ++i) q.push_back({i * cell, -i * cell});
-  for (auto far : {std::pair<float, float>{1e4f, -3e3f}, {-2e6f, 1e6f}, {5e10f, 0}, {1e12f, -1e12f}}) q.push_back(far);
+  for (auto far :
+       {std::pair<float, float>{1e4f, -3e3f}, {-2e6f, 1e6f}, {5e10f, 0}, {1e12f, -1e12f}})
+    q.push_back(far);
   return q;
 }
 
@@ -170,10 +178,12 @@ TEST(HashGridSearch, ClusteredCloudWithDuplicatesBreaksTiesByIndex) {
   Cloud::Ptr cloud(new Cloud);
   for (int i = -6; i <= 6; ++i)
     for (int j = -6; j <= 6; ++j)
-      for (int r = 0, n = 1 + (i * 7 + j * 3 + 100) % 4; r < n; ++r) cloud->push_back(pcl::PointXYZ(1.5f * i, 1.5f * j, 0));
+      for (int r = 0, n = 1 + (i * 7 + j * 3 + 100) % 4; r < n; ++r)
+        cloud->push_back(pcl::PointXYZ(1.5f * i, 1.5f * j, 0));
   std::normal_distribution<float> g(0, 0.01f);
   for (int c = 0; c < 5; ++c)
-    for (int r = 0; r < 40; ++r) cloud->push_back(pcl::PointXYZ(3.0f * c + g(rng), -4.0f + g(rng), 0));
+    for (int r = 0; r < 40; ++r)
+      cloud->push_back(pcl::PointXYZ(3.0f * c + g(rng), -4.0f + g(rng), 0));
   std::shuffle(cloud->begin(), cloud->end(), rng);
   int ties_at_k = 0;
   for (float cell : {3.0f, 1.5f, 0.7f}) {
@@ -196,23 +206,26 @@ TEST(HashGridSearch, ClusteredCloudWithDuplicatesBreaksTiesByIndex) {
 
 TEST(HashGridSearch, SkipsNonFinitePointsAndQueries) {
   auto cloud = uniformCloud(600, 30, 6);
-  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  for (std::size_t i = 0; i < cloud->size(); i += 5) (*cloud)[i].data[(i / 5) % 3] = (i % 2) ? nan : -inf;
+  const float nan = std::numeric_limits<float>::quiet_NaN(),
+              inf = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < cloud->size(); i += 5)
+    (*cloud)[i].data[(i / 5) % 3] = (i % 2) ? nan : -inf;
   cloud->is_dense = false;
   Grid grid;
   grid.setInputCloud(cloud);
   EXPECT_EQ(grid.numPoints(), 480u);
   for (auto [x, y] : queriesFor(*cloud, 30, 3, 7)) {
     if (!std::isfinite(x) || !std::isfinite(y)) continue;
-    ASSERT_NO_FATAL_FAILURE(expectMatchesReference(grid, *cloud, nullptr, x, y, {1, 5, 20}, {1.0, 4.0, 50.0}));
+    ASSERT_NO_FATAL_FAILURE(
+        expectMatchesReference(grid, *cloud, nullptr, x, y, {1, 5, 20}, {1.0, 4.0, 50.0}));
   }
   pcl::Indices idx{1};
   std::vector<float> d2{1};
-  int i;
-  float d;
   EXPECT_EQ(grid.nearestKSearch(pcl::PointXYZ(nan, 0, 0), 3, idx, d2), 0);
   EXPECT_TRUE(idx.empty() && d2.empty());
   EXPECT_EQ(grid.radiusSearch(pcl::PointXYZ(0, inf, 0), 5, idx, d2), 0);
+  int i;
+  float d;
   EXPECT_FALSE(grid.nearestWithin(nan, 0, 5, i, d));
 }
 
@@ -227,7 +240,8 @@ TEST(HashGridSearch, HonoursIndicesAndReturnsCloudIndices) {
   EXPECT_EQ(grid.numPoints(), subset->size());
   EXPECT_EQ(grid.getIndices(), subset);
   for (auto [x, y] : queriesFor(*cloud, 50, 3, 10))
-    ASSERT_NO_FATAL_FAILURE(expectMatchesReference(grid, *cloud, subset.get(), x, y, {1, 4, 20}, {0.5, 3.0, 10.0}));
+    ASSERT_NO_FATAL_FAILURE(
+        expectMatchesReference(grid, *cloud, subset.get(), x, y, {1, 4, 20}, {0.5, 3.0, 10.0}));
   // The base class's by-position overload: position 5 of the indices, as in BruteForce.
   pcl::search::BruteForce<pcl::PointXYZ> brute(true);
   brute.setInputCloud(cloud, subset);
@@ -295,7 +309,8 @@ TEST(HashGridSearch, CellSizeIsValidatedAndRebuildsTheGrid) {
     grid.setCellSize(cell);
     EXPECT_EQ(grid.getCellSize(), cell);
     for (auto [x, y] : queriesFor(*cloud, 40, 3, 15))
-      ASSERT_NO_FATAL_FAILURE(expectMatchesReference(grid, *cloud, nullptr, x, y, {1, 6}, {2.0, 30.0}));
+      ASSERT_NO_FATAL_FAILURE(
+          expectMatchesReference(grid, *cloud, nullptr, x, y, {1, 6}, {2.0, 30.0}));
   }
 }
 
@@ -348,7 +363,8 @@ TEST(HashGridSearch, InstantiatedForTheProjectsPointTypes) {
   cfear::HashGridSearch<pcl::PointXYZI> b;
   b.setInputCloud(xyzi);
   for (float x : {0.0f, 3.3f, 11.1f, 40.0f}) {
-    ASSERT_NO_FATAL_FAILURE(expectMatchesReference(a, *surfaces, nullptr, x, 1.0f, {1, 3}, {0.6, 2.0}));
+    ASSERT_NO_FATAL_FAILURE(
+        expectMatchesReference(a, *surfaces, nullptr, x, 1.0f, {1, 3}, {0.6, 2.0}));
     ASSERT_NO_FATAL_FAILURE(expectMatchesReference(b, *xyzi, nullptr, x, 1.0f, {1, 3}, {0.6, 2.0}));
   }
 }
@@ -385,9 +401,12 @@ TEST_F(RealOxfordScans, FilteredScansMatchBruteForceAndKdTree) {
     std::vector<float> gd, td;
     for (std::size_t i = 0; i < scan->size(); i += 37) {
       // A point of the scan, and one moved as a small motion between scans would move it.
-      for (auto [x, y] : {std::pair<float, float>{(*scan)[i].x, (*scan)[i].y}, {(*scan)[i].x + 0.7f, (*scan)[i].y - 1.3f}}) {
-        ASSERT_NO_FATAL_FAILURE(expectMatchesReference(all_points, *scan, nullptr, x, y, {1, 5, 12}, {0.5, 2.0, 4.0}));
-        ASSERT_NO_FATAL_FAILURE(expectMatchesReference(feature_points, *scan, features.get(), x, y, {1, 5}, {2.0, 4.0}));
+      for (auto [x, y] : {std::pair<float, float>{(*scan)[i].x, (*scan)[i].y},
+                          {(*scan)[i].x + 0.7f, (*scan)[i].y - 1.3f}}) {
+        ASSERT_NO_FATAL_FAILURE(
+            expectMatchesReference(all_points, *scan, nullptr, x, y, {1, 5, 12}, {0.5, 2.0, 4.0}));
+        ASSERT_NO_FATAL_FAILURE(expectMatchesReference(feature_points, *scan, features.get(), x, y,
+                                                       {1, 5}, {2.0, 4.0}));
         cfear::PointRadar q{};
         q.x = x;
         q.y = y;

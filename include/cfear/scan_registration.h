@@ -84,6 +84,9 @@ struct RegistrationResult {
   int correspondences = 0;
   double cost = 0;                    // final 1/2 sum w L(s)
   double normal_spread = 0;           // eigenvalue ratio of the matched normals' scatter
+  // With degenerate geometry: the estimate in the directions the scene constrains (yaw and
+  // the translation along the dominant normal), the guess along the unconstrained one.
+  Planar constrained_pose;
 };
 
 // Called after each outer iteration with the estimate and the correspondences used.

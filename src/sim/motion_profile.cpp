@@ -46,52 +46,49 @@ MotionProfile generateDrive(const DriveParams& params) {
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   constexpr double kDt = 0.01;        // 100 Hz samples
   constexpr double kAccel = 2.0;      // m/s^2, a calm driver
-  constexpr double kLateral = 2.5;    // m/s^2 lateral acceleration limit in turns
+  constexpr double kLateral = 2.5;    // m/s^2 lateral acceleration in turns
+  constexpr double kCurvatureRate = 0.02;  // 1/m per metre: steering is turned gradually
   std::vector<ProfileSample> samples{{0.0, 0.0, 0.0, 0.0}};
-  double t = 0, x = 0, y = 0, yaw = 0, v = 0, travelled = 0;
-  // A plan of manoeuvres: each has a target speed, a length and a curvature.
+  double t = 0, x = 0, y = 0, yaw = 0, v = 0, k = 0, travelled = 0;
+  // One 10 ms step towards a target speed and curvature (curvature changes along the path
+  // at a bounded rate, like a driver turning the wheel: clothoid entries and exits).
+  auto step = [&](double target_v, double target_k) {
+    v = std::max(0.0, v + std::clamp(target_v - v, -kAccel * kDt, kAccel * kDt));
+    const double ds = v * kDt;
+    k += std::clamp(target_k - k, -kCurvatureRate * ds, kCurvatureRate * ds);
+    if (std::abs(k) > 1e-12) {  // exact arc integration over the step
+      const double dyaw = k * ds;
+      x += (std::sin(yaw + dyaw) - std::sin(yaw)) / k;
+      y -= (std::cos(yaw + dyaw) - std::cos(yaw)) / k;
+      yaw += dyaw;
+    } else {
+      x += ds * std::cos(yaw);
+      y += ds * std::sin(yaw);
+    }
+    t += kDt;
+    travelled += ds;
+    samples.push_back({t, x, y, yaw});
+    return ds;
+  };
   while (travelled < params.length_m) {
     const double r = uni(rng);
-    double segment_m, curvature = 0, target_v;
-    bool stop = false;
-    if (params.straight || r < 0.55) {
-      segment_m = 60 + 240 * uni(rng);
-      target_v = params.max_speed_mps * (0.5 + 0.5 * uni(rng));
-    } else if (r < 0.9) {
+    if (params.straight || r < 0.55) {  // a straight at a cruising speed
+      const double target_v = params.max_speed_mps * (0.5 + 0.5 * uni(rng));
+      for (double done = 0, len = 60 + 240 * uni(rng); done < len && travelled < params.length_m;) done += step(target_v, 0);
+    } else if (r < 0.9) {  // a turn: brake before it, then steer in, hold, steer out
       const double radius = 8 + 52 * uni(rng) * uni(rng);  // more sharp turns than wide ones
-      const double angle = (M_PI / 6 + uni(rng) * M_PI / 3) * (uni(rng) < 0.5 ? -1 : 1);
-      segment_m = radius * std::abs(angle);
-      curvature = (angle > 0 ? 1 : -1) / radius;
-      target_v = std::min(params.max_speed_mps, std::sqrt(kLateral * radius));
-    } else {
-      segment_m = 0;
-      target_v = 0;
-      stop = true;
-    }
-    // Slow down before a turn (or a stop), then follow the segment.
-    const double hold_s = stop ? 2 + 6 * uni(rng) : 0;
-    double segment_done = 0, held = 0;
-    while ((stop ? (v > 1e-6 || held < hold_s) : segment_done < segment_m) &&
-           travelled < params.length_m) {
-      const double dv = std::clamp(target_v - v, -kAccel * kDt, kAccel * kDt);
-      v = std::max(0.0, v + dv);
-      if (stop && v <= 1e-6) held += kDt;
-      const double ds = v * kDt;
-      const double k = curvature;
-      // Exact arc integration over the step.
-      if (std::abs(k) > 1e-12) {
-        const double dyaw = k * ds;
-        x += (std::sin(yaw + dyaw) - std::sin(yaw)) / k;
-        y -= (std::cos(yaw + dyaw) - std::cos(yaw)) / k;
-        yaw += dyaw;
-      } else {
-        x += ds * std::cos(yaw);
-        y += ds * std::sin(yaw);
-      }
-      t += kDt;
-      segment_done += ds;
-      travelled += ds;
-      samples.push_back({t, x, y, yaw});
+      const double angle = M_PI / 6 + uni(rng) * M_PI / 3;
+      const double sign = uni(rng) < 0.5 ? -1 : 1;
+      const double turn_v = std::min(params.max_speed_mps, std::sqrt(kLateral * radius));
+      while (v > turn_v + 1e-6 && travelled < params.length_m) step(turn_v, 0);
+      const double yaw0 = yaw;
+      // Hold the turn until the exit ramp will complete the planned heading change.
+      while (std::abs(yaw - yaw0) < angle - k * k / (2 * kCurvatureRate) && travelled < params.length_m)
+        if (step(turn_v, sign / radius) == 0) break;
+    } else {  // a stop of a few seconds
+      const double hold_s = 2 + 6 * uni(rng);
+      while (v > 1e-6 && travelled < params.length_m) step(0, 0);
+      for (double held = 0; held < hold_s; held += kDt) step(0, 0);
     }
   }
   return MotionProfile(std::move(samples));

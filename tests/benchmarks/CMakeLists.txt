@@ -1,5 +1,5 @@
 get_filename_component(CFEAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
-foreach(bench bench_k_strongest bench_simulator)
+foreach(bench bench_k_strongest bench_simulator bench_registration bench_hash_grid bench_odometry)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE cfear benchmark::benchmark opencv_core opencv_imgcodecs)
   target_compile_definitions(${bench} PRIVATE CFEAR_SHARED_DATA_DIR="${CFEAR_SHARED_DATA_DIR}")

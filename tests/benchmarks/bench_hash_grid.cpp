@@ -4,9 +4,9 @@
 //   query/<method>/<set>  200 "nearest within 2 m" queries, as the registration's association
 //                         asks them (cfear_method.md step 4): target points moved by a small motion
 // Single thread. A ratio table (time / HashGridSearch time) follows the usual output. Run:
-//   build/tests/benchmarks/bench_hash_grid --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+//   build/tests/benchmarks/bench_hash_grid --benchmark_repetitions=10
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
-#include <flann/flann.hpp>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 
@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <flann/flann.hpp>
 #include <map>
 #include <string>
 
@@ -30,7 +31,8 @@ constexpr int kQueries = 200;
 
 std::string scanPath() {
   const char* env = std::getenv("CFEAR_DATA_DIR");
-  return std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) + "/oxford_tiny/radar/1547131046353776.png";
+  return std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) +
+         "/oxford_tiny/radar/1547131046353776.png";
 }
 
 struct Data {
@@ -44,7 +46,8 @@ const Data& data() {
     Data d;
     if (!std::filesystem::exists(scanPath())) return d;
     pcl::PointCloud<cfear::PointRadar> filtered;
-    cfear::RadarKStrongestFilter<cfear::PointRadar>().filterScan(cfear::decodeOxfordScan(scanPath()), filtered);
+    cfear::RadarKStrongestFilter<cfear::PointRadar>().filterScan(
+        cfear::decodeOxfordScan(scanPath()), filtered);
     for (auto& t : d.target) t.reset(new Cloud);
     for (std::size_t i = 0; i < filtered.size(); ++i) {
       d.target[0]->push_back(pcl::PointXYZ(filtered[i].x, filtered[i].y, 0));
@@ -66,7 +69,8 @@ const Data& data() {
 
 bool haveData(benchmark::State& state) {
   if (data().ok) return true;
-  state.SkipWithError(("real Oxford scan not found: " + scanPath() + " (set CFEAR_DATA_DIR)").c_str());
+  state.SkipWithError(
+      ("real Oxford scan not found: " + scanPath() + " (set CFEAR_DATA_DIR)").c_str());
   return false;
 }
 
@@ -165,15 +169,19 @@ void BM_QueryFlannNearestK1(benchmark::State& state, int set) {
 }
 
 // The k-d tree PCL builds (FLANN's single index, leaf size 15) called directly: PCL's wrapper
-// adds an OpenMP parallel region per query inside libpcl_kdtree (FLANN's knnSearch), which
-// costs more than the search itself here; this TU is not built with OpenMP.
+// enters an OpenMP parallel region per query inside libpcl_kdtree (FLANN's knnSearch), which
+// costs more than the search itself here; this TU is not built with OpenMP. The distance is
+// a new type on purpose: instantiating FLANN's templates for PCL's own L2_Simple<float> here
+// would interpose on libpcl_kdtree's copies and silently remove OpenMP from the PCL runs too.
+struct L2SimpleHere : flann::L2_Simple<float> {};
+
 void BM_QueryRawFlannK1(benchmark::State& state, int set) {
   if (!haveData(state)) return;
   const Cloud& t = *data().target[set];
   std::vector<float> xyz;
   for (const auto& p : t) xyz.insert(xyz.end(), {p.x, p.y, p.z});
-  flann::KDTreeSingleIndex<flann::L2_Simple<float>> index(flann::Matrix<float>(xyz.data(), t.size(), 3),
-                                                         flann::KDTreeSingleIndexParams(15));
+  flann::KDTreeSingleIndex<L2SimpleHere> index(flann::Matrix<float>(xyz.data(), t.size(), 3),
+                                               flann::KDTreeSingleIndexParams(15));
   index.buildIndex();
   const flann::SearchParams params(-1, 0.0f);
   flann::KNNSimpleResultSet<float> result(1);
@@ -206,7 +214,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("\n%-44s %12s %8s\n", "stage/method/set", "time_us", "ratio");
     for (const auto& [name, t] : times_us_) {
       const std::string stage = name.substr(0, name.find('/')), set = name.substr(name.rfind('/'));
-      const auto base = times_us_.find(stage + (stage == "build" ? "/hash_grid" : "/nearestWithin") + set);
+      const auto base =
+          times_us_.find(stage + (stage == "build" ? "/hash_grid" : "/nearestWithin") + set);
       if (base == times_us_.end())
         std::printf("%-44s %12.2f %8s\n", name.c_str(), t, "-");
       else
@@ -225,7 +234,8 @@ int main(int argc, char** argv) {
   for (int set = 0; set < 2; ++set) {
     const std::string s = sets[set];
     const auto add = [&](const std::string& name, void (*fn)(benchmark::State&, int)) {
-      benchmark::RegisterBenchmark((name + "/" + s).c_str(), fn, set)->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark((name + "/" + s).c_str(), fn, set)
+          ->Unit(benchmark::kMicrosecond);
     };
     add("build/hash_grid", BM_BuildHashGrid);
     add("build/KdTreeFLANN", BM_BuildTree<pcl::KdTreeFLANN<pcl::PointXYZ>>);

@@ -5,8 +5,8 @@
 // CFEAR's registration asks, for each of ~200 current features and each keyframe, for the
 // single nearest keyframe feature within the association radius (2-4 m, cfear_method.md
 // step 4); the 2024 paper replaced the k-d tree there with a hash table, which made 10
-// keyframes affordable. With cells about as large as that radius a query reads 1-4 cells,
-// and building is two passes over the points. Radar features are planar (z = 0), so z is
+// keyframes affordable. With cells about as large as that radius a query reads 2x2 to 3x3
+// cells, and building is two passes over the points. Radar features are planar (z = 0), so z is
 // ignored: distances are 2-D.
 //
 // PCL users plug it in wherever a pcl::search::Search<PointT>::Ptr is taken. The
@@ -19,6 +19,7 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/search/search.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -38,10 +39,10 @@ class HashGridSearch : public pcl::search::Search<PointT> {
   using ConstPtr = std::shared_ptr<const HashGridSearch<PointT>>;
 
   // The by-index and whole-cloud overloads of the base stay visible.
+  using Base::getIndices;
+  using Base::getInputCloud;
   using Base::nearestKSearch;
   using Base::radiusSearch;
-  using Base::getInputCloud;
-  using Base::getIndices;
 
   // Sorted results by default, unlike PCL's KdTree: the registration and the tests rely on
   // a deterministic order (distance, then index).
@@ -71,11 +72,11 @@ class HashGridSearch : public pcl::search::Search<PointT> {
   // (ties: lower index; radius <= 0 finds nothing). `index` refers to the input cloud.
   // Reads only the cells the disc overlaps.
   bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const {
-    const float r2 = radius * radius;
+    if (!(radius > 0)) return false;  // also rejects NaN
     bool found = false;
-    float best_d2 = r2;
+    float best_d2 = radius * radius;
     pcl::index_t best_id = 0;
-    visitDisc(x, y, radius, [&](std::size_t j) {
+    const auto consider = [&](std::size_t j) {
       const float dx = xs_[j] - x, dy = ys_[j] - y;
       const float d2 = dx * dx + dy * dy;
       if (d2 < best_d2 || (d2 == best_d2 && (!found || ids_[j] < best_id))) {
@@ -83,7 +84,35 @@ class HashGridSearch : public pcl::search::Search<PointT> {
         best_d2 = d2;
         best_id = ids_[j];
       }
-    });
+    };
+    const auto scan = [&](const Slot* s) {
+      if (s)
+        for (std::size_t j = s->begin; j < s->end; ++j) consider(j);
+    };
+    std::int64_t x0, x1, y0, y1, qcx = 0, qcy = 0;
+    switch (discCells(x, y, radius, x0, x1, y0, y1)) {
+      case Cells::kNone:
+        for (std::size_t j = num_gridded_; j < ids_.size(); ++j) consider(j);
+        break;
+      case Cells::kAll:
+        for (std::size_t j = 0; j < ids_.size(); ++j) consider(j);
+        break;
+      case Cells::kBox: {
+        for (std::size_t j = num_gridded_; j < ids_.size(); ++j) consider(j);
+        // The query's own cell first: on dense clouds its nearest point lets the bound below
+        // skip most other cells (a 2 m disc on a filtered scan holds ~100 points).
+        const bool own =
+            cellOf(x, qcx) && cellOf(y, qcy) && qcx >= x0 && qcx <= x1 && qcy >= y0 && qcy <= y1;
+        if (own) scan(findCell(qcx, qcy));
+        for (std::int64_t cx = x0; cx <= x1; ++cx)
+          for (std::int64_t cy = y0; cy <= y1; ++cy) {
+            if (own && cx == qcx && cy == qcy) continue;
+            if (cellBoundSqr(x, y, cx, cy) > best_d2) continue;  // nothing there can win
+            scan(findCell(cx, cy));
+          }
+        break;
+      }
+    }
     if (found) {
       index = best_id;
       sqr_distance = best_d2;
@@ -148,10 +177,12 @@ class HashGridSearch : public pcl::search::Search<PointT> {
   }
   static std::uint64_t keyOf(std::int64_t cx, std::int64_t cy) {
     const auto offset = static_cast<std::int64_t>(kMaxCell);
-    return (static_cast<std::uint64_t>(cx + offset) << 32) | static_cast<std::uint64_t>(cy + offset);
+    return (static_cast<std::uint64_t>(cx + offset) << 32) |
+           static_cast<std::uint64_t>(cy + offset);
   }
+  // Fibonacci hashing: the top bits of key * 2^64 / phi spread neighbouring cells apart.
   std::size_t slotOf(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> slot_shift_);  // Fibonacci hashing
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> slot_shift_);
   }
   const Slot* findCell(std::int64_t cx, std::int64_t cy) const {
     const std::uint64_t key = keyOf(cx, cy);
@@ -160,7 +191,8 @@ class HashGridSearch : public pcl::search::Search<PointT> {
       if (slots_[i].key == kEmptyKey) return nullptr;
     }
   }
-  // Occupied cells [lo, hi] that an interval [v - r, v + r] can touch; false if none.
+  // The cells [a, b] (floored cell coordinates) clipped to the occupied [cmin, cmax] as
+  // [lo, hi]; false if they miss it. Compares in double: a and b may be far out of range.
   static bool clipRange(double a, double b, std::int64_t cmin, std::int64_t cmax, std::int64_t& lo,
                         std::int64_t& hi) {
     if (!(b >= static_cast<double>(cmin) && a <= static_cast<double>(cmax))) return false;
@@ -169,25 +201,43 @@ class HashGridSearch : public pcl::search::Search<PointT> {
     return true;
   }
 
-  // Calls visit(j) for every stored entry j that may lie within `radius` of (x, y): the
-  // entries of the cells the disc overlaps, plus the unhashable list.
+  // Which stored entries a disc can reach: none but the unhashable list, the cells
+  // [x0, x1] x [y0, y1] (clipped to the occupied box) plus that list, or, for a huge disc
+  // over a sparse grid where streaming every entry is cheaper than probing cells, all.
+  enum class Cells { kNone, kBox, kAll };
+  Cells discCells(double x, double y, double radius, std::int64_t& x0, std::int64_t& x1,
+                  std::int64_t& y0, std::int64_t& y1) const {
+    if (!(radius > 0) || num_gridded_ == 0) return Cells::kNone;  // also rejects NaN
+    const double r = radius * (1 + kRelativeSlack) + slack_m_;
+    if (!clipRange(std::floor((x - r) * inv_cell_), std::floor((x + r) * inv_cell_), min_cx_,
+                   max_cx_, x0, x1) ||
+        !clipRange(std::floor((y - r) * inv_cell_), std::floor((y + r) * inv_cell_), min_cy_,
+                   max_cy_, y0, y1))
+      return Cells::kNone;
+    const double box = static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
+    return box > static_cast<double>(num_cells_) ? Cells::kAll : Cells::kBox;
+  }
+
+  // A lower bound of the squared distance from (x, y) to any point in cell (cx, cy), shrunk
+  // by the slack so that float rounding never makes a skipped point the nearer one.
+  double cellBoundSqr(double x, double y, std::int64_t cx, std::int64_t cy) const {
+    const double c = cell_size_m_;
+    const double gx =
+        std::max({0.0, static_cast<double>(cx) * c - x, x - static_cast<double>(cx + 1) * c});
+    const double gy =
+        std::max({0.0, static_cast<double>(cy) * c - y, y - static_cast<double>(cy + 1) * c});
+    const double g = std::max(0.0, std::sqrt(gx * gx + gy * gy) - slack_m_);
+    return g * g * (1 - kRelativeSlack);
+  }
+
+  // Calls visit(j) for every stored entry j that may lie within `radius` of (x, y).
   template <typename Visit>
   void visitDisc(double x, double y, double radius, Visit&& visit) const {
-    if (!(radius > 0)) return;  // also rejects NaN
-    for (std::size_t j = num_gridded_; j < ids_.size(); ++j) visit(j);
-    if (num_gridded_ == 0) return;
-    const double r = radius * (1 + kRelativeSlack) + slack_m_;
+    if (!(radius > 0)) return;
     std::int64_t x0, x1, y0, y1;
-    if (!clipRange(std::floor((x - r) * inv_cell_), std::floor((x + r) * inv_cell_), min_cx_, max_cx_,
-                   x0, x1) ||
-        !clipRange(std::floor((y - r) * inv_cell_), std::floor((y + r) * inv_cell_), min_cy_, max_cy_,
-                   y0, y1))
-      return;
-    // A huge radius over a sparse grid: streaming every entry is cheaper than probing cells.
-    if (static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) > static_cast<double>(num_cells_)) {
-      for (std::size_t j = 0; j < num_gridded_; ++j) visit(j);
-      return;
-    }
+    const Cells cells = discCells(x, y, radius, x0, x1, y0, y1);
+    for (std::size_t j = cells == Cells::kAll ? 0 : num_gridded_; j < ids_.size(); ++j) visit(j);
+    if (cells != Cells::kBox) return;
     for (std::int64_t cx = x0; cx <= x1; ++cx)
       for (std::int64_t cy = y0; cy <= y1; ++cy)
         if (const Slot* s = findCell(cx, cy))
@@ -196,7 +246,7 @@ class HashGridSearch : public pcl::search::Search<PointT> {
 
   double cell_size_m_;
   double inv_cell_;
-  double slack_m_ = 0;  // absolute slack for cell windows, scaled to the cloud's extent
+  double slack_m_ = 0;       // absolute slack for cell windows, scaled to the cloud's extent
   std::vector<Slot> slots_;  // open addressing, power-of-two size, load <= 1/2
   std::size_t slot_mask_ = 0;
   int slot_shift_ = 63;

@@ -59,6 +59,8 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   // Several targets at fixed poses T_world_keyframe: the source is registered to all.
   void addKeyframe(const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose);
   void clearKeyframes();
+  // Drops the oldest keyframe (the keyframe FIFO of the odometry).
+  void removeOldestKeyframe();
   std::size_t getNumberOfKeyframes() const { return keyframes_.size(); }
 
   // align() as in pcl::Registration; these also report empty or missing clouds (which the

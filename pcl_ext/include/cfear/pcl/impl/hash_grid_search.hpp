@@ -70,7 +70,8 @@ void HashGridSearch<PointT>::build() {
     max_cx_ = std::max(max_cx_, cx);
     min_cy_ = std::min(min_cy_, cy);
     max_cy_ = std::max(max_cy_, cy);
-    extent_m = std::max({extent_m, std::fabs(static_cast<double>(p.x)), std::fabs(static_cast<double>(p.y))});
+    extent_m = std::max(
+        {extent_m, std::fabs(static_cast<double>(p.x)), std::fabs(static_cast<double>(p.y))});
   }
   if (gridded.empty()) {
     min_cx_ = min_cy_ = 0;
@@ -143,12 +144,10 @@ template <typename PointT>
 bool HashGridSearch<PointT>::ringSearch(float qx, float qy, std::int64_t qcx, std::int64_t qcy,
                                         std::size_t k, std::vector<Neighbour>& heap) const {
   for (std::size_t j = num_gridded_; j < ids_.size(); ++j) offer(j, qx, qy, k, heap);
-  // Whether a region at least `d` metres away can still hold one of the k nearest; the
-  // slack keeps it true when float rounding could make a farther point compare nearer.
-  const auto may_improve = [&](double d) {
-    if (heap.size() < k) return true;
-    d = std::max(0.0, d - slack_m_);
-    return d * d * (1 - kRelativeSlack) <= static_cast<double>(heap.front().sqr_distance);
+  // Whether a region whose squared distance is at least `bound_sqr` (shrunk for rounding, see
+  // cellBoundSqr) can still hold one of the k nearest.
+  const auto may_improve = [&](double bound_sqr) {
+    return heap.size() < k || bound_sqr <= static_cast<double>(heap.front().sqr_distance);
   };
   const double c = cell_size_m_;
   // Probing an empty cell costs about as much as scanning a few points: past this many
@@ -157,9 +156,7 @@ bool HashGridSearch<PointT>::ringSearch(float qx, float qy, std::int64_t qcx, st
   std::size_t probed = 0, seen = 0;
   const auto visit_cell = [&](std::int64_t cx, std::int64_t cy) {
     ++probed;
-    const double gx = std::max({0.0, static_cast<double>(cx) * c - qx, qx - static_cast<double>(cx + 1) * c});
-    const double gy = std::max({0.0, static_cast<double>(cy) * c - qy, qy - static_cast<double>(cy + 1) * c});
-    if (!may_improve(std::sqrt(gx * gx + gy * gy))) return;
+    if (!may_improve(cellBoundSqr(qx, qy, cx, cy))) return;
     if (const Slot* s = findCell(cx, cy)) {
       for (std::size_t j = s->begin; j < s->end; ++j) offer(j, qx, qy, k, heap);
       seen += s->end - s->begin;
@@ -186,9 +183,11 @@ bool HashGridSearch<PointT>::ringSearch(float qx, float qy, std::int64_t qcx, st
     if (seen == num_gridded_) return true;
     if (probed > budget) return false;  // the ring may be incomplete: the bound below would lie
     // Every point not yet seen lies outside the square of rings 0..r.
-    const double outside = std::min({qx - static_cast<double>(qcx - r) * c, static_cast<double>(qcx + r + 1) * c - qx,
-                                     qy - static_cast<double>(qcy - r) * c, static_cast<double>(qcy + r + 1) * c - qy});
-    if (!may_improve(outside)) return true;
+    const double outside = std::min(
+        {qx - static_cast<double>(qcx - r) * c, static_cast<double>(qcx + r + 1) * c - qx,
+         qy - static_cast<double>(qcy - r) * c, static_cast<double>(qcy + r + 1) * c - qy});
+    const double g = std::max(0.0, outside - slack_m_);
+    if (!may_improve(g * g * (1 - kRelativeSlack))) return true;
   }
   return true;
 }
@@ -220,8 +219,10 @@ int HashGridSearch<PointT>::nearestKSearch(const PointT& point, int k, pcl::Indi
 }
 
 template <typename PointT>
-int HashGridSearch<PointT>::radiusSearch(const PointT& point, double radius, pcl::Indices& k_indices,
-                                         std::vector<float>& k_sqr_distances, unsigned int max_nn) const {
+int HashGridSearch<PointT>::radiusSearch(const PointT& point, double radius,
+                                         pcl::Indices& k_indices,
+                                         std::vector<float>& k_sqr_distances,
+                                         unsigned int max_nn) const {
   k_indices.clear();
   k_sqr_distances.clear();
   if (ids_.empty() || !(radius > 0) || !std::isfinite(point.x) || !std::isfinite(point.y)) return 0;

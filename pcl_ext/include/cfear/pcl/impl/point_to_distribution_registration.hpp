@@ -144,6 +144,13 @@ void PointToDistributionRegistration<PointSource, PointTarget>::clearKeyframes()
 }
 
 template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::removeOldestKeyframe() {
+  if (keyframes_.empty()) return;
+  keyframes_.erase(keyframes_.begin());
+  rebuildMergedTarget();
+}
+
+template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(const PointCloudTargetConstPtr& cloud,
                                                                             const Eigen::Matrix4f& pose) {
   if (single_target_) clearKeyframes();

@@ -1,0 +1,33 @@
+#pragma once
+// The KITTI odometry drift metric (cfear_method.md, "Evaluation"): for every start frame
+// (every `step`-th) and every length L in 100, 200, ..., 800 m of ground-truth path, the
+// first frame whose path distance exceeds start + L ends the segment; the segment error is
+// E = (Est_s^-1 Est_e)^-1 (GT_s^-1 GT_e), translation error |t(E)| / L, rotation error
+// angle(E) / L, averaged over all segments (radar_kitti_benchmark pools them). Both
+// trajectories are first expressed relative to their first pose, and poses are inverted with
+// a general 4x4 inverse, as the reference implementation does (it matters for files whose
+// rotations were rounded and are no longer orthonormal).
+#include <vector>
+
+#include "cfear/pose.h"
+
+namespace cfear {
+
+struct DriftSegment {
+  int first_frame;
+  double length_m;
+  double translation_error;  // fraction (multiply by 100 for %)
+  double rotation_error;     // rad per metre
+};
+
+struct DriftResult {
+  double translation_percent = 0;     // mean over segments, %
+  double rotation_deg_per_100m = 0;   // mean over segments, deg / 100 m
+  std::vector<DriftSegment> segments;  // empty when the path is shorter than the first length
+};
+
+// Throws cfear::Error if the two trajectories differ in length.
+DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step = 10,
+                       const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700, 800});
+
+}  // namespace cfear

@@ -1,0 +1,47 @@
+#pragma once
+// CFEAR radar odometry, scan by scan (cfear_method.md, steps 1-6), without any I/O:
+// k-strongest filter, motion compensation with the previous motion, grid surface points,
+// registration to the keyframe FIFO from a constant-velocity guess, a plausibility check
+// that really falls back to the guess, and the keyframe rule. One pose per scan, at the scan
+// timestamp (mid-sweep). PCL stays behind the implementation.
+#include <memory>
+
+#include "cfear/odometry_config.h"
+#include "cfear/polar_scan.h"
+#include "cfear/pose.h"
+#include "cfear/scan_registration.h"
+
+namespace cfear {
+
+struct ScanReport {
+  std::int64_t timestamp_us = 0;
+  Planar pose;                       // T_world_scan
+  int points = 0, features = 0;
+  double filter_ms = 0, compensation_ms = 0, features_ms = 0, registration_ms = 0;
+  int outer_iterations = 0, inner_iterations = 0, correspondences = 0;
+  StopReason reason = StopReason::kNotRun;
+  bool fallback = false;   // the registration was rejected and the guess used
+  bool keyframe = false;   // this scan became a keyframe
+  double totalMs() const { return filter_ms + compensation_ms + features_ms + registration_ms; }
+};
+
+class RadarOdometry {
+ public:
+  explicit RadarOdometry(const OdometryConfig& config);
+  ~RadarOdometry();
+  RadarOdometry(const RadarOdometry&) = delete;
+  RadarOdometry& operator=(const RadarOdometry&) = delete;
+
+  // Processes the next scan (timestamps must increase; throws cfear::Error otherwise).
+  ScanReport process(const PolarScan& scan);
+  const Trajectory& trajectory() const { return trajectory_; }
+  const OdometryConfig& config() const { return config_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  OdometryConfig config_;
+  Trajectory trajectory_;
+};
+
+}  // namespace cfear

@@ -1,0 +1,129 @@
+#include "cfear/radar_odometry.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "cfear/error.h"
+#include "cfear/pcl/grid_normal_estimation.h"
+#include "cfear/pcl/motion_compensation.h"
+#include "cfear/pcl/point_to_distribution_registration.h"
+#include "cfear/pcl/radar_k_strongest.h"
+
+namespace cfear {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+Eigen::Matrix4d toMatrix(const Planar& p) { return planarPose(p.x_m, p.y_m, p.yaw_rad); }
+
+// Motion between two poses, expressed in the first one's frame.
+Planar between(const Planar& a, const Planar& b) { return toPlanar(rigidInverse(toMatrix(a)) * toMatrix(b)); }
+
+Planar scaled(const Planar& m, double f) { return {m.x_m * f, m.y_m * f, m.yaw_rad * f}; }
+
+}  // namespace
+
+struct RadarOdometry::Impl {
+  RadarKStrongestFilter<PointRadar> filter;
+  GridNormalEstimation<PointRadar> features;
+  PointToDistributionRegistration<PointSurface, PointSurface> registration;
+  pcl::PointCloud<PointRadar>::Ptr points{new pcl::PointCloud<PointRadar>};
+  Planar last_keyframe;
+  Planar velocity{0, 0, 0};  // motion per second in the sensor frame, from the last two poses
+  double last_speed_mps = 0;
+};
+
+RadarOdometry::RadarOdometry(const OdometryConfig& config) : impl_(std::make_unique<Impl>()), config_(config) {
+  impl_->filter.setParams(config.filter);
+  impl_->features.setParams(config.features);
+  impl_->registration.setRegistrationParams(config.registration);
+}
+
+RadarOdometry::~RadarOdometry() = default;
+
+ScanReport RadarOdometry::process(const PolarScan& scan) {
+  Impl& s = *impl_;
+  ScanReport report;
+  report.timestamp_us = scan.timestamp_us;
+  if (!trajectory_.empty() && scan.timestamp_us <= trajectory_.back().timestamp_us)
+    throw Error(scan.name, "scan timestamp " + std::to_string(scan.timestamp_us) + " does not increase (previous " +
+                               std::to_string(trajectory_.back().timestamp_us) + ")");
+  const double dt = trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
+
+  auto t0 = Clock::now();
+  s.filter.filterScan(scan, *s.points);
+  report.points = static_cast<int>(s.points->size());
+  report.filter_ms = msSince(t0);
+
+  // Step 2: the previous motion, scaled to one sweep, undistorts the scan to mid-sweep.
+  t0 = Clock::now();
+  if (config_.motion_compensation) compensateMotion(*s.points, scaled(s.velocity, scan.sweepDuration_s()), scan.sweepDuration_s());
+  report.compensation_ms = msSince(t0);
+
+  t0 = Clock::now();
+  pcl::PointCloud<PointSurface>::Ptr surface(new pcl::PointCloud<PointSurface>);
+  s.features.setInputCloud(s.points);
+  s.features.compute(*surface);
+  report.features = static_cast<int>(surface->size());
+  report.features_ms = msSince(t0);
+
+  if (trajectory_.empty()) {  // the first scan is a keyframe at identity
+    report.pose = {0, 0, 0};
+    report.keyframe = true;
+    report.reason = StopReason::kConverged;
+    s.registration.addKeyframe(surface, Eigen::Matrix4f::Identity());
+    s.last_keyframe = report.pose;
+    trajectory_.push_back({scan.timestamp_us, Eigen::Matrix4d::Identity()});
+    return report;
+  }
+
+  // Step 5: constant-velocity guess, registration, and a plausibility check that works.
+  const Planar previous = toPlanar(trajectory_.back().pose);
+  const Planar guess = toPlanar(toMatrix(previous) * toMatrix(scaled(s.velocity, dt)));
+  t0 = Clock::now();
+  s.registration.setInputSource(surface);
+  pcl::PointCloud<PointSurface> aligned;
+  s.registration.align(aligned, toMatrix(guess).cast<float>());
+  report.registration_ms = msSince(t0);
+  const RegistrationResult& r = s.registration.getResult();
+  report.reason = r.reason;
+  report.outer_iterations = r.outer_iterations;
+  report.inner_iterations = r.inner_iterations;
+  report.correspondences = r.correspondences;
+  Planar pose = guess;
+  if (s.registration.hasConverged()) {
+    pose = toPlanar(s.registration.getFinalTransformation().cast<double>());
+    const Planar step = between(previous, pose);
+    const double speed = std::hypot(step.x_m, step.y_m) / dt;
+    const double accel = std::abs(speed - s.last_speed_mps) / dt;
+    if (!(speed <= config_.max_speed_mps) || !(accel <= config_.max_acceleration_mps2)) {
+      pose = guess;
+      report.fallback = true;
+    }
+  } else {
+    report.fallback = true;
+    // A degenerate scene (a tunnel) still fixes yaw and the cross-track position: keep
+    // those and take only the unconstrained direction from the guess.
+    if (r.reason == StopReason::kDegenerate) pose = r.constrained_pose;
+  }
+  report.pose = pose;
+  const Planar step = between(previous, pose);
+  s.velocity = scaled(step, 1.0 / dt);
+  s.last_speed_mps = std::hypot(step.x_m, step.y_m) / dt;
+  trajectory_.push_back({scan.timestamp_us, toMatrix(pose)});
+
+  // Step 6: keyframes far enough from the last one join the FIFO.
+  const Planar from_keyframe = between(s.last_keyframe, pose);
+  if (!report.fallback && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
+                           std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
+    s.registration.addKeyframe(surface, toMatrix(pose).cast<float>());
+    if (static_cast<int>(s.registration.getNumberOfKeyframes()) > config_.keyframes) s.registration.removeOldestKeyframe();
+    s.last_keyframe = pose;
+    report.keyframe = true;
+  }
+  return report;
+}
+
+}  // namespace cfear

@@ -1,0 +1,93 @@
+// cfear_odometry end to end: on the real Oxford scans and a simulated drive it writes every
+// result file; bad input is one error line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cfear/trajectory_io.h"
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result odometry(const std::string& args) {
+  cfear::test::TempFolder log("odolog");
+  const std::string o = (log.path / "o").string(), e = (log.path / "e").string();
+  const int status = std::system((std::string(CFEAR_TOOLS_DIR) + "/cfear_odometry " + args + " --quiet > " + o + " 2> " + e).c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  return {WEXITSTATUS(status), slurp(o), slurp(e)};
+}
+
+TEST(OdometryTool, RealOxfordScans) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  cfear::test::TempFolder dir("odo");
+  const fs::path out = dir.path / "res";
+  const Result r = odometry(cfear::test::dataPath("oxford_tiny") + " --out " + out.string() + " --preset cfear-3-p2d");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| registration |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("shorter than 100 m"), std::string::npos) << r.out;  // 19 m of ground truth: no drift figure
+  const auto kitti = cfear::readTrajectory((out / "trajectory_kitti.txt").string(), cfear::TrajectoryFormat::kKitti);
+  const auto tum = cfear::readTrajectory((out / "trajectory.tum").string(), cfear::TrajectoryFormat::kTum);
+  const auto boreas = cfear::readTrajectory((out / "oxford_tiny.txt").string(), cfear::TrajectoryFormat::kBoreas);
+  ASSERT_EQ(kitti.size(), 11u);
+  ASSERT_EQ(tum.size(), 11u);
+  ASSERT_EQ(boreas.size(), 11u);
+  EXPECT_EQ(tum[1].timestamp_us, 1547131046732448);      // mid-sweep stamps
+  EXPECT_EQ(boreas[1].timestamp_us, 1547131046606586);   // file stamps
+  EXPECT_NEAR(tum[10].pose(0, 3), 19.4, 0.3);            // about the real 19.4 m driven
+  std::ifstream csv(out / "scans.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 12);
+  std::ifstream config(out / "config.txt");
+  std::string text((std::istreambuf_iterator<char>(config)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("preset = cfear-3-p2d"), std::string::npos);
+  EXPECT_NE(text.find("keyframes = 4"), std::string::npos);
+  // The recorded configuration runs again and gives the same trajectory.
+  const fs::path again = dir.path / "again";
+  ASSERT_EQ(odometry(cfear::test::dataPath("oxford_tiny") + " --out " + again.string() + " --config " +
+                     (out / "config.txt").string() + " --preset cfear-3-p2d")
+                .code,
+            0);
+  std::ifstream a(out / "trajectory_kitti.txt"), b(again / "trajectory_kitti.txt");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>()),
+            std::string((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>()));
+}
+
+TEST(OdometryTool, SimulatedDriveReportsDrift) {
+  cfear::test::TempFolder dir("odosim");
+  const Result r = odometry("--simulate urban --length-m 300 --out " + (dir.path / "res").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("drift "), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir.path / "res" / "drift.txt"));
+}
+
+TEST(OdometryTool, BadInputIsOneErrorLine) {
+  cfear::test::TempFolder dir("odobad");
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {dir.str() + "/missing", "does not exist"},
+           {"--simulate urban --preset cfear-9", "unknown preset 'cfear-9'"},
+           {"--simulate urban --set bogus=1", "unknown parameter 'bogus'"},
+           {"--simulate urban --set k=zero", "k needs a whole number"},
+           {"--simulate moon", "unknown scene 'moon'"},
+           {"--simulate urban --config " + dir.str() + "/none.cfg", "none.cfg: cannot open"},
+       }) {
+    const Result r = odometry(args + " --out " + (dir.path / "o").string());
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(r.err.rfind("cfear_odometry: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
