@@ -6,13 +6,16 @@
 #include <pcl/search/brute_force.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
-// The template body, so the test needs no libpcl_segmentation.
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <pcl/segmentation/impl/extract_clusters.hpp>
 #include <random>
 #include <stdexcept>
+
+// clang-format off: the template body, so that the test needs no libpcl_segmentation.
+#include <pcl/segmentation/impl/extract_clusters.hpp>
+// clang-format on
 
 #include "cfear/pcl/hash_grid_search.h"
 #include "cfear/pcl/point_types.h"

@@ -143,11 +143,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cfear_convert: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return cfear::cli::runTool("cfear_convert", run, argc, argv); }

@@ -77,11 +77,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cfear_realism: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return cfear::cli::runTool("cfear_realism", run, argc, argv); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "cfear/error.h"
@@ -69,6 +70,15 @@ double Args::number(const std::string& flag, double fallback) const {
   if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
     throw Error("", "option '" + flag + "' needs a number, got '" + it->second + "'");
   return v;
+}
+
+int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", tool, e.what());
+    return 1;
+  }
 }
 
 }  // namespace cfear::cli

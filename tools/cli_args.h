@@ -23,4 +23,8 @@ class Args {
   std::vector<std::string> positional_;
 };
 
+// The tools' main(): runs `run` and turns any exception into one line
+// "<tool>: error: <message>" on stderr with exit code 1.
+int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv);
+
 }  // namespace cfear::cli

@@ -5,7 +5,7 @@
 //                         asks them (cfear_method.md step 4): target points moved by a small motion
 // Single thread. A ratio table (time / HashGridSearch time) follows the usual output. Run:
 //   build/tests/benchmarks/bench_hash_grid --benchmark_repetitions=10
-//   --benchmark_report_aggregates_only=true
+//       --benchmark_report_aggregates_only=true   (one command line)
 #include <benchmark/benchmark.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
