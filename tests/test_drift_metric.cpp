@@ -1,0 +1,53 @@
+// The KITTI drift metric against the authors' own evaluation (radar_kitti_benchmark) of
+// their published trajectories, and its edge cases.
+#include <gtest/gtest.h>
+
+#include "cfear/drift_metric.h"
+#include "cfear/error.h"
+#include "cfear/trajectory_io.h"
+#include "test_data.h"
+
+namespace {
+
+struct Oracle {
+  const char* dataset;
+  double translation_percent, rotation_deg_per_100m;  // est/result.txt of each run
+};
+
+class AuthorsEvaluation : public ::testing::TestWithParam<Oracle> {};
+
+TEST_P(AuthorsEvaluation, ReproducesResultTxt) {
+  const std::string base = std::string("cfear_eval_oracle/") + GetParam().dataset + "_cfear-3-p2d_job1/";
+  CFEAR_REQUIRE_DATA(base + "est/01.txt");
+  const auto gt = cfear::readTrajectory(cfear::test::dataPath(base + "gt/01.txt"), cfear::TrajectoryFormat::kKitti);
+  const auto est = cfear::readTrajectory(cfear::test::dataPath(base + "est/01.txt"), cfear::TrajectoryFormat::kKitti);
+  const auto drift = cfear::kittiDrift(gt, est);
+  // Within 0.5 % relative of the authors' figures (in practice equal to all printed digits).
+  EXPECT_NEAR(drift.translation_percent, GetParam().translation_percent, 0.005 * GetParam().translation_percent);
+  EXPECT_NEAR(drift.rotation_deg_per_100m, GetParam().rotation_deg_per_100m, 0.005 * GetParam().rotation_deg_per_100m);
+}
+
+INSTANTIATE_TEST_SUITE_P(ThreeDatasets, AuthorsEvaluation,
+                         ::testing::Values(Oracle{"oxford", 1.17769, 0.43857}, Oracle{"mulran", 0.96944, 0.40891},
+                                           Oracle{"boreas", 0.79502, 0.34901}));
+
+TEST(DriftMetric, KnownAnswers) {
+  // A straight 1 km drive sampled every 0.1 m; the estimate is 1 % too long: 1 % drift. (A
+  // segment ends at the first frame beyond L, 0.1 m further, but is divided by L, as in
+  // KITTI's devkit: hence the 0.1 % tolerance.)
+  cfear::Trajectory gt, est;
+  for (int i = 0; i <= 10000; ++i) {
+    gt.push_back({i, cfear::planarPose(0.1 * i, 0, 0)});
+    est.push_back({i, cfear::planarPose(0.101 * i, 0, 0)});
+  }
+  const auto d = cfear::kittiDrift(gt, est);
+  ASSERT_FALSE(d.segments.empty());
+  EXPECT_NEAR(d.translation_percent, 1.0, 1e-3);
+  EXPECT_NEAR(d.rotation_deg_per_100m, 0.0, 1e-9);
+  // A path shorter than 100 m has no segment: no figure rather than 0 %.
+  const cfear::Trajectory short_gt(gt.begin(), gt.begin() + 500), short_est(est.begin(), est.begin() + 500);
+  EXPECT_TRUE(cfear::kittiDrift(short_gt, short_est).segments.empty());
+  EXPECT_THROW(cfear::kittiDrift(gt, short_est), cfear::Error);
+}
+
+}  // namespace
