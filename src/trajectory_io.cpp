@@ -95,14 +95,13 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
           break;
         case TrajectoryFormat::kBoreas:
           out << p.timestamp_us << ' ';
-          putTopRows(out, rigidInverse(p.pose));
+          putTopRows(out, Eigen::Matrix4d(p.pose.inverse()));  // general inverse: exact for rounded rotations too
           break;
         case TrajectoryFormat::kTum: {
           // Seconds with 6 decimals keep the microseconds exactly.
           char stamp[40];
-          std::snprintf(stamp, sizeof stamp, "%lld.%06lld",
-                        static_cast<long long>(p.timestamp_us / 1000000),
-                        static_cast<long long>(p.timestamp_us % 1000000));
+          const long long us = p.timestamp_us < 0 ? -static_cast<long long>(p.timestamp_us) : p.timestamp_us;
+          std::snprintf(stamp, sizeof stamp, "%s%lld.%06lld", p.timestamp_us < 0 ? "-" : "", us / 1000000, us % 1000000);
           out << stamp;
           const Eigen::Quaterniond q(Eigen::Matrix3d(p.pose.topLeftCorner<3, 3>()));
           for (double v : {p.pose(0, 3), p.pose(1, 3), p.pose(2, 3), q.x(), q.y(), q.z(), q.w()}) {
@@ -149,7 +148,7 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
         tokens >> first;
         p.timestamp_us = parseMicroseconds(first);
         if (p.timestamp_us < 0) throw Error(where, "timestamp '" + first + "' is not an integer");
-        p.pose = rigidInverse(matrixFromTopRows(values.data() + 1));
+        p.pose = matrixFromTopRows(values.data() + 1).inverse();
         break;
       }
       case TrajectoryFormat::kTum: {

@@ -12,6 +12,7 @@ namespace {
 struct Oracle {
   const char* dataset;
   double translation_percent, rotation_deg_per_100m;  // est/result.txt of each run
+  double ate_m, rpe_m, rpe_deg;
 };
 
 class AuthorsEvaluation : public ::testing::TestWithParam<Oracle> {};
@@ -25,11 +26,16 @@ TEST_P(AuthorsEvaluation, ReproducesResultTxt) {
   // Within 0.5 % relative of the authors' figures (in practice equal to all printed digits).
   EXPECT_NEAR(drift.translation_percent, GetParam().translation_percent, 0.005 * GetParam().translation_percent);
   EXPECT_NEAR(drift.rotation_deg_per_100m, GetParam().rotation_deg_per_100m, 0.005 * GetParam().rotation_deg_per_100m);
+  const auto errors = cfear::trajectoryErrors(gt, est);
+  EXPECT_NEAR(errors.ate_rmse_m, GetParam().ate_m, 0.005 * GetParam().ate_m);
+  EXPECT_NEAR(errors.rpe_mean_m, GetParam().rpe_m, 0.005 * GetParam().rpe_m);
+  EXPECT_NEAR(errors.rpe_mean_deg, GetParam().rpe_deg, 0.005 * GetParam().rpe_deg);
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeDatasets, AuthorsEvaluation,
-                         ::testing::Values(Oracle{"oxford", 1.17769, 0.43857}, Oracle{"mulran", 0.96944, 0.40891},
-                                           Oracle{"boreas", 0.79502, 0.34901}));
+                         ::testing::Values(Oracle{"oxford", 1.17769, 0.43857, 48.06191, 0.04878, 0.67538},
+                                           Oracle{"mulran", 0.96944, 0.40891, 6.60255, 0.05766, 0.76448},
+                                           Oracle{"boreas", 0.79502, 0.34901, 158.41470, 0.08449, 0.77505}));
 
 TEST(DriftMetric, KnownAnswers) {
   // A straight 1 km drive sampled every 0.1 m; the estimate is 1 % too long: 1 % drift. (A

@@ -119,9 +119,9 @@ TEST_F(TrajectoryIo, TumRoundTripKeepsStampsAndTranslationExactly) {
   }
 }
 
-// The file holds the inverse pose, so reading inverts a second time: the rotation (a
-// transpose) comes back bitwise, the translation -R(-R^T t) only to rounding (a few ulps).
-// No printing can avoid that; what must hold exactly is the printed inverse (next test).
+// The file holds the inverse pose, so reading inverts a second time (a general 4x4 inverse,
+// so that matrices whose rotations were rounded survive too): the pose comes back to
+// rounding (a few ulps). What must hold exactly is the printed inverse (next test).
 TEST_F(TrajectoryIo, BoreasRoundTripIsExactUpToTheDoubleInversion) {
   const auto in = sampleTrajectory();
   cfear::writeTrajectory(path("b.txt"), in, TrajectoryFormat::kBoreas);
@@ -130,7 +130,7 @@ TEST_F(TrajectoryIo, BoreasRoundTripIsExactUpToTheDoubleInversion) {
   for (std::size_t i = 0; i < in.size(); ++i) {
     EXPECT_EQ(out[i].timestamp_us, in[i].timestamp_us) << "pose " << i;
     const Eigen::Matrix3d r_out = out[i].pose.topLeftCorner<3, 3>(), r_in = in[i].pose.topLeftCorner<3, 3>();
-    EXPECT_EQ(r_out, r_in) << "pose " << i;
+    EXPECT_LE((r_out - r_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon()) << "pose " << i;
     const Eigen::Vector3d t_out = out[i].pose.topRightCorner<3, 1>(), t_in = in[i].pose.topRightCorner<3, 1>();
     EXPECT_LE((t_out - t_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon() * t_in.norm())
         << "pose " << i;
@@ -149,7 +149,7 @@ TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
     std::string stamp;
     tokens >> stamp;
     EXPECT_EQ(stamp, std::to_string(in[i].timestamp_us));
-    const Eigen::Matrix4d inv = cfear::rigidInverse(in[i].pose);
+    const Eigen::Matrix4d inv = in[i].pose.inverse();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) {
         std::string token;
@@ -159,10 +159,10 @@ TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
     std::string extra;
     EXPECT_FALSE(tokens >> extra) << "13 fields expected";
   }
-  // Reading gives back exactly the inverse of the printed numbers (no digits lost).
+  // Reading gives back the pose to rounding (the printed numbers lose no digits).
   const auto out = cfear::readTrajectory(path("b.txt"), TrajectoryFormat::kBoreas);
   for (std::size_t i = 0; i < in.size(); ++i)
-    EXPECT_TRUE(bitwiseEqual(out[i].pose, cfear::rigidInverse(cfear::rigidInverse(in[i].pose)))) << i;
+    EXPECT_LT((out[i].pose - in[i].pose).cwiseAbs().maxCoeff(), 1e-12 * (1 + in[i].pose.cwiseAbs().maxCoeff())) << i;
 }
 
 // Seconds with exactly 6 decimals keep microseconds exact and are what evo expects.

@@ -8,7 +8,7 @@ target_link_libraries(cfear_convert PRIVATE cfear_cli)
 target_compile_options(cfear_convert PRIVATE ${CFEAR_WARNINGS})
 install(TARGETS cfear_convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(tool cfear_simulate cfear_realism cfear_odometry)
+foreach(tool cfear_simulate cfear_realism cfear_odometry cfear_eval)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE cfear_cli)
   target_compile_options(${tool} PRIVATE ${CFEAR_WARNINGS})

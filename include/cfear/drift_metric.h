@@ -26,8 +26,20 @@ struct DriftResult {
   std::vector<DriftSegment> segments;  // empty when the path is shorter than the first length
 };
 
-// Throws cfear::Error if the two trajectories differ in length.
+// Throws cfear::Error if the two trajectories differ in length. `planar`: pyboreas' 2-D
+// mode, the segment error projected to the plane (x, y, yaw) before measuring it.
 DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step = 10,
-                       const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700, 800});
+                       const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700, 800},
+                       bool planar = false);
+
+// Absolute and relative trajectory errors as the authors' evaluation prints them: ATE is the
+// RMS position difference with both trajectories relative to their first pose (no further
+// alignment); RPE compares consecutive-frame motions, E = dGT^-1 dEst.
+struct TrajectoryErrors {
+  double ate_rmse_m = 0;
+  double rpe_mean_m = 0, rpe_std_m = 0;
+  double rpe_mean_deg = 0, rpe_std_deg = 0;
+};
+TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajectory& estimate);
 
 }  // namespace cfear

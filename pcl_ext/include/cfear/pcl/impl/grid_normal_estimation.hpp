@@ -48,7 +48,9 @@ void GridNormalEstimation<PointIn, PointOut>::compute(PointCloudOut& output) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     finite.push_back(idx);
     const auto cx = static_cast<std::int64_t>(std::floor(p.x / r)), cy = static_cast<std::int64_t>(std::floor(p.y / r));
-    keyed.push_back({(cx << 32) ^ (cy & 0xffffffffLL), p.x, p.y});
+    // Cell key: the two 32-bit cell coordinates side by side (unsigned, so no UB on negatives).
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) | static_cast<std::uint32_t>(cy);
+    keyed.push_back({static_cast<std::int64_t>(key), p.x, p.y});
   }
   std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
 
