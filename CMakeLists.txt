@@ -35,9 +35,6 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree featur
 # PCL's config adds -march=native style flags and definitions for its own build; take only
 # what a consumer needs.
 list(REMOVE_ITEM PCL_DEFINITIONS "-march=native")
-# VTK renders trajectory plots and result images offscreen (cfear_render, a later issue).
-# Debian's VTK 9.1 is built for X11 only: offscreen rendering needs an X server (Xvfb).
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 IOImage)
 
 set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)
@@ -129,3 +126,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
+
+# Offscreen rendering of result figures with VTK (a separate library: the core does not need
+# VTK). Debian's VTK 9.1 renders through X only; cfear::render::EnsureXDisplay provides one.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingCore
+  RenderingOpenGL2 RenderingContextOpenGL2 RenderingFreeType RenderingAnnotation IOImage InteractionStyle)
+find_package(X11 REQUIRED)
+add_library(cfear_vtk src/render/x_display.cpp src/render/plots.cpp)
+target_link_libraries(cfear_vtk PUBLIC cfear PRIVATE ${VTK_LIBRARIES} X11::X11)
+target_compile_options(cfear_vtk PRIVATE ${CFEAR_WARNINGS})
+vtk_module_autoinit(TARGETS cfear_vtk MODULES ${VTK_LIBRARIES})

@@ -42,6 +42,14 @@ void writeCartesianImage(const PolarScan& scan, const std::string& path, const C
       const int py = static_cast<int>(n / 2.0 - r * std::cos(th) / m_per_px);
       if (px >= 0 && py >= 0 && px < n && py < n) colour.at<cv::Vec3b>(py, px) = cv::Vec3b(40, 40, 255);
     }
+  if (params.features)
+    for (const auto& f : *params.features) {
+      auto toPixel = [&](const Eigen::Vector2d& q) {
+        return cv::Point(static_cast<int>(n / 2.0 - q.y() / m_per_px), static_cast<int>(n / 2.0 - q.x() / m_per_px));
+      };
+      cv::line(colour, toPixel(f.mean), toPixel(f.mean + 2.0 * f.normal), {80, 255, 80}, 1, cv::LINE_AA);
+      cv::circle(colour, toPixel(f.mean), 3, {60, 220, 60}, cv::FILLED, cv::LINE_AA);
+    }
   cv::putText(colour, scan.sensor + "  " + scan.name, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {255, 255, 255}, 1);
   cv::putText(colour, std::to_string(static_cast<int>(params.half_width_m)) + " m", {n - 70, n - 12},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1);

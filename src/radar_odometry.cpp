@@ -68,6 +68,8 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   s.features.compute(*surface);
   report.features = static_cast<int>(surface->size());
   report.features_ms = msSince(t0);
+  last_features_.clear();
+  for (const auto& p : *surface) last_features_.push_back(fromPointSurface(p));
 
   if (trajectory_.empty()) {  // the first scan is a keyframe at identity
     report.pose = {0, 0, 0};
@@ -76,6 +78,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
     s.registration.addKeyframe(surface, Eigen::Matrix4f::Identity());
     s.last_keyframe = report.pose;
     trajectory_.push_back({scan.timestamp_us, Eigen::Matrix4d::Identity()});
+    addToMap(report.pose);
     return report;
   }
 
@@ -122,8 +125,20 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
     if (static_cast<int>(s.registration.getNumberOfKeyframes()) > config_.keyframes) s.registration.removeOldestKeyframe();
     s.last_keyframe = pose;
     report.keyframe = true;
+    addToMap(pose);
   }
   return report;
+}
+
+void RadarOdometry::addToMap(const Planar& pose) {
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(pose.yaw_rad).toRotationMatrix();
+  const Eigen::Vector2d t(pose.x_m, pose.y_m);
+  for (SurfaceFeature f : last_features_) {
+    f.mean = R * f.mean + t;
+    f.normal = R * f.normal;
+    f.covariance = R * f.covariance * R.transpose();
+    keyframe_map_.push_back(f);
+  }
 }
 
 }  // namespace cfear

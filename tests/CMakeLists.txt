@@ -32,11 +32,13 @@ cfear_test(test_drift_metric)
 cfear_test(test_hash_grid_search)
 cfear_test(test_odometry_tool)
 cfear_test(test_eval_tool)
+cfear_test(test_render_tool)
 add_dependencies(test_convert_tool cfear_convert)
 add_dependencies(test_bad_input cfear_convert)
 add_dependencies(test_simulate_tool cfear_simulate)
 add_dependencies(test_odometry_tool cfear_odometry)
 add_dependencies(test_eval_tool cfear_eval)
+add_dependencies(test_render_tool cfear_render cfear_odometry)
 
 # A tiny project that find_package(cfear)s the installed tree proves the package exports.
 add_test(NAME install_consumer

@@ -1,5 +1,5 @@
-add_library(cfear_cli STATIC cli_args.cpp progress.cpp staged_output.cpp)
-target_link_libraries(cfear_cli PUBLIC cfear)
+add_library(cfear_cli STATIC cli_args.cpp progress.cpp staged_output.cpp text_table.cpp figures.cpp)
+target_link_libraries(cfear_cli PUBLIC cfear cfear_vtk)
 target_include_directories(cfear_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cfear_cli PRIVATE ${CFEAR_WARNINGS})
 
@@ -8,7 +8,7 @@ target_link_libraries(cfear_convert PRIVATE cfear_cli)
 target_compile_options(cfear_convert PRIVATE ${CFEAR_WARNINGS})
 install(TARGETS cfear_convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(tool cfear_simulate cfear_realism cfear_odometry cfear_eval)
+foreach(tool cfear_simulate cfear_realism cfear_odometry cfear_eval cfear_render)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE cfear_cli)
   target_compile_options(${tool} PRIVATE ${CFEAR_WARNINGS})

@@ -19,7 +19,11 @@
 #include "cfear/scan_sequence.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "cfear/trajectory_io.h"
+#include <pcl/io/pcd_io.h>
+
+#include "cfear/pcl/grid_normal_estimation.h"
 #include "cli_args.h"
+#include "figures.h"
 #include "progress.h"
 
 namespace fs = std::filesystem;
@@ -43,13 +47,16 @@ options:
   --trajectory CSV    simulated drive along a real Oxford radar_odometry.csv
   --seed N            simulation seed (default 7)
   --max-scans N       stop after N scans
+  --render            also draw the figures (trajectory, drift, timing, keyframe map, one
+                      scan) offscreen with VTK; a private Xvfb is started if there is no display
   --force             overwrite results in a non-empty folder
   --quiet             no progress output
   --help              this text
 
 Writes to the results folder: trajectory_kitti.txt, trajectory.tum, <sequence>.txt (Boreas
 benchmark format), scans.csv (one row per scan), config.txt and, with ground truth,
-ground_truth_kitti.txt and drift.txt.
+ground_truth_kitti.txt and drift.txt; keyframe_map.pcd holds every keyframe's surface
+points in the world frame (cfear::PointSurface).
 )";
 
 double median(std::vector<double> v) {
@@ -62,7 +69,7 @@ int run(int argc, char** argv) {
   const cfear::cli::Args args(argc, argv,
                               {"--out", "--preset", "--config", "--set", "--dataset", "--simulate", "--length-m",
                                "--trajectory", "--seed", "--max-scans"},
-                              {"--force", "--quiet", "--help"});
+                              {"--force", "--quiet", "--render", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
     return 0;
@@ -132,10 +139,16 @@ int run(int argc, char** argv) {
   // Decode scan i+1 on another thread while scan i is processed.
   std::future<cfear::PolarScan> next = std::async(std::launch::async, [&] { return sequence->read(0); });
   std::size_t done = 0;
+  cfear::PolarScan shown_scan;  // the scan drawn with --render: the middle one
+  std::vector<cfear::SurfaceFeature> shown_features;
   for (std::size_t i = 0; i < n && !g_interrupted; ++i) {
     cfear::PolarScan scan = next.get();
     if (i + 1 < n) next = std::async(std::launch::async, [&, i] { return sequence->read(i + 1); });
     const cfear::ScanReport r = odometry.process(scan);
+    if (args.has("--render") && i == n / 2) {
+      shown_scan = scan;
+      shown_features = odometry.lastScanFeatures();
+    }
     char row[512];
     std::snprintf(row, sizeof row, "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n",
                   static_cast<long long>(r.timestamp_us), r.pose.x_m, r.pose.y_m, r.pose.yaw_rad, r.points, r.features,
@@ -180,6 +193,30 @@ int run(int argc, char** argv) {
       o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m " << drift.rotation_deg_per_100m
         << "\nsegments " << drift.segments.size() << "\n";
     });
+  }
+  {
+    pcl::PointCloud<cfear::PointSurface> map;
+    for (const auto& f : odometry.keyframeMap()) {
+      cfear::PointSurface p;
+      cfear::toPointSurface(f, p);
+      map.push_back(p);
+    }
+    cfear::AtomicFile file((out / "keyframe_map.pcd").string());
+    if (map.empty() || pcl::io::savePCDFileBinary(file.tempPath(), map) != 0)
+      throw cfear::Error((out / "keyframe_map.pcd").string(), "cannot write PCD file");
+    file.commit();
+  }
+  if (args.has("--render")) {
+    cfear::cli::FigureInputs figures;
+    figures.estimate = est;
+    if (sequence->groundTruth()) figures.ground_truth = cfear::Trajectory(sequence->groundTruth()->begin(), sequence->groundTruth()->begin() + est.size());
+    figures.times = cfear::render::StageTimes{t_filter, t_comp, t_feat, t_reg};
+    figures.keyframe_map = odometry.keyframeMap();
+    if (!shown_scan.intensity.empty()) {
+      figures.scan = &shown_scan;
+      figures.scan_features = shown_features;
+    }
+    for (const auto& f : cfear::cli::writeFigures(figures, out)) std::printf("cfear_odometry: wrote %s\n", f.c_str());
   }
   const double total_median = median(t_total);
   std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(), done, n,

@@ -10,6 +10,7 @@
 #include "cfear/polar_scan.h"
 #include "cfear/pose.h"
 #include "cfear/scan_registration.h"
+#include "cfear/surface_feature.h"
 
 namespace cfear {
 
@@ -35,6 +36,10 @@ class RadarOdometry {
   // Processes the next scan (timestamps must increase; throws cfear::Error otherwise).
   ScanReport process(const PolarScan& scan);
   const Trajectory& trajectory() const { return trajectory_; }
+  // Every keyframe's surface points so far, in the world frame (the keyframe map).
+  const std::vector<SurfaceFeature>& keyframeMap() const { return keyframe_map_; }
+  // The surface points of the last processed scan, in its own (motion-compensated) frame.
+  const std::vector<SurfaceFeature>& lastScanFeatures() const { return last_features_; }
   const OdometryConfig& config() const { return config_; }
 
  private:
@@ -42,6 +47,8 @@ class RadarOdometry {
   std::unique_ptr<Impl> impl_;
   OdometryConfig config_;
   Trajectory trajectory_;
+  std::vector<SurfaceFeature> keyframe_map_, last_features_;
+  void addToMap(const Planar& pose);
 };
 
 }  // namespace cfear

@@ -1,0 +1,36 @@
+#pragma once
+// Result figures rendered offscreen with VTK into PNG files (written atomically). Callers
+// must hold a cfear::render::EnsureXDisplay while rendering (VTK 9.1 on Debian needs X).
+#include <string>
+#include <vector>
+
+#include "cfear/drift_metric.h"
+#include "cfear/pose.h"
+#include "cfear/surface_feature.h"
+
+namespace cfear::render {
+
+// Colours the figures use (RGB), also what the tests look for in the images.
+constexpr unsigned char kGroundTruthRgb[3] = {228, 26, 28};
+constexpr unsigned char kEstimateRgb[3] = {31, 100, 200};
+
+// The estimated trajectory over the ground truth (if any), equal axes, start and end marked,
+// a legend and `title` (e.g. the drift).
+void renderTrajectoryPlot(const Trajectory& estimate, const Trajectory* ground_truth, const std::string& title,
+                          const std::string& path, int width = 1000, int height = 1000);
+
+// Translation (%) and rotation (deg/100 m) drift against segment length.
+void renderDriftPlot(const DriftResult& drift, const std::string& path, int width = 1000, int height = 600);
+
+struct StageTimes {
+  std::vector<double> filter_ms, compensation_ms, features_ms, registration_ms;
+};
+// Time per scan along the sequence, stage by stage.
+void renderTimingPlot(const StageTimes& times, const std::string& path, int width = 1200, int height = 600);
+
+// The keyframe map seen from above: surface points (world frame) with their normals, and
+// the trajectory.
+void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world, const Trajectory& trajectory,
+                       const std::string& path, int width = 1000, int height = 1000);
+
+}  // namespace cfear::render

@@ -1,0 +1,263 @@
+#include "cfear/render/plots.h"
+
+#include <vtkActor.h>
+#include <vtkAxis.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "cfear/atomic_file.h"
+#include "cfear/error.h"
+
+namespace cfear::render {
+
+namespace {
+
+void savePng(vtkRenderWindow* window, const std::string& path) {
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  AtomicFile file(path);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.tempPath().c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0) throw Error(path, "cannot write PNG");
+  file.commit();
+}
+
+vtkSmartPointer<vtkTable> table(const std::vector<std::pair<std::string, std::vector<double>>>& columns) {
+  auto t = vtkSmartPointer<vtkTable>::New();
+  for (const auto& [name, values] : columns) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    t->AddColumn(a);
+  }
+  const std::size_t rows = columns.empty() ? 0 : columns[0].second.size();
+  t->SetNumberOfRows(static_cast<vtkIdType>(rows));
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    for (std::size_t r = 0; r < rows; ++r) t->SetValue(r, c, columns[c].second[r]);
+  return t;
+}
+
+struct Chart {
+  vtkNew<vtkContextView> view;
+  vtkNew<vtkChartXY> chart;
+  Chart(int width, int height, const std::string& title) {
+    view->GetRenderWindow()->SetOffScreenRendering(1);
+    view->GetRenderWindow()->SetSize(width, height);
+    view->GetRenderer()->SetBackground(1, 1, 1);
+    view->GetScene()->AddItem(chart);
+    chart->SetTitle(title);
+    chart->GetTitleProperties()->SetFontSize(18);
+    chart->SetShowLegend(true);
+  }
+  vtkPlot* line(vtkTable* t, int x, int y, const unsigned char rgb[3], float width) {
+    vtkPlot* p = chart->AddPlot(vtkChart::LINE);
+    p->SetInputData(t, x, y);
+    p->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    p->SetWidth(width);
+    return p;
+  }
+};
+
+}  // namespace
+
+void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std::string& title, const std::string& path,
+                          int width, int height) {
+  Chart c(width, height, title);
+  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+  auto columns = [&](const Trajectory& t) {
+    std::vector<double> x, y;
+    for (const auto& p : t) {
+      x.push_back(p.pose(0, 3));
+      y.push_back(p.pose(1, 3));
+      lo_x = std::min(lo_x, x.back()), hi_x = std::max(hi_x, x.back());
+      lo_y = std::min(lo_y, y.back()), hi_y = std::max(hi_y, y.back());
+    }
+    return std::make_pair(x, y);
+  };
+  std::vector<vtkSmartPointer<vtkTable>> keep;
+  if (gt && !gt->empty()) {
+    const auto [x, y] = columns(*gt);
+    keep.push_back(table({{"x", x}, {"ground truth", y}}));
+    c.line(keep.back(), 0, 1, kGroundTruthRgb, 3.0f);
+  }
+  const auto [ex, ey] = columns(est);
+  keep.push_back(table({{"x", ex}, {"estimate", ey}}));
+  c.line(keep.back(), 0, 1, kEstimateRgb, 2.0f);
+  if (!est.empty()) {  // start and end of the estimate
+    const unsigned char start[3] = {0, 160, 0}, end[3] = {0, 0, 0};
+    keep.push_back(table({{"x", {ex.front()}}, {"start", {ey.front()}}}));
+    auto* s = vtkPlotPoints::SafeDownCast(c.chart->AddPlot(vtkChart::POINTS));
+    s->SetInputData(keep.back(), 0, 1);
+    s->SetColor(start[0], start[1], start[2], 255);
+    s->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    s->SetMarkerSize(14);
+    keep.push_back(table({{"x", {ex.back()}}, {"end", {ey.back()}}}));
+    auto* e = vtkPlotPoints::SafeDownCast(c.chart->AddPlot(vtkChart::POINTS));
+    e->SetInputData(keep.back(), 0, 1);
+    e->SetColor(end[0], end[1], end[2], 255);
+    e->SetMarkerStyle(vtkPlotPoints::SQUARE);
+    e->SetMarkerSize(14);
+  }
+  // Equal axes: one metre is as long on both axes (plot area about the window less margins).
+  const double plot_w = width - 110.0, plot_h = height - 130.0;
+  double span_x = std::max(hi_x - lo_x, 1.0) * 1.08, span_y = std::max(hi_y - lo_y, 1.0) * 1.08;
+  if (span_x / plot_w > span_y / plot_h)
+    span_y = span_x * plot_h / plot_w;
+  else
+    span_x = span_y * plot_w / plot_h;
+  const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
+  vtkAxis* bottom = c.chart->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
+  bottom->SetBehavior(vtkAxis::FIXED);
+  left->SetBehavior(vtkAxis::FIXED);
+  bottom->SetRange(cx - span_x / 2, cx + span_x / 2);
+  left->SetRange(cy - span_y / 2, cy + span_y / 2);
+  bottom->SetTitle("x [m]");
+  left->SetTitle("y [m]");
+  savePng(c.view->GetRenderWindow(), path);
+}
+
+void renderDriftPlot(const DriftResult& drift, const std::string& path, int width, int height) {
+  std::map<double, std::pair<double, int>> t, r;
+  for (const auto& s : drift.segments) {
+    t[s.length_m].first += 100.0 * s.translation_error, t[s.length_m].second++;
+    r[s.length_m].first += 100.0 * 180.0 / M_PI * s.rotation_error, r[s.length_m].second++;
+  }
+  std::vector<double> lengths, tv, rv;
+  for (const auto& [len, v] : t) {
+    lengths.push_back(len);
+    tv.push_back(v.first / v.second);
+    rv.push_back(r[len].first / r[len].second);
+  }
+  char title[160];
+  std::snprintf(title, sizeof title, "Drift against segment length: %.2f %% / %.2f deg/100m", drift.translation_percent,
+                drift.rotation_deg_per_100m);
+  Chart c(width, height, title);
+  auto data = table({{"length", lengths}, {"translation [%]", tv}, {"rotation [deg/100m]", rv}});
+  c.line(data, 0, 1, kEstimateRgb, 3.0f);
+  vtkPlot* rot = c.line(data, 0, 2, kGroundTruthRgb, 3.0f);
+  c.chart->SetPlotCorner(rot, 1);  // right-hand axis
+  c.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("segment length [m]");
+  c.chart->GetAxis(vtkAxis::LEFT)->SetTitle("translation error [%]");
+  c.chart->GetAxis(vtkAxis::RIGHT)->SetTitle("rotation error [deg/100m]");
+  for (int axis : {vtkAxis::LEFT, vtkAxis::RIGHT}) {
+    c.chart->GetAxis(axis)->SetBehavior(vtkAxis::FIXED);
+    const auto& v = axis == vtkAxis::LEFT ? tv : rv;
+    c.chart->GetAxis(axis)->SetRange(0, v.empty() ? 1 : 1.2 * *std::max_element(v.begin(), v.end()) + 1e-9);
+  }
+  savePng(c.view->GetRenderWindow(), path);
+}
+
+void renderTimingPlot(const StageTimes& times, const std::string& path, int width, int height) {
+  std::vector<double> index, total;
+  for (std::size_t i = 0; i < times.filter_ms.size(); ++i) {
+    index.push_back(static_cast<double>(i));
+    total.push_back(times.filter_ms[i] + times.compensation_ms[i] + times.features_ms[i] + times.registration_ms[i]);
+  }
+  Chart c(width, height, "Time per scan, stage by stage");
+  auto data = table({{"scan", index},
+                     {"k-strongest filter", times.filter_ms},
+                     {"motion compensation", times.compensation_ms},
+                     {"surface points", times.features_ms},
+                     {"registration", times.registration_ms},
+                     {"total", total}});
+  const unsigned char colours[5][3] = {{77, 175, 74}, {152, 78, 163}, {255, 127, 0}, {31, 100, 200}, {40, 40, 40}};
+  for (int k = 0; k < 5; ++k) c.line(data, 0, k + 1, colours[k], k == 4 ? 2.0f : 1.5f);
+  c.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("scan");
+  c.chart->GetAxis(vtkAxis::LEFT)->SetTitle("ms");
+  savePng(c.view->GetRenderWindow(), path);
+}
+
+void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajectory& trajectory, const std::string& path,
+                       int width, int height) {
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  // Surface points as dots, normals as 1.5 m strokes.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts, lines;
+  for (const auto& f : features) {
+    const vtkIdType a = points->InsertNextPoint(f.mean.x(), f.mean.y(), 0.0);
+    const vtkIdType b = points->InsertNextPoint(f.mean.x() + 1.5 * f.normal.x(), f.mean.y() + 1.5 * f.normal.y(), 0.0);
+    verts->InsertNextCell(1, &a);
+    const vtkIdType seg[2] = {a, b};
+    lines->InsertNextCell(2, seg);
+  }
+  auto actorOf = [&](vtkPolyData* poly, const unsigned char rgb[3], double width_px) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+    actor->GetProperty()->SetPointSize(static_cast<float>(width_px + 2));
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width_px));
+    renderer->AddActor(actor);
+  };
+  vtkNew<vtkPolyData> dots, strokes;
+  dots->SetPoints(points);
+  dots->SetVerts(verts);
+  strokes->SetPoints(points);
+  strokes->SetLines(lines);
+  const unsigned char dark[3] = {30, 30, 30}, normal[3] = {120, 120, 120};
+  actorOf(strokes, normal, 1.0);
+  actorOf(dots, dark, 1.0);
+  vtkNew<vtkPoints> path_points;
+  vtkNew<vtkCellArray> path_line;
+  for (const auto& p : trajectory) path_points->InsertNextPoint(p.pose(0, 3), p.pose(1, 3), 0.01);
+  std::vector<vtkIdType> ids(trajectory.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<vtkIdType>(i);
+  if (!ids.empty()) path_line->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  vtkNew<vtkPolyData> path_poly;
+  path_poly->SetPoints(path_points);
+  path_poly->SetLines(path_line);
+  actorOf(path_poly, kEstimateRgb, 3.0);
+  vtkNew<vtkTextActor> caption;
+  caption->SetInput(("Keyframe map: " + std::to_string(features.size()) + " surface points with normals").c_str());
+  caption->GetTextProperty()->SetFontSize(18);
+  caption->GetTextProperty()->SetColor(0, 0, 0);
+  caption->SetPosition(12, height - 32);
+  renderer->AddActor2D(caption);
+  // Seen from above, without perspective.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  renderer->ResetCamera();
+  savePng(window, path);
+}
+
+}  // namespace cfear::render

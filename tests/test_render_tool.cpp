@@ -1,0 +1,92 @@
+// Offscreen rendering with no display at all: cfear_render (and cfear_odometry --render)
+// start their own Xvfb, never crash, and the images show what they should.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int run(const std::string& tool, const std::string& args, std::string* err = nullptr) {
+  cfear::test::TempFolder log("renderlog");
+  const std::string e = (log.path / "e").string();
+  // No DISPLAY: the tools must provide their own X server.
+  const int status = std::system(("env -u DISPLAY " + std::string(CFEAR_TOOLS_DIR) + "/" + tool + " " + args +
+                                  " > /dev/null 2> " + e).c_str());
+  if (err) {
+    std::ifstream in(e);
+    *err = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  return WEXITSTATUS(status);
+}
+
+std::size_t pixelsNear(const cv::Mat& bgr, int r, int g, int b, int tolerance) {
+  std::size_t n = 0;
+  for (int y = 0; y < bgr.rows; ++y)
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      n += std::abs(p[2] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[0] - b) <= tolerance;
+    }
+  return n;
+}
+
+TEST(RenderTool, FiguresWithoutADisplay) {
+  cfear::test::TempFolder dir("render");
+  const fs::path res = dir.path / "res";
+  ASSERT_EQ(run("cfear_odometry", "--simulate urban --length-m 300 --quiet --out " + res.string()), 0);
+  std::string err;
+  ASSERT_EQ(run("cfear_render", res.string(), &err), 0) << err;
+  const std::pair<const char*, cv::Size> expected[] = {{"trajectory.png", {1000, 1000}},
+                                                       {"drift.png", {1000, 600}},
+                                                       {"timing.png", {1200, 600}},
+                                                       {"keyframe_map.png", {1000, 1000}}};
+  for (const auto& [name, size] : expected) {
+    const cv::Mat image = cv::imread((res / name).string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(image.empty()) << name;
+    EXPECT_EQ(image.size(), size) << name;
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(image, mean, stddev);
+    EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 10.0) << name << " is blank";
+  }
+  // The ground truth is drawn: hundreds of pixels in its colour (228, 26, 28), and the
+  // estimate (31, 100, 200) too.
+  const cv::Mat trajectory = cv::imread((res / "trajectory.png").string(), cv::IMREAD_COLOR);
+  EXPECT_GT(pixelsNear(trajectory, 228, 26, 28, 40), 150u);  // partly under the estimate, which follows it closely
+  EXPECT_GT(pixelsNear(trajectory, 31, 100, 200, 40), 300u);
+}
+
+TEST(RenderTool, ScanImageAndBadInput) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  cfear::test::TempFolder dir("renderscan");
+  const fs::path res = dir.path / "res";
+  ASSERT_EQ(run("cfear_odometry", cfear::test::dataPath("oxford_tiny") + " --quiet --out " + res.string()), 0);
+  std::string err;
+  ASSERT_EQ(run("cfear_render", res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 3", &err), 0)
+      << err;
+  const cv::Mat scan = cv::imread((res / "scan_1547131047108396.jpg").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(scan.empty());
+  // A JPEG: single red pixels blur, so count clearly reddish and greenish ones.
+  std::size_t red = 0, green = 0;
+  for (int y = 0; y < scan.rows; ++y)
+    for (int x = 0; x < scan.cols; ++x) {
+      const cv::Vec3b p = scan.at<cv::Vec3b>(y, x);
+      red += p[2] > 140 && p[2] > p[1] + 60 && p[2] > p[0] + 60;  // k-strongest points
+      green += p[1] > 140 && p[1] > p[2] + 60 && p[1] > p[0] + 60;  // surface points and normals
+    }
+  EXPECT_GT(red, 200u);
+  EXPECT_GT(green, 100u);
+  EXPECT_NE(run("cfear_render", (dir.path / "nothing").string(), &err), 0);
+  EXPECT_EQ(err.rfind("cfear_render: error: ", 0), 0u) << err;
+  EXPECT_NE(err.find("not found (is this a cfear_odometry results folder?)"), std::string::npos) << err;
+  EXPECT_NE(run("cfear_render", res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 99", &err), 0);
+  EXPECT_NE(err.find("--index 99 is outside 0..10"), std::string::npos) << err;
+}
+
+}  // namespace

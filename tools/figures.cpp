@@ -1,0 +1,42 @@
+#include "figures.h"
+
+#include <cstdio>
+
+#include "cfear/cartesian_image.h"
+#include "cfear/drift_metric.h"
+#include "cfear/render/x_display.h"
+
+namespace cfear::cli {
+
+std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesystem::path& folder) {
+  std::vector<std::string> written;
+  const render::EnsureXDisplay display;  // VTK 9.1 on Debian needs X, even offscreen
+  std::string title = "Trajectory";
+  std::optional<DriftResult> drift;
+  if (in.ground_truth && in.ground_truth->size() == in.estimate.size()) {
+    drift = kittiDrift(*in.ground_truth, in.estimate);
+    char text[160];
+    if (drift->segments.empty())
+      std::snprintf(text, sizeof text, "Trajectory (%.0f m: too short for the drift metric)", pathLength_m(*in.ground_truth));
+    else
+      std::snprintf(text, sizeof text, "Trajectory: drift %.2f %% / %.2f deg/100m", drift->translation_percent,
+                    drift->rotation_deg_per_100m);
+    title = text;
+  }
+  auto add = [&](const std::string& name) {
+    written.push_back((folder / name).string());
+    return written.back();
+  };
+  render::renderTrajectoryPlot(in.estimate, in.ground_truth ? &*in.ground_truth : nullptr, title, add("trajectory.png"));
+  if (drift && !drift->segments.empty()) render::renderDriftPlot(*drift, add("drift.png"));
+  if (in.times && !in.times->filter_ms.empty()) render::renderTimingPlot(*in.times, add("timing.png"));
+  if (!in.keyframe_map.empty()) render::renderKeyframeMap(in.keyframe_map, in.estimate, add("keyframe_map.png"));
+  if (in.scan) {
+    CartesianImageParams params;
+    params.features = &in.scan_features;
+    writeCartesianImage(*in.scan, add("scan_" + in.scan->name + ".jpg"), params);  // a photo-like image: JPEG
+  }
+  return written;
+}
+
+}  // namespace cfear::cli
