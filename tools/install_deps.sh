@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config ccache git
   libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth libx11-dev
 )
 missing=()
 for p in "${packages[@]}"; do
