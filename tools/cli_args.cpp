@@ -4,6 +4,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <cstdlib>
 
 #include "cfear/error.h"
@@ -72,7 +75,19 @@ double Args::number(const std::string& flag, double fallback) const {
   return v;
 }
 
+void keepLargeBuffersInTheHeap() {
+#if defined(__GLIBC__)
+  // glibc serves every allocation above 128 KiB with a fresh mmap and returns it on free,
+  // so each decoded 1.5 MB scan (the PNG bytes, OpenCV's image, the PolarScan) page-faults
+  // its memory in again: decoding an Oxford scan took 20 ms instead of OpenCV's 10 ms.
+  // Keeping such blocks in the heap lets the next scan reuse them.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
+}
+
 int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv) {
+  keepLargeBuffersInTheHeap();
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

@@ -23,6 +23,10 @@ class Args {
   std::vector<std::string> positional_;
 };
 
+// Makes glibc keep multi-megabyte blocks in the heap instead of mapping them afresh for
+// every scan (halves the time to decode a scan). runTool calls it.
+void keepLargeBuffersInTheHeap();
+
 // The tools' main(): runs `run` and turns any exception into one line
 // "<tool>: error: <message>" on stderr with exit code 1.
 int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv);

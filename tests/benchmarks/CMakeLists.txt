@@ -5,3 +5,4 @@ foreach(bench bench_k_strongest bench_simulator bench_registration bench_hash_gr
   target_compile_definitions(${bench} PRIVATE CFEAR_SHARED_DATA_DIR="${CFEAR_SHARED_DATA_DIR}")
   target_compile_options(${bench} PRIVATE ${CFEAR_WARNINGS})
 endforeach()
+target_link_libraries(bench_k_strongest PRIVATE cfear_cli)

@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cfear/k_strongest.h"
 #include "cfear/pcl/point_types.h"
 #include "cfear/pcl/radar_k_strongest.h"
 #include "cfear/scan_files.h"
+#include "cli_args.h"
 
 namespace {
 
@@ -59,6 +62,16 @@ int main(int argc, char** argv) {
                  scanPath().c_str());
     return 1;
   }
+  // As the tools run: large buffers stay in the heap between scans (see tools/cli_args.cpp);
+  // --default-allocator measures glibc's default behaviour instead.
+  bool default_allocator = false;
+  for (int i = 1; i < argc; ++i) default_allocator |= std::string(argv[i]) == "--default-allocator";
+  if (!default_allocator) cfear::cli::keepLargeBuffersInTheHeap();
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) != "--default-allocator") rest.push_back(argv[i]);
+  argc = static_cast<int>(rest.size());
+  argv = rest.data();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
