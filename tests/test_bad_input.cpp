@@ -23,13 +23,8 @@ struct RunResult {
 };
 
 RunResult runConvert(const std::string& arguments) {
-  cfear::test::TempFolder log("log");
-  const std::string err = (log.path / "stderr").string();
-  const std::string cmd = std::string(CFEAR_TOOLS_DIR) + "/cfear_convert " + arguments + " --quiet 2> " + err + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return {WEXITSTATUS(status), text};
+  const auto r = cfear::test::runTool("cfear_convert", arguments + " --quiet");
+  return {r.code, r.err};
 }
 
 // A writable copy of oxford_tiny to damage (in a temp folder, never in the repository).

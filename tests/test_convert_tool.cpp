@@ -17,10 +17,7 @@ using cfear::test::dataPath;
 
 namespace {
 
-int runTool(const std::string& arguments) {
-  const std::string cmd = std::string(CFEAR_TOOLS_DIR) + "/cfear_convert " + arguments + " > /dev/null 2>&1";
-  return WEXITSTATUS(std::system(cmd.c_str()));
-}
+int runTool(const std::string& arguments) { return cfear::test::runTool("cfear_convert", arguments).code; }
 
 TEST(ConvertTool, RealOxfordSequenceToPcd) {
   CFEAR_REQUIRE_DATA("oxford_tiny");

@@ -5,7 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace cfear::test {
@@ -37,6 +40,26 @@ struct TempFolder {
   }
   std::string str() const { return path.string(); }
 };
+
+// Runs one of the built tools with `args` (and, with no_display, without DISPLAY), capturing
+// its exit code, standard output and standard error.
+struct ToolResult {
+  int code;
+  std::string out, err;
+};
+
+inline ToolResult runTool(const std::string& tool, const std::string& args, bool no_display = false) {
+  TempFolder log("toollog");
+  const std::string o = (log.path / "out").string(), e = (log.path / "err").string();
+  const std::string cmd = std::string(no_display ? "env -u DISPLAY " : "") + CFEAR_TOOLS_DIR + "/" + tool + " " + args +
+                          " > " + o + " 2> " + e;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  return {WEXITSTATUS(status), slurp(o), slurp(e)};
+}
 
 }  // namespace cfear::test
 

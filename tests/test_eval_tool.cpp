@@ -12,21 +12,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result evaluate(const std::string& args) {
-  cfear::test::TempFolder log("evallog");
-  const std::string o = (log.path / "o").string(), e = (log.path / "e").string();
-  const int status = std::system((std::string(CFEAR_TOOLS_DIR) + "/cfear_eval " + args + " > " + o + " 2> " + e).c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  return {WEXITSTATUS(status), slurp(o), slurp(e)};
-}
+using Result = cfear::test::ToolResult;
+Result evaluate(const std::string& args) { return cfear::test::runTool("cfear_eval", args); }
 
 const std::string kOxford = "cfear_eval_oracle/oxford_cfear-3-p2d_job1";
 

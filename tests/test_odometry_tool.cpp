@@ -12,21 +12,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result odometry(const std::string& args) {
-  cfear::test::TempFolder log("odolog");
-  const std::string o = (log.path / "o").string(), e = (log.path / "e").string();
-  const int status = std::system((std::string(CFEAR_TOOLS_DIR) + "/cfear_odometry " + args + " --quiet > " + o + " 2> " + e).c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  return {WEXITSTATUS(status), slurp(o), slurp(e)};
-}
+using Result = cfear::test::ToolResult;
+Result odometry(const std::string& args) { return cfear::test::runTool("cfear_odometry", args + " --quiet"); }
 
 TEST(OdometryTool, RealOxfordScans) {
   CFEAR_REQUIRE_DATA("oxford_tiny");

@@ -14,17 +14,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// No DISPLAY: the tools must provide their own X server.
 int run(const std::string& tool, const std::string& args, std::string* err = nullptr) {
-  cfear::test::TempFolder log("renderlog");
-  const std::string e = (log.path / "e").string();
-  // No DISPLAY: the tools must provide their own X server.
-  const int status = std::system(("env -u DISPLAY " + std::string(CFEAR_TOOLS_DIR) + "/" + tool + " " + args +
-                                  " > /dev/null 2> " + e).c_str());
-  if (err) {
-    std::ifstream in(e);
-    *err = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  }
-  return WEXITSTATUS(status);
+  const auto r = cfear::test::runTool(tool, args, /*no_display=*/true);
+  if (err) *err = r.err;
+  return r.code;
 }
 
 std::size_t pixelsNear(const cv::Mat& bgr, int r, int g, int b, int tolerance) {

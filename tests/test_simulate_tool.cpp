@@ -12,18 +12,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result simulate(const std::string& args) {
-  cfear::test::TempFolder log("simlog");
-  const std::string err = (log.path / "err").string();
-  const int status = std::system((std::string(CFEAR_TOOLS_DIR) + "/cfear_simulate " + args + " --quiet > /dev/null 2> " + err).c_str());
-  std::ifstream in(err);
-  return {WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
-}
+using Result = cfear::test::ToolResult;
+Result simulate(const std::string& args) { return cfear::test::runTool("cfear_simulate", args + " --quiet"); }
 
 TEST(SimulateTool, WritesAReadableDatasetInEachLayout) {
   cfear::test::TempFolder dir("simtool");
