@@ -34,6 +34,19 @@ void applyMulranSensor(PolarScan& scan, double resolution_override_m) {
 
 }  // namespace
 
+std::vector<std::int64_t> mulranAzimuthTimes_us(std::int64_t last_azimuth_ns) {
+  const double azimuth_period_us = kNominalSweep_s * 1e6 / kMulranAzimuths;
+  const std::int64_t last_us = last_azimuth_ns / 1000;
+  std::vector<std::int64_t> times;
+  for (int a = 0; a < kMulranAzimuths; ++a)
+    times.push_back(last_us - std::llround((kMulranAzimuths - 1 - a) * azimuth_period_us));
+  return times;
+}
+
+std::int64_t mulranScanTimestamp_us(std::int64_t last_azimuth_ns) {
+  return midSweepTimestamp(mulranAzimuthTimes_us(last_azimuth_ns));
+}
+
 PolarScan decodeMulranPolarPng(const std::string& path, double resolution_override_m) {
   std::int64_t last_azimuth_ns = 0;
   const std::string stem = stemOf(path);
@@ -54,13 +67,8 @@ PolarScan decodeMulranPolarPng(const std::string& path, double resolution_overri
     const std::uint8_t* px = image.ptr<std::uint8_t>(b);
     for (int a = 0; a < image.cols; ++a) scan.row(a)[b] = px[a];
   }
-  const double azimuth_period_us = kNominalSweep_s * 1e6 / scan.num_azimuths;
-  const std::int64_t last_us = last_azimuth_ns / 1000;
-  for (int a = 0; a < scan.num_azimuths; ++a) {
-    scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);
-    scan.azimuth_time_us.push_back(
-        last_us - std::llround((scan.num_azimuths - 1 - a) * azimuth_period_us));
-  }
+  scan.azimuth_time_us = mulranAzimuthTimes_us(last_azimuth_ns);
+  for (int a = 0; a < scan.num_azimuths; ++a) scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);
   applyMulranSensor(scan, resolution_override_m);
   validatePolarScan(scan, path);
   return scan;

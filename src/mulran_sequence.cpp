@@ -29,7 +29,7 @@ class MulranSequence : public ScanSequence {
       for (const auto& e : entries_) {
         std::int64_t name_ns = 0;
         detail::parseInt64(e.name, name_ns);
-        times_ns.push_back((name_ns / 1000 - midSweepToLast_us()) * 1000);
+        times_ns.push_back(mulranScanTimestamp_us(name_ns) * 1000);
       }
       ground_truth_ = mulranPlanarTrajectory(readMulranGlobalPose(gt_path), times_ns, gt_path);
       ground_truth_path_ = gt_path;
@@ -42,11 +42,6 @@ class MulranSequence : public ScanSequence {
   }
 
  private:
-  // Last azimuth minus mid-sweep: 399 periods of 625 us, less the rounded-up half of them.
-  static std::int64_t midSweepToLast_us() {
-    const std::int64_t first_to_last = std::llround((kMulranAzimuths - 1) * kNominalSweep_s * 1e6 / kMulranAzimuths);
-    return first_to_last - (first_to_last + 1) / 2;
-  }
   SequenceOptions options_;
   bool ray_csv_ = false;
 };

@@ -4,6 +4,7 @@
 // public for files that come alone (the Boreas-RT test frame, a MulRan ray CSV).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "cfear/polar_scan.h"
 
@@ -17,6 +18,10 @@ PolarScan decodeBoreasScan(const std::string& path, double resolution_override_m
 // the time (ns) of the last azimuth; the other azimuth times are spaced evenly over a nominal
 // 0.25 s sweep. Angles follow the authors' release, theta_a = 2 pi (a + 1) / 400.
 PolarScan decodeMulranPolarPng(const std::string& path, double resolution_override_m = 0);
+// The azimuth times decodeMulranPolarPng assigns to a scan named `last_azimuth_ns`, and the
+// scan timestamp (mid-sweep) they give; the sequence reader stamps the ground truth with it.
+std::vector<std::int64_t> mulranAzimuthTimes_us(std::int64_t last_azimuth_ns);
+std::int64_t mulranScanTimestamp_us(std::int64_t last_azimuth_ns);
 
 // MulRan "ray" CSV: 400 lines "t_ns, angle_deg, encoder, counter, 3360 intensities".
 PolarScan readMulranRayCsv(const std::string& path, double resolution_override_m = 0);

@@ -4,15 +4,11 @@
 #include <type_traits>
 
 #include "cfear/pcl/grid_normal_estimation.h"
+#include "cfear/pcl/impl/point_fields.hpp"
 #include "cfear/pcl/hash_grid_search.h"
 
 namespace cfear {
 namespace detail {
-
-template <typename PointT, typename = void>
-struct HasIntensity : std::false_type {};
-template <typename PointT>
-struct HasIntensity<PointT, std::void_t<decltype(std::declval<PointT&>().intensity)>> : std::true_type {};
 
 template <typename PointT>
 double intensityOf(const PointT& p) {

@@ -2,18 +2,13 @@
 #include <cmath>
 #include <type_traits>
 
+#include "cfear/pcl/impl/point_fields.hpp"
 #include "cfear/pcl/radar_k_strongest.h"
 
 namespace cfear {
 namespace detail {
 
 // Point types with a time_offset_s field get the azimuth time; others (PointXYZI) do not.
-template <typename PointT, typename = void>
-struct HasTimeOffset : std::false_type {};
-template <typename PointT>
-struct HasTimeOffset<PointT, std::void_t<decltype(std::declval<PointT&>().time_offset_s)>>
-    : std::true_type {};
-
 template <typename PointT>
 void setRadarPoint(PointT& p, float x, float y, float intensity, float time_offset_s) {
   p.x = x;
