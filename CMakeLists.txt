@@ -80,6 +80,7 @@ add_library(cfear
   pcl_ext/src/grid_normal_estimation.cpp
   pcl_ext/src/hash_grid_search.cpp
   pcl_ext/src/point_to_distribution_registration.cpp
+  pcl_ext/src/cfear_scan_matcher.cpp
 )
 add_library(cfear::cfear ALIAS cfear)
 target_include_directories(cfear PUBLIC
@@ -94,6 +95,19 @@ target_link_libraries(cfear
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
 set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The PCL registrations a user would try instead (ICP, GICP, NDT, NDT-2D) as matchers for
+# the same odometry pipeline; cfear_compare runs them side by side with CFEAR.
+add_library(cfear_baselines
+  pcl_ext/src/baselines/pcl_submap_matcher.cpp
+  pcl_ext/src/baselines/pcl_icp.cpp
+  pcl_ext/src/baselines/pcl_ndt.cpp)
+add_library(cfear::cfear_baselines ALIAS cfear_baselines)
+target_link_libraries(cfear_baselines PUBLIC cfear)
+# GCC 12 reports Eigen's aligned loads inside PCL's ICP/NDT templates as out of bounds (a
+# known false positive of -Warray-bounds with Eigen); the warning is off for these files only.
+target_compile_options(cfear_baselines PRIVATE ${CFEAR_WARNINGS} -Wno-array-bounds)
+set_target_properties(cfear_baselines PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(CFEAR_BUILD_TOOLS)
   add_subdirectory(tools)
@@ -113,7 +127,7 @@ endif()
 # Install and export as a CMake package: find_package(cfear) -> cfear::cfear.
 
 include(CMakePackageConfigHelpers)
-install(TARGETS cfear EXPORT cfearTargets
+install(TARGETS cfear cfear_baselines EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/cfear pcl_ext/include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

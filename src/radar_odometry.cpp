@@ -6,8 +6,8 @@
 #include "cfear/error.h"
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/motion_compensation.h"
-#include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/pcl/radar_k_strongest.h"
+#include "cfear/pcl/scan_matcher.h"
 
 namespace cfear {
 
@@ -28,17 +28,22 @@ Planar scaled(const Planar& m, double f) { return {m.x_m * f, m.y_m * f, m.yaw_r
 struct RadarOdometry::Impl {
   RadarKStrongestFilter<PointRadar> filter;
   GridNormalEstimation<PointRadar> features;
-  PointToDistributionRegistration<PointSurface, PointSurface> registration;
-  pcl::PointCloud<PointRadar>::Ptr points{new pcl::PointCloud<PointRadar>};
+  std::unique_ptr<ScanMatcher> matcher;
+  pcl::PointCloud<PointRadar>::Ptr points;
   Planar last_keyframe;
   Planar velocity{0, 0, 0};  // motion per second in the sensor frame, from the last two poses
   double last_speed_mps = 0;
 };
 
-RadarOdometry::RadarOdometry(const OdometryConfig& config) : impl_(std::make_unique<Impl>()), config_(config) {
+RadarOdometry::RadarOdometry(const OdometryConfig& config)
+    : RadarOdometry(config, makeCfearMatcher(config.registration)) {}
+
+RadarOdometry::RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanMatcher> matcher)
+    : impl_(std::make_unique<Impl>()), config_(config) {
+  if (!matcher) throw Error("", "RadarOdometry needs a scan matcher");
   impl_->filter.setParams(config.filter);
   impl_->features.setParams(config.features);
-  impl_->registration.setRegistrationParams(config.registration);
+  impl_->matcher = std::move(matcher);
 }
 
 RadarOdometry::~RadarOdometry() = default;
@@ -53,6 +58,8 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   const double dt = trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
 
   auto t0 = Clock::now();
+  // A fresh cloud per scan: a matcher may keep this one as a keyframe.
+  s.points.reset(new pcl::PointCloud<PointRadar>);
   s.filter.filterScan(scan, *s.points);
   report.points = static_cast<int>(s.points->size());
   report.filter_ms = msSince(t0);
@@ -64,18 +71,21 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
 
   t0 = Clock::now();
   pcl::PointCloud<PointSurface>::Ptr surface(new pcl::PointCloud<PointSurface>);
-  s.features.setInputCloud(s.points);
-  s.features.compute(*surface);
+  last_features_.clear();
+  if (s.matcher->usesSurfacePoints()) {
+    s.features.setInputCloud(s.points);
+    s.features.compute(*surface);
+    for (const auto& p : *surface) last_features_.push_back(fromPointSurface(p));
+  }
   report.features = static_cast<int>(surface->size());
   report.features_ms = msSince(t0);
-  last_features_.clear();
-  for (const auto& p : *surface) last_features_.push_back(fromPointSurface(p));
+  const MatcherScan current{s.points, surface};
 
   if (trajectory_.empty()) {  // the first scan is a keyframe at identity
     report.pose = {0, 0, 0};
     report.keyframe = true;
     report.reason = StopReason::kConverged;
-    s.registration.addKeyframe(surface, Eigen::Matrix4f::Identity());
+    s.matcher->addKeyframe(current, report.pose);
     s.last_keyframe = report.pose;
     trajectory_.push_back({scan.timestamp_us, Eigen::Matrix4d::Identity()});
     addToMap(report.pose);
@@ -86,18 +96,15 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   const Planar previous = toPlanar(trajectory_.back().pose);
   const Planar guess = toPlanar(toMatrix(previous) * toMatrix(scaled(s.velocity, dt)));
   t0 = Clock::now();
-  s.registration.setInputSource(surface);
-  pcl::PointCloud<PointSurface> aligned;
-  s.registration.align(aligned, toMatrix(guess).cast<float>());
+  const MatchResult r = s.matcher->match(current, guess);
   report.registration_ms = msSince(t0);
-  const RegistrationResult& r = s.registration.getResult();
   report.reason = r.reason;
   report.outer_iterations = r.outer_iterations;
   report.inner_iterations = r.inner_iterations;
   report.correspondences = r.correspondences;
   Planar pose = guess;
-  if (s.registration.hasConverged()) {
-    pose = toPlanar(s.registration.getFinalTransformation().cast<double>());
+  if (r.converged) {
+    pose = r.pose;
     const Planar step = between(previous, pose);
     const double speed = std::hypot(step.x_m, step.y_m) / dt;
     const double accel = std::abs(speed - s.last_speed_mps) / dt;
@@ -109,7 +116,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
     report.fallback = true;
     // A degenerate scene (a tunnel) still fixes yaw and the cross-track position: keep
     // those and take only the unconstrained direction from the guess.
-    if (r.reason == StopReason::kDegenerate) pose = r.constrained_pose;
+    if (r.constrained_pose) pose = *r.constrained_pose;
   }
   report.pose = pose;
   const Planar step = between(previous, pose);
@@ -121,8 +128,8 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   const Planar from_keyframe = between(s.last_keyframe, pose);
   if (!report.fallback && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
                            std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
-    s.registration.addKeyframe(surface, toMatrix(pose).cast<float>());
-    if (static_cast<int>(s.registration.getNumberOfKeyframes()) > config_.keyframes) s.registration.removeOldestKeyframe();
+    s.matcher->addKeyframe(current, pose);
+    if (static_cast<int>(s.matcher->keyframeCount()) > config_.keyframes) s.matcher->removeOldestKeyframe();
     s.last_keyframe = pose;
     report.keyframe = true;
     addToMap(pose);

@@ -48,3 +48,5 @@ add_test(NAME install_consumer
     -DSANITIZE=${CFEAR_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+cfear_test(test_pcl_baselines)
+target_link_libraries(test_pcl_baselines PRIVATE cfear_baselines)

@@ -14,3 +14,8 @@ foreach(tool cfear_simulate cfear_realism cfear_odometry cfear_eval cfear_render
   target_compile_options(${tool} PRIVATE ${CFEAR_WARNINGS})
   install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+add_executable(cfear_compare cfear_compare.cpp comparison.cpp)
+target_link_libraries(cfear_compare PRIVATE cfear_cli cfear_baselines)
+target_compile_options(cfear_compare PRIVATE ${CFEAR_WARNINGS})
+install(TARGETS cfear_compare RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,9 @@
 // k-strongest filter, motion compensation with the previous motion, grid surface points,
 // registration to the keyframe FIFO from a constant-velocity guess, a plausibility check
 // that really falls back to the guess, and the keyframe rule. One pose per scan, at the scan
-// timestamp (mid-sweep). PCL stays behind the implementation.
+// timestamp (mid-sweep). PCL stays behind the implementation. The registration step is a
+// ScanMatcher (cfear/pcl/scan_matcher.h): CFEAR's by default, or any other, such as the PCL
+// baselines that cfear_compare runs through this very pipeline.
 #include <memory>
 
 #include "cfear/odometry_config.h"
@@ -13,6 +15,8 @@
 #include "cfear/surface_feature.h"
 
 namespace cfear {
+
+class ScanMatcher;
 
 struct ScanReport {
   std::int64_t timestamp_us = 0;
@@ -29,6 +33,8 @@ struct ScanReport {
 class RadarOdometry {
  public:
   explicit RadarOdometry(const OdometryConfig& config);
+  // The same pipeline with another registration; config.registration is then unused.
+  RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanMatcher> matcher);
   ~RadarOdometry();
   RadarOdometry(const RadarOdometry&) = delete;
   RadarOdometry& operator=(const RadarOdometry&) = delete;
@@ -39,6 +45,7 @@ class RadarOdometry {
   // Every keyframe's surface points so far, in the world frame (the keyframe map).
   const std::vector<SurfaceFeature>& keyframeMap() const { return keyframe_map_; }
   // The surface points of the last processed scan, in its own (motion-compensated) frame.
+  // Both stay empty with a matcher that does not use surface points.
   const std::vector<SurfaceFeature>& lastScanFeatures() const { return last_features_; }
   const OdometryConfig& config() const { return config_; }
 

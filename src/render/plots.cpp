@@ -261,3 +261,44 @@ void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajec
 }
 
 }  // namespace cfear::render
+
+namespace cfear::render {
+
+void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::string& error_label,
+                          const std::string& title, const std::string& path, int width, int height) {
+  // Colour-blind safe palette (Okabe-Ito), in the order the methods come.
+  static const unsigned char kPalette[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167},
+                                              {230, 159, 0}, {86, 180, 233}, {0, 0, 0}, {240, 228, 66},
+                                              {120, 120, 120}, {150, 60, 30}};
+  Chart c(width, height, title);
+  std::vector<vtkSmartPointer<vtkTable>> keep;
+  double lo_t = 1e300, hi_t = 0, hi_e = 0;
+  std::size_t shown = 0;
+  for (const MethodPoint& m : methods) {
+    if (!std::isfinite(m.error) || !(m.ms_per_scan > 0)) continue;
+    keep.push_back(table({{"time", {m.ms_per_scan}}, {m.name, {m.error}}}));
+    auto* p = vtkPlotPoints::SafeDownCast(c.chart->AddPlot(vtkChart::POINTS));
+    p->SetInputData(keep.back(), 0, 1);
+    const unsigned char* rgb = kPalette[shown % (sizeof kPalette / sizeof kPalette[0])];
+    p->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    p->SetMarkerStyle(m.ours ? vtkPlotPoints::CIRCLE : vtkPlotPoints::SQUARE);
+    p->SetMarkerSize(16);
+    lo_t = std::min(lo_t, m.ms_per_scan), hi_t = std::max(hi_t, m.ms_per_scan), hi_e = std::max(hi_e, m.error);
+    ++shown;
+  }
+  if (shown == 0) throw Error(path, "no method with a finite error to plot");
+  vtkAxis* bottom = c.chart->GetAxis(vtkAxis::BOTTOM);
+  bottom->SetTitle("median time per scan (ms, log scale)");
+  bottom->SetLogScale(true);
+  bottom->SetBehavior(vtkAxis::FIXED);
+  bottom->SetRange(lo_t / 1.6, hi_t * 1.6);
+  vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
+  left->SetTitle(error_label);
+  left->SetBehavior(vtkAxis::FIXED);
+  left->SetRange(0, hi_e * 1.12);
+  c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  savePng(c.view->GetRenderWindow(), path);
+}
+
+}  // namespace cfear::render

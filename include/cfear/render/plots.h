@@ -33,4 +33,16 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
 void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world, const Trajectory& trajectory,
                        const std::string& path, int width = 1000, int height = 1000);
 
+// Accuracy against time per scan, one marker per method (cfear_compare): the time axis is
+// logarithmic, CFEAR's presets are drawn as circles and the other methods as squares, each in
+// its own colour with its name in the legend. Methods without a finite error are left out.
+struct MethodPoint {
+  std::string name;
+  double ms_per_scan = 0;
+  double error = 0;  // drift % or mean pair error (m), as `error_label` says
+  bool ours = false;
+};
+void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::string& error_label,
+                          const std::string& title, const std::string& path, int width = 1100, int height = 700);
+
 }  // namespace cfear::render

@@ -1,0 +1,53 @@
+#pragma once
+// The registration step of the odometry (cfear_method.md, step 4) behind one interface, so
+// that CFEAR's registration and the ones a PCL user would try instead (ICP, GICP, NDT) run in
+// the very same pipeline: same filter, motion compensation, keyframe rule, constant-velocity
+// guess and plausibility check. A matcher keeps its own keyframes (the FIFO the odometry
+// fills and trims) and registers a scan to them from a guess.
+#include <pcl/point_cloud.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cfear/pcl/point_types.h"
+#include "cfear/pose.h"
+#include "cfear/scan_registration.h"
+
+namespace cfear {
+
+// One scan as the matcher sees it, in its own (motion-compensated) frame.
+struct MatcherScan {
+  pcl::PointCloud<PointRadar>::ConstPtr points;     // k-strongest filtered points
+  pcl::PointCloud<PointSurface>::ConstPtr surface;  // their grid surface points (may be empty
+                                                    // when the matcher does not use them)
+};
+
+struct MatchResult {
+  bool converged = false;
+  Planar pose;  // T_world_scan when converged
+  StopReason reason = StopReason::kNotRun;
+  // Degenerate geometry (a tunnel): the estimate in the directions the scene constrains,
+  // the guess along the other one. Only matchers that detect degeneracy set it.
+  std::optional<Planar> constrained_pose;
+  int outer_iterations = 0, inner_iterations = 0, correspondences = 0;
+};
+
+class ScanMatcher {
+ public:
+  virtual ~ScanMatcher() = default;
+  virtual std::string name() const = 0;
+  // Whether match() and addKeyframe() read MatcherScan::surface (the odometry skips the
+  // surface-point step otherwise).
+  virtual bool usesSurfacePoints() const = 0;
+  // `pose` is T_world_keyframe, fixed from then on.
+  virtual void addKeyframe(const MatcherScan& scan, const Planar& pose) = 0;
+  virtual void removeOldestKeyframe() = 0;
+  virtual std::size_t keyframeCount() const = 0;
+  virtual MatchResult match(const MatcherScan& scan, const Planar& guess) = 0;
+};
+
+// CFEAR's scan-to-multi-keyframe registration (PointToDistributionRegistration).
+std::unique_ptr<ScanMatcher> makeCfearMatcher(const RegistrationParams& params);
+
+}  // namespace cfear

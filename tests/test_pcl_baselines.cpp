@@ -1,0 +1,133 @@
+// The PCL baselines of cfear_compare as ScanMatchers: ICP, GICP and NDT recover the 10 real
+// Oxford scan-pair motions (against the ground truth) from a perturbed guess; NDT-2D at
+// PCL's default Newton step diverges even on a scan registered to itself (the finding the
+// README reports), a damped step keeps it near; the keyframe FIFO and bad input behave; and
+// the odometry pipeline runs with a PCL matcher in place of CFEAR's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "cfear/error.h"
+#include "cfear/pcl/pcl_baseline_matcher.h"
+#include "cfear/radar_odometry.h"
+#include "oxford_fixture.h"
+
+namespace {
+
+using cfear::PclInput;
+using cfear::PclMatcherParams;
+using cfear::PclMethod;
+
+PclMatcherParams settings(PclMethod method, PclInput input, double value, double ndt2d_step = 1) {
+  PclMatcherParams p;
+  p.method = method;
+  p.input = input;
+  p.voxel_leaf_m = input == PclInput::kFilteredPoints ? 0.5 : 0.0;
+  p.max_correspondence_m = value;
+  p.cell_m = value;
+  p.ndt2d_step_size = ndt2d_step;
+  return p;
+}
+
+struct PairError {
+  double mean_m = 0, mean_deg = 0;
+  int failures = 0;
+};
+
+// Scan i against scan i-1 as the one keyframe, from the ground truth off by 0.5 m, 0.3 m, 1 deg.
+PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherParams& params) {
+  PairError e;
+  for (std::size_t i = 1; i < data.scans.size(); ++i) {
+    const auto matcher = cfear::makePclMatcher(params);
+    const cfear::Planar gt = data.groundTruthMotion(i);
+    matcher->addKeyframe({data.points(i - 1), data.features(i - 1)}, {0, 0, 0});
+    const cfear::MatchResult r =
+        matcher->match({data.points(i), data.features(i)}, {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
+    e.failures += !r.converged;
+    e.mean_m += std::hypot(r.pose.x_m - gt.x_m, r.pose.y_m - gt.y_m) / 10;
+    e.mean_deg += std::abs(r.pose.yaw_rad - gt.yaw_rad) * 180 / M_PI / 10;
+  }
+  std::printf("%s, %s: %.3f m, %.3f deg, %d failures\n", cfear::pclMethodName(params.method).c_str(),
+              cfear::pclSettingText(params).c_str(), e.mean_m, e.mean_deg, e.failures);
+  return e;
+}
+
+TEST(PclBaselines, IcpGicpAndNdtRecoverTheRealOxfordPairMotions) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  const cfear::test::OxfordScans data;
+  for (const auto& p : {settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2),
+                        settings(PclMethod::kIcp, PclInput::kSurfacePoints, 4),
+                        settings(PclMethod::kGicp, PclInput::kFilteredPoints, 2),
+                        settings(PclMethod::kNdt, PclInput::kFilteredPoints, 4)}) {
+    const PairError e = registerPairs(data, p);
+    EXPECT_EQ(e.failures, 0) << cfear::pclSettingText(p);
+    EXPECT_LT(e.mean_m, 0.3) << cfear::pclSettingText(p);  // the guess is 0.58 m off
+    EXPECT_LT(e.mean_deg, 0.3) << cfear::pclSettingText(p);
+  }
+}
+
+TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  const cfear::test::OxfordScans data;
+  const cfear::MatcherScan scan{data.points(0), data.features(0)};
+  auto offsetAfter = [&](double step) {
+    const auto matcher = cfear::makePclMatcher(settings(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
+    matcher->addKeyframe(scan, {0, 0, 0});
+    const cfear::MatchResult r = matcher->match(scan, {0.3, 0, 0});  // the answer is (0, 0, 0)
+    EXPECT_TRUE(std::isfinite(r.pose.x_m) && std::isfinite(r.pose.yaw_rad));
+    return std::hypot(r.pose.x_m, r.pose.y_m);
+  };
+  const double default_step = offsetAfter(1.0), damped = offsetAfter(0.03);
+  std::printf("NDT-2D from 0.3 m off: ends %.2f m off (step 1), %.2f m off (step 0.03)\n", default_step, damped);
+  EXPECT_GT(default_step, 1.0);  // PCL 1.13: undamped Newton on an indefinite Hessian
+  EXPECT_LT(damped, 0.35);
+}
+
+TEST(PclBaselines, KeyframeFifoAndBadInput) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  const cfear::test::OxfordScans data;
+  const auto matcher = cfear::makePclMatcher(settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+  EXPECT_EQ(matcher->name(), "pcl-icp");
+  EXPECT_FALSE(matcher->usesSurfacePoints());
+  const cfear::MatcherScan scan{data.points(0), data.features(0)};
+  const cfear::MatchResult none = matcher->match(scan, {1, 2, 0.1});
+  EXPECT_FALSE(none.converged);
+  EXPECT_EQ(none.reason, cfear::StopReason::kInvalidInput);
+  EXPECT_DOUBLE_EQ(none.pose.x_m, 1);
+  matcher->addKeyframe(scan, {0, 0, 0});
+  matcher->addKeyframe({data.points(1), data.features(1)}, {2, 0, 0});
+  EXPECT_EQ(matcher->keyframeCount(), 2u);
+  matcher->removeOldestKeyframe();
+  EXPECT_EQ(matcher->keyframeCount(), 1u);
+  const cfear::MatcherScan empty{pcl::PointCloud<cfear::PointRadar>::ConstPtr(new pcl::PointCloud<cfear::PointRadar>),
+                                 pcl::PointCloud<cfear::PointSurface>::ConstPtr(new pcl::PointCloud<cfear::PointSurface>)};
+  EXPECT_EQ(matcher->match(empty, {0, 0, 0}).reason, cfear::StopReason::kTooFewCorrespondences);
+  PclMatcherParams bad = settings(PclMethod::kNdt, PclInput::kFilteredPoints, 2);
+  bad.cell_m = -1;
+  EXPECT_THROW(cfear::makePclMatcher(bad), cfear::Error);
+}
+
+TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  const cfear::test::OxfordScans data;
+  const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10");
+  cfear::RadarOdometry odometry(pipeline, cfear::makePclMatcher(settings(PclMethod::kNdt, PclInput::kFilteredPoints, 4)));
+  int fallbacks = 0;
+  for (const auto& scan : data.scans) fallbacks += odometry.process(scan).fallback;
+  EXPECT_TRUE(odometry.keyframeMap().empty());  // NDT on points: no surface points computed
+  const auto& est = odometry.trajectory();
+  ASSERT_EQ(est.size(), data.scans.size());
+  double mean_m = 0;
+  for (std::size_t i = 1; i < est.size(); ++i) {
+    const cfear::Planar m = cfear::toPlanar(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
+    const cfear::Planar g = data.groundTruthMotion(i);
+    mean_m += std::hypot(m.x_m - g.x_m, m.y_m - g.y_m) / 10;
+  }
+  std::printf("odometry with pcl-ndt (cell 4 m): %.3f m per pair, %d fallbacks\n", mean_m, fallbacks);
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_LT(mean_m, 0.15);  // cfear_compare measures 0.069 m
+  EXPECT_THROW(cfear::RadarOdometry(pipeline, nullptr), cfear::Error);
+}
+
+}  // namespace
