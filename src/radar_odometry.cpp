@@ -126,7 +126,10 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
 
   // Step 6: keyframes far enough from the last one join the FIFO.
   const Planar from_keyframe = between(s.last_keyframe, pose);
-  if (!report.fallback && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
+  // A degenerate scan (a tunnel) still joins: its pose is right in every direction the scene
+  // constrains, and without new keyframes the map would be left behind.
+  const bool usable = !report.fallback || report.reason == StopReason::kDegenerate;
+  if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
                            std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
     s.matcher->addKeyframe(current, pose);
     if (static_cast<int>(s.matcher->keyframeCount()) > config_.keyframes) s.matcher->removeOldestKeyframe();

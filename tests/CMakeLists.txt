@@ -49,4 +49,6 @@ add_test(NAME install_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 cfear_test(test_pcl_baselines)
+cfear_test(test_compare_tool)
+add_dependencies(test_compare_tool cfear_compare cfear_odometry)
 target_link_libraries(test_pcl_baselines PRIVATE cfear_baselines)

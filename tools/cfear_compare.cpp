@@ -141,6 +141,7 @@ Row rowOf(const Contender& c, const cfear::Trajectory& gt) {
 }
 
 // The sweep's score: translation error, lower is better; a pipeline that stopped is worst.
+// Ties go to fewer fallbacks.
 double score(const Row& r) { return std::isfinite(r.accuracy.translation) ? r.accuracy.translation : 1e300; }
 
 std::string number(double v, int decimals) {
@@ -151,30 +152,30 @@ std::string number(double v, int decimals) {
 }
 
 void writeMarkdownTable(std::ostream& o, const std::vector<Row>& rows, bool drift, double reference_ms) {
-  if (drift)
-    o << "| method | setting | drift % | deg/100 m | median ms/scan | time vs cfear-ctf-s10 | failures |\n";
-  else
-    o << "| method | setting | error m/pair | error deg/pair | median ms/scan | time vs cfear-ctf-s10 | failures |\n";
-  o << "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  o << (drift ? "| method | setting | drift % | deg/100 m |" : "| method | setting | error m/pair | error deg/pair |")
+    << " median ms/scan | time vs cfear-ctf-s10 | fallbacks | pairs off >1 m or >2 deg |\n";
+  o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Row& r : rows) {
     const int d = drift ? 2 : 3;
-    std::string failures = std::to_string(r.fallbacks);
-    if (!r.error.empty()) failures += " (" + r.error + ")";
+    std::string gross = std::to_string(r.accuracy.gross_pairs);
+    if (!r.error.empty()) gross = "(" + r.error + ")";
     o << "| " << r.method << " | " << r.setting << " | " << number(r.accuracy.translation, d) << " | "
       << number(r.accuracy.rotation, d) << " | " << number(r.median_ms, 2) << " | "
-      << (reference_ms > 0 ? number(r.median_ms / reference_ms, 1) + "x" : "-") << " | " << failures << " |\n";
+      << (reference_ms > 0 ? number(r.median_ms / reference_ms, 1) + "x" : "-") << " | " << r.fallbacks << " | " << gross
+      << " |\n";
   }
 }
 
 void writeCsv(const fs::path& path, const std::vector<Row>& rows, double reference_ms) {
   cfear::writeTextFileAtomically(path.string(), [&](std::ostream& o) {
-    o << "method,setting,metric,translation,rotation,median_ms_per_scan,time_ratio_to_cfear_ctf_s10,failures,scans,error\n";
+    o << "method,setting,metric,translation,rotation,median_ms_per_scan,time_ratio_to_cfear_ctf_s10,fallbacks,gross_pairs,"
+         "scans,error\n";
     for (const Row& r : rows) {
       char line[512];
-      std::snprintf(line, sizeof line, "%s,\"%s\",%s,%.6f,%.6f,%.4f,%.4f,%zu,%zu,\"%s\"\n", r.method.c_str(),
+      std::snprintf(line, sizeof line, "%s,\"%s\",%s,%.6f,%.6f,%.4f,%.4f,%zu,%zu,%zu,\"%s\"\n", r.method.c_str(),
                     r.setting.c_str(), r.accuracy.drift ? "kitti_drift" : "pair_rpe", r.accuracy.translation,
                     r.accuracy.rotation, r.median_ms, reference_ms > 0 ? r.median_ms / reference_ms : 0.0, r.fallbacks,
-                    r.scans, r.error.c_str());
+                    r.accuracy.gross_pairs, r.scans, r.error.c_str());
       o << line;
     }
   });

@@ -46,6 +46,11 @@ Accuracy accuracyOf(const Contender& c, const Trajectory& ground_truth) {
   const Trajectory& est = c.odometry->trajectory();
   if (!c.error.empty() || est.size() < 2 || est.size() > ground_truth.size()) return a;
   const Trajectory gt(ground_truth.begin(), ground_truth.begin() + static_cast<std::ptrdiff_t>(est.size()));
+  for (std::size_t i = 1; i < est.size(); ++i) {
+    const Eigen::Matrix4d e = rigidInverse(rigidInverse(gt[i - 1].pose) * gt[i].pose) * (rigidInverse(est[i - 1].pose) * est[i].pose);
+    const Planar p = toPlanar(e);
+    a.gross_pairs += std::hypot(p.x_m, p.y_m) > kGrossPairError_m || std::abs(p.yaw_rad) * 180 / M_PI > kGrossPairError_deg;
+  }
   const DriftResult drift = kittiDrift(gt, est);
   if (!drift.segments.empty()) {
     a.drift = true;

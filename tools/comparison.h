@@ -42,7 +42,11 @@ struct Accuracy {
   bool drift = false;
   double translation = std::numeric_limits<double>::quiet_NaN();  // % or m per pair
   double rotation = std::numeric_limits<double>::quiet_NaN();     // deg/100 m or deg per pair
+  // Consecutive scan pairs whose motion is off by more than kGrossPairError_m or
+  // kGrossPairError_deg: failures the pipeline did not notice.
+  std::size_t gross_pairs = 0;
 };
+constexpr double kGrossPairError_m = 1.0, kGrossPairError_deg = 2.0;
 Accuracy accuracyOf(const Contender& c, const Trajectory& ground_truth);
 
 double medianOf(std::vector<double> values);
