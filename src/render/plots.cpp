@@ -272,10 +272,10 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
                                               {120, 120, 120}, {150, 60, 30}};
   Chart c(width, height, title);
   std::vector<vtkSmartPointer<vtkTable>> keep;
-  double lo_t = 1e300, hi_t = 0, hi_e = 0;
+  double lo_t = 1e300, hi_t = 0, lo_e = 1e300, hi_e = 0;
   std::size_t shown = 0;
   for (const MethodPoint& m : methods) {
-    if (!std::isfinite(m.error) || !(m.ms_per_scan > 0)) continue;
+    if (!(std::isfinite(m.error) && m.error > 0) || !(m.ms_per_scan > 0)) continue;
     keep.push_back(table({{"time", {m.ms_per_scan}}, {m.name, {m.error}}}));
     auto* p = vtkPlotPoints::SafeDownCast(c.chart->AddPlot(vtkChart::POINTS));
     p->SetInputData(keep.back(), 0, 1);
@@ -283,19 +283,23 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
     p->SetColor(rgb[0], rgb[1], rgb[2], 255);
     p->SetMarkerStyle(m.ours ? vtkPlotPoints::CIRCLE : vtkPlotPoints::SQUARE);
     p->SetMarkerSize(16);
-    lo_t = std::min(lo_t, m.ms_per_scan), hi_t = std::max(hi_t, m.ms_per_scan), hi_e = std::max(hi_e, m.error);
+    lo_t = std::min(lo_t, m.ms_per_scan), hi_t = std::max(hi_t, m.ms_per_scan);
+    lo_e = std::min(lo_e, m.error), hi_e = std::max(hi_e, m.error);
     ++shown;
   }
-  if (shown == 0) throw Error(path, "no method with a finite error to plot");
+  if (shown == 0) throw Error(path, "no method with a finite, positive error to plot");
   vtkAxis* bottom = c.chart->GetAxis(vtkAxis::BOTTOM);
   bottom->SetTitle("median time per scan (ms, log scale)");
   bottom->SetLogScale(true);
   bottom->SetBehavior(vtkAxis::FIXED);
   bottom->SetRange(lo_t / 1.6, hi_t * 1.6);
   vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
-  left->SetTitle(error_label);
+  // Errors span orders of magnitude (a method that fails drifts 100 times more than one that
+  // works): a log axis keeps the good ones apart.
+  left->SetTitle(error_label + ", log scale");
+  left->SetLogScale(true);
   left->SetBehavior(vtkAxis::FIXED);
-  left->SetRange(0, hi_e * 1.12);
+  left->SetRange(lo_e / 1.4, hi_e * 1.4);
   c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   savePng(c.view->GetRenderWindow(), path);

@@ -33,9 +33,10 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
 void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world, const Trajectory& trajectory,
                        const std::string& path, int width = 1000, int height = 1000);
 
-// Accuracy against time per scan, one marker per method (cfear_compare): the time axis is
+// Accuracy against time per scan, one marker per method (cfear_compare): both axes are
 // logarithmic, CFEAR's presets are drawn as circles and the other methods as squares, each in
-// its own colour with its name in the legend. Methods without a finite error are left out.
+// its own colour with its name in the legend. Methods without a finite positive error are
+// left out.
 struct MethodPoint {
   std::string name;
   double ms_per_scan = 0;
