@@ -193,6 +193,121 @@ std::string machineText() {
   return model + ", " + std::to_string(cores) + " cores, " + u.sysname + " " + u.release;
 }
 
+struct CompareSettings {
+  std::size_t tune_scans = 400;
+  bool sweep = true, plot = true, quiet = false;
+};
+
+// The best setting of each PCL method in a sweep: lowest translation error, ties to fewer
+// fallbacks.
+std::vector<cfear::PclMatcherParams> bestSettings(const std::vector<Contender>& swept, const std::vector<Row>& rows,
+                                                  const std::vector<std::string>& pcl_methods) {
+  std::vector<cfear::PclMatcherParams> best;
+  for (const auto& name : pcl_methods) {
+    std::size_t winner = swept.size();
+    for (std::size_t i = 0; i < swept.size(); ++i) {
+      if (swept[i].method != name) continue;
+      if (winner == swept.size() || score(rows[i]) < score(rows[winner]) ||
+          (score(rows[i]) == score(rows[winner]) && rows[i].fallbacks < rows[winner].fallbacks))
+        winner = i;
+    }
+    if (winner < swept.size()) best.push_back(*swept[winner].pcl);
+  }
+  return best;
+}
+
+// One input: the sweep, the final run, the files in `folder`; returns its markdown section.
+std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::string>& presets,
+                           const std::vector<std::string>& pcl_methods, const CompareSettings& settings,
+                           const fs::path& folder) {
+  const cfear::Trajectory& gt = *in.sequence->groundTruth();
+  const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10", in.sequence->kind());
+  fs::create_directories(folder);
+
+  std::vector<Contender> swept;  // every PCL setting
+  for (const auto& name : pcl_methods) {
+    std::vector<cfear::PclMatcherParams> sweep = cfear::pclSweep(*pclMethodFromName(name));
+    if (!settings.sweep) sweep.resize(1);
+    for (const auto& p : sweep) swept.push_back(pclContender(p, pipeline));
+  }
+  std::vector<Contender> ours;
+  for (const auto& name : presets) {
+    Contender c;
+    c.method = name;
+    c.setting = "published";
+    c.ours = true;
+    c.config = cfear::presetConfig(name, in.sequence->kind());
+    ours.push_back(std::move(c));
+  }
+
+  // 1. The sweep on the first scans. An input no longer than that is run once, with ours and
+  //    every setting together; otherwise the best settings then run the whole input with ours.
+  const std::size_t tune_n = std::min(n, settings.tune_scans);
+  const bool swept_whole = tune_n == n;
+  std::vector<Contender> final_run = std::move(ours);
+  const std::size_t first_pcl = final_run.size();
+  if (swept_whole) {
+    for (auto& c : swept) final_run.push_back(std::move(c));
+    cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, settings.quiet);
+    swept.assign(std::make_move_iterator(final_run.begin() + static_cast<std::ptrdiff_t>(first_pcl)),
+                 std::make_move_iterator(final_run.end()));
+    final_run.resize(first_pcl);
+  } else if (!swept.empty()) {
+    cfear::cli::runLockstep(*in.sequence, tune_n, swept, in.label + " (sweep)", settings.quiet);
+  }
+  std::vector<Row> sweep_rows;
+  for (const auto& c : swept) sweep_rows.push_back(rowOf(c, gt));
+  const std::vector<cfear::PclMatcherParams> best = bestSettings(swept, sweep_rows, pcl_methods);
+  if (swept_whole) {
+    for (const auto& p : best)
+      for (auto& c : swept)
+        if (c.odometry && c.pcl->method == p.method && cfear::pclSettingText(*c.pcl) == cfear::pclSettingText(p))
+          final_run.push_back(std::move(c));
+  } else {
+    for (const auto& p : best) final_run.push_back(pclContender(p, pipeline));
+    cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, settings.quiet);
+  }
+
+  // 2. The table: ours, then each PCL method with its best setting; trajectories beside it.
+  std::vector<Row> rows;
+  for (const auto& c : final_run) {
+    rows.push_back(rowOf(c, gt));
+    if (!c.odometry->trajectory().empty())
+      cfear::writeTrajectory((folder / (c.method + "_kitti.txt")).string(), c.odometry->trajectory(),
+                             cfear::TrajectoryFormat::kKitti);
+  }
+  const cfear::Trajectory gt_used(gt.begin(), gt.begin() + static_cast<std::ptrdiff_t>(n));
+  cfear::writeTrajectory((folder / "ground_truth_kitti.txt").string(), gt_used, cfear::TrajectoryFormat::kKitti);
+  double reference_ms = 0;
+  for (const Row& r : rows)
+    if (r.method == "cfear-ctf-s10") reference_ms = r.median_ms;
+  const bool drift = !rows.empty() && rows.front().accuracy.drift;
+
+  std::ostringstream md;
+  char heading[256];
+  std::snprintf(heading, sizeof heading, "\n## %s: %s, %zu scans, %.0f m\n\n", in.label.c_str(), in.description.c_str(), n,
+                cfear::pathLength_m(gt_used));
+  md << heading << (drift ? "KITTI drift (100-800 m segments).\n\n" : "Mean relative pose error per consecutive scan pair.\n\n");
+  writeMarkdownTable(md, rows, drift, reference_ms);
+  if (!sweep_rows.empty()) {
+    md << "\nSweep" << (swept_whole ? " (the whole input)" : " (first " + std::to_string(tune_n) + " scans)")
+       << ", each PCL method keeps its best translation error:\n\n";
+    writeMarkdownTable(md, sweep_rows, sweep_rows.front().accuracy.drift, 0);
+  }
+  writeCsv(folder / "results.csv", rows, reference_ms);
+  writeCsv(folder / "sweep.csv", sweep_rows, 0);
+
+  if (settings.plot) {
+    cfear::render::EnsureXDisplay display;
+    std::vector<cfear::render::MethodPoint> points;
+    for (const Row& r : rows) points.push_back({r.method, r.median_ms, r.accuracy.translation, r.ours});
+    cfear::render::renderAccuracyVsTime(points, drift ? "translation drift (%)" : "mean error per scan pair (m)",
+                                        in.label + ": accuracy against time per scan",
+                                        (folder / "accuracy_vs_time.png").string());
+  }
+  return md.str();
+}
+
 int run(int argc, char** argv) {
   const cfear::cli::Args args(argc, argv, {"--out", "--methods", "--tune-scans", "--max-scans", "--seed"},
                               {"--no-sweep", "--no-plot", "--force", "--quiet", "--help"});
@@ -202,8 +317,13 @@ int run(int argc, char** argv) {
   }
   if (args.positional().empty()) throw cfear::Error("", "expected at least one input (see --help)");
   if (!args.has("--out")) throw cfear::Error("", "--out FOLDER is required");
+  CompareSettings settings;
   const int tune_scans = args.integer("--tune-scans", 400);
   if (tune_scans < 2) throw cfear::Error("", "--tune-scans must be at least 2");
+  settings.tune_scans = static_cast<std::size_t>(tune_scans);
+  settings.sweep = !args.has("--no-sweep");
+  settings.plot = !args.has("--no-plot");
+  settings.quiet = args.has("--quiet");
   const int max_scans = args.integer("--max-scans", 0);
   if (args.has("--max-scans") && max_scans < 2) throw cfear::Error("", "--max-scans must be at least 2");
   const auto seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
@@ -233,9 +353,8 @@ int run(int argc, char** argv) {
   const fs::path out = output.begin();
 
   // PCL prints an error line for every NDT-2D call without overlap; those are counted as
-  // failures instead. OpenMP (if PCL uses it) is held to one thread: times are single thread.
+  // fallbacks instead. (PCL 1.13's ICP, GICP and NDT templates are single-threaded.)
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  setenv("OMP_NUM_THREADS", "1", 1);
 
   std::ostringstream md;
   const std::time_t now = std::time(nullptr);
@@ -247,104 +366,7 @@ int run(int argc, char** argv) {
 
   for (Input& in : inputs) {
     const std::size_t n = max_scans > 0 ? std::min<std::size_t>(max_scans, in.sequence->size()) : in.sequence->size();
-    const cfear::Trajectory& gt = *in.sequence->groundTruth();
-    const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10", in.sequence->kind());
-    const fs::path folder = out / in.label;
-    fs::create_directories(folder);
-
-    // 1. The sweep, on the first tune_scans scans (or all of a short input).
-    std::vector<Contender> sweep;
-    for (const auto& name : pcl_methods) {
-      std::vector<cfear::PclMatcherParams> settings = cfear::pclSweep(*pclMethodFromName(name));
-      if (args.has("--no-sweep")) settings.resize(1);
-      for (const auto& p : settings) sweep.push_back(pclContender(p, pipeline));
-    }
-    const std::size_t tune_n = std::min<std::size_t>(n, tune_scans);
-    const bool swept_whole = tune_n == n;
-    std::vector<Contender> final_run;
-    for (const auto& name : presets) {
-      Contender c;
-      c.method = name;
-      c.setting = "published";
-      c.ours = true;
-      c.config = cfear::presetConfig(name, in.sequence->kind());
-      final_run.push_back(std::move(c));
-    }
-    if (swept_whole) {  // one pass does it all: ours and every sweep setting
-      for (auto& c : sweep) final_run.push_back(std::move(c));
-      sweep.clear();
-      cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, args.has("--quiet"));
-    } else if (!sweep.empty()) {
-      cfear::cli::runLockstep(*in.sequence, tune_n, sweep, in.label + " (sweep)", args.has("--quiet"));
-    }
-    std::vector<Row> sweep_rows;
-    for (const auto& c : (swept_whole ? final_run : sweep))
-      if (c.pcl) sweep_rows.push_back(rowOf(c, gt));
-    // The best setting of each PCL method.
-    std::vector<cfear::PclMatcherParams> best;
-    for (const auto& name : pcl_methods) {
-      const Row* winner = nullptr;
-      const cfear::PclMatcherParams* params = nullptr;
-      const auto& pool = swept_whole ? final_run : sweep;
-      std::size_t k = 0;
-      for (const auto& c : pool) {
-        if (!c.pcl) continue;
-        const Row& r = sweep_rows[k++];
-        if (c.method == name && (!winner || score(r) < score(*winner) ||
-                                 (score(r) == score(*winner) && r.fallbacks < winner->fallbacks))) {
-          winner = &r;
-          params = &*c.pcl;
-        }
-      }
-      best.push_back(*params);
-    }
-    if (!swept_whole) {
-      for (const auto& p : best) final_run.push_back(pclContender(p, pipeline));
-      cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, args.has("--quiet"));
-    }
-
-    // 2. The table: ours, then each PCL method with its best setting.
-    std::vector<Row> rows;
-    for (const auto& c : final_run) {
-      if (c.pcl) {
-        const auto it = std::find_if(best.begin(), best.end(), [&](const cfear::PclMatcherParams& p) {
-          return cfear::pclSettingText(p) == c.setting && cfear::pclMethodName(p.method) == c.method;
-        });
-        if (it == best.end()) continue;
-      }
-      rows.push_back(rowOf(c, gt));
-      const std::string file = c.method + "_kitti.txt";
-      if (!c.odometry->trajectory().empty())
-        cfear::writeTrajectory((folder / file).string(), c.odometry->trajectory(), cfear::TrajectoryFormat::kKitti);
-    }
-    cfear::writeTrajectory((folder / "ground_truth_kitti.txt").string(), cfear::Trajectory(gt.begin(), gt.begin() + n),
-                           cfear::TrajectoryFormat::kKitti);
-    double reference_ms = 0;
-    for (const Row& r : rows)
-      if (r.method == "cfear-ctf-s10") reference_ms = r.median_ms;
-    const bool drift = !rows.empty() && rows.front().accuracy.drift;
-    char heading[256];
-    std::snprintf(heading, sizeof heading, "\n## %s: %s, %zu scans, %.0f m\n\n", in.label.c_str(), in.description.c_str(), n,
-                  cfear::pathLength_m(cfear::Trajectory(gt.begin(), gt.begin() + n)));
-    md << heading;
-    md << (drift ? "KITTI drift (100-800 m segments).\n\n" : "Mean relative pose error per consecutive scan pair.\n\n");
-    writeMarkdownTable(md, rows, drift, reference_ms);
-    if (!sweep_rows.empty()) {
-      md << "\nSweep" << (swept_whole ? " (the whole input)" : " (first " + std::to_string(tune_n) + " scans)")
-         << ", each PCL method keeps its best translation error:\n\n";
-      writeMarkdownTable(md, sweep_rows, !sweep_rows.empty() && sweep_rows.front().accuracy.drift, 0);
-    }
-    writeCsv(folder / "results.csv", rows, reference_ms);
-    writeCsv(folder / "sweep.csv", sweep_rows, 0);
-
-    if (!args.has("--no-plot")) {
-      cfear::render::EnsureXDisplay display;
-      std::vector<cfear::render::MethodPoint> points;
-      for (const Row& r : rows) points.push_back({r.method, r.median_ms, r.accuracy.translation, r.ours});
-      cfear::render::renderAccuracyVsTime(points, drift ? "translation drift (%)" : "mean error per scan pair (m)",
-                                          in.label + ": accuracy against time per scan",
-                                          (folder / "accuracy_vs_time.png").string());
-    }
+    md << compareOnInput(in, n, presets, pcl_methods, settings, out / in.label);
   }
   cfear::writeTextFileAtomically((out / "comparison.md").string(), [&](std::ostream& o) { o << md.str(); });
   output.commit();
