@@ -24,6 +24,12 @@ endif()
 if(CFEAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under AddressSanitizer Eigen switches to its own aligned allocator (Memory.h checks
+  # __SANITIZE_ADDRESS__), while Debian's PCL libraries, built without it, use malloc: an
+  # Eigen vector allocated in libpcl_filters and freed in our code (NDT's voxel leaves) is
+  # then freed the wrong way. glibc's and ASan's malloc both align to 16 bytes, which is all
+  # Eigen needs without AVX, so keep malloc on both sides.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
