@@ -4,11 +4,13 @@
 // setting, the figure is drawn without a display, and bad input is one error line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "cfear/trajectory_io.h"
 #include "test_data.h"

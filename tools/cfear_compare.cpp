@@ -5,6 +5,7 @@
 #include <pcl/console/print.h>
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
