@@ -2,7 +2,9 @@
 // Oxford scan-pair motions (against the ground truth) from a perturbed guess; NDT-2D at
 // PCL's default Newton step diverges even on a scan registered to itself (the finding the
 // README reports), a damped step keeps it near; the keyframe FIFO and bad input behave; and
-// the odometry pipeline runs with a PCL matcher in place of CFEAR's.
+// the odometry pipeline runs with a PCL matcher in place of CFEAR's. On the simulated
+// highway, CFEAR's estimate snaps to multiples of its 3 m grid where ICP does not (the
+// reading of cfear_compare's highway table in the README).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,9 @@
 
 #include "cfear/error.h"
 #include "cfear/pcl/pcl_baseline_matcher.h"
+#include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/radar_odometry.h"
+#include "cfear/sim/simulated_sequence.h"
 #include "oxford_fixture.h"
 
 namespace {
@@ -128,6 +132,45 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
   EXPECT_EQ(fallbacks, 0);
   EXPECT_LT(mean_m, 0.15);  // cfear_compare measures 0.069 m
   EXPECT_THROW(cfear::RadarOdometry(pipeline, nullptr), cfear::Error);
+}
+
+// Two straight guard rails: their surface points sit at grid positions of each scan's own
+// 3 m grid, so registering one highway scan to the previous one, started from the true
+// motion, pulls the along-track estimate to a multiple of 3 m. ICP on the filtered points
+// stays with the truth.
+TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
+  cfear::sim::SimulationParams params;
+  params.scene = cfear::sim::Scene::kHighway;
+  params.length_m = 2000;
+  const cfear::sim::SimulatedSequence sim(params);
+  const cfear::OdometryConfig config = cfear::presetConfig("cfear-ctf-s10");
+  auto scanAt = [&](std::size_t i) {
+    pcl::PointCloud<cfear::PointRadar>::Ptr points(new pcl::PointCloud<cfear::PointRadar>);
+    cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
+    filter.setParams(config.filter);
+    filter.filterScan(sim.read(i), *points);
+    cfear::GridNormalEstimation<cfear::PointRadar> estimator;
+    estimator.setParams(config.features);
+    estimator.setInputCloud(points);
+    pcl::PointCloud<cfear::PointSurface>::Ptr surface(new pcl::PointCloud<cfear::PointSurface>);
+    estimator.compute(*surface);
+    return cfear::MatcherScan{points, surface};
+  };
+  const auto& gt = *sim.groundTruth();
+  for (const std::size_t i : {21u, 401u}) {  // 2.11 m and 3.36 m per scan
+    const cfear::Planar motion = cfear::toPlanar(cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose);
+    const cfear::MatcherScan previous = scanAt(i - 1), current = scanAt(i);
+    const auto cfear_matcher = cfear::makeCfearMatcher(config.registration);
+    cfear_matcher->addKeyframe(previous, {0, 0, 0});
+    const cfear::MatchResult ours = cfear_matcher->match(current, motion);
+    const auto icp = cfear::makePclMatcher(settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+    icp->addKeyframe(previous, {0, 0, 0});
+    const cfear::MatchResult theirs = icp->match(current, motion);
+    std::printf("highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m, ICP at %.2f m\n", i,
+                motion.x_m, ours.pose.x_m, theirs.pose.x_m);
+    EXPECT_LT(std::abs(theirs.pose.x_m - motion.x_m), 0.2);
+    EXPECT_LT(std::abs(ours.pose.x_m - 3.0), std::abs(motion.x_m - 3.0) * 0.6);  // pulled towards 3 m
+  }
 }
 
 }  // namespace
