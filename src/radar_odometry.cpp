@@ -58,8 +58,9 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   const double dt = trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
 
   auto t0 = Clock::now();
-  // A fresh cloud per scan: a matcher may keep this one as a keyframe.
-  s.points.reset(new pcl::PointCloud<PointRadar>);
+  // A matcher may have kept the last cloud as a keyframe: then this scan needs a fresh one,
+  // otherwise the last one (and its capacity) is reused.
+  if (!s.points || s.points.use_count() > 1) s.points.reset(new pcl::PointCloud<PointRadar>);
   s.filter.filterScan(scan, *s.points);
   report.points = static_cast<int>(s.points->size());
   report.filter_ms = msSince(t0);

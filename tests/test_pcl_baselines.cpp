@@ -23,20 +23,11 @@ using cfear::PclInput;
 using cfear::PclMatcherParams;
 using cfear::PclMethod;
 
-PclMatcherParams settings(PclMethod method, PclInput input, double value, double ndt2d_step = 1) {
-  PclMatcherParams p;
-  p.method = method;
-  p.input = input;
-  p.voxel_leaf_m = input == PclInput::kFilteredPoints ? 0.5 : 0.0;
-  p.max_correspondence_m = value;
-  p.cell_m = value;
-  p.ndt2d_step_size = ndt2d_step;
-  return p;
-}
 
 struct PairError {
   double mean_m = 0, mean_deg = 0;
   int failures = 0;
+  double source_points = 0;  // mean size of the registered scan as PCL sees it
 };
 
 // Scan i against scan i-1 as the one keyframe, from the ground truth off by 0.5 m, 0.3 m, 1 deg.
@@ -49,21 +40,22 @@ PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherPa
     const cfear::MatchResult r =
         matcher->match({data.points(i), data.features(i)}, {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
     e.failures += !r.converged;
+    e.source_points += r.correspondences / 10.0;  // the PCL matchers report the source size here
     e.mean_m += std::hypot(r.pose.x_m - gt.x_m, r.pose.y_m - gt.y_m) / 10;
     e.mean_deg += std::abs(r.pose.yaw_rad - gt.yaw_rad) * 180 / M_PI / 10;
   }
-  std::printf("%s, %s: %.3f m, %.3f deg, %d failures\n", cfear::pclMethodName(params.method).c_str(),
-              cfear::pclSettingText(params).c_str(), e.mean_m, e.mean_deg, e.failures);
+  std::printf("%s, %s: %.3f m, %.3f deg, %d failures, %.0f points per scan\n", cfear::pclMethodName(params.method).c_str(),
+              cfear::pclSettingText(params).c_str(), e.mean_m, e.mean_deg, e.failures, e.source_points);
   return e;
 }
 
 TEST(PclBaselines, IcpGicpAndNdtRecoverTheRealOxfordPairMotions) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
-  for (const auto& p : {settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2),
-                        settings(PclMethod::kIcp, PclInput::kSurfacePoints, 4),
-                        settings(PclMethod::kGicp, PclInput::kFilteredPoints, 2),
-                        settings(PclMethod::kNdt, PclInput::kFilteredPoints, 4)}) {
+  for (const auto& p : {cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2),
+                        cfear::pclSetting(PclMethod::kIcp, PclInput::kSurfacePoints, 4),
+                        cfear::pclSetting(PclMethod::kGicp, PclInput::kFilteredPoints, 2),
+                        cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 4)}) {
     const PairError e = registerPairs(data, p);
     EXPECT_EQ(e.failures, 0) << cfear::pclSettingText(p);
     EXPECT_LT(e.mean_m, 0.3) << cfear::pclSettingText(p);  // the guess is 0.58 m off
@@ -76,7 +68,7 @@ TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
   const cfear::test::OxfordScans data;
   const cfear::MatcherScan scan{data.points(0), data.features(0)};
   auto offsetAfter = [&](double step) {
-    const auto matcher = cfear::makePclMatcher(settings(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
+    const auto matcher = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
     matcher->addKeyframe(scan, {0, 0, 0});
     const cfear::MatchResult r = matcher->match(scan, {0.3, 0, 0});  // the answer is (0, 0, 0)
     EXPECT_TRUE(std::isfinite(r.pose.x_m) && std::isfinite(r.pose.yaw_rad));
@@ -91,7 +83,7 @@ TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
 TEST(PclBaselines, KeyframeFifoAndBadInput) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
-  const auto matcher = cfear::makePclMatcher(settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+  const auto matcher = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
   EXPECT_EQ(matcher->name(), "pcl-icp");
   EXPECT_FALSE(matcher->usesSurfacePoints());
   const cfear::MatcherScan scan{data.points(0), data.features(0)};
@@ -107,7 +99,7 @@ TEST(PclBaselines, KeyframeFifoAndBadInput) {
   const cfear::MatcherScan empty{pcl::PointCloud<cfear::PointRadar>::ConstPtr(new pcl::PointCloud<cfear::PointRadar>),
                                  pcl::PointCloud<cfear::PointSurface>::ConstPtr(new pcl::PointCloud<cfear::PointSurface>)};
   EXPECT_EQ(matcher->match(empty, {0, 0, 0}).reason, cfear::StopReason::kTooFewCorrespondences);
-  PclMatcherParams bad = settings(PclMethod::kNdt, PclInput::kFilteredPoints, 2);
+  PclMatcherParams bad = cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 2);
   bad.cell_m = -1;
   EXPECT_THROW(cfear::makePclMatcher(bad), cfear::Error);
 }
@@ -116,7 +108,7 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
   const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10");
-  cfear::RadarOdometry odometry(pipeline, cfear::makePclMatcher(settings(PclMethod::kNdt, PclInput::kFilteredPoints, 4)));
+  cfear::RadarOdometry odometry(pipeline, cfear::makePclMatcher(cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 4)));
   int fallbacks = 0;
   for (const auto& scan : data.scans) fallbacks += odometry.process(scan).fallback;
   EXPECT_TRUE(odometry.keyframeMap().empty());  // NDT on points: no surface points computed
@@ -163,7 +155,7 @@ TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
     const auto cfear_matcher = cfear::makeCfearMatcher(config.registration);
     cfear_matcher->addKeyframe(previous, {0, 0, 0});
     const cfear::MatchResult ours = cfear_matcher->match(current, motion);
-    const auto icp = cfear::makePclMatcher(settings(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+    const auto icp = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
     icp->addKeyframe(previous, {0, 0, 0});
     const cfear::MatchResult theirs = icp->match(current, motion);
     std::printf("highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m, ICP at %.2f m\n", i,

@@ -1,4 +1,4 @@
-add_library(cfear_cli STATIC cli_args.cpp progress.cpp staged_output.cpp text_table.cpp figures.cpp)
+add_library(cfear_cli STATIC cli_args.cpp progress.cpp staged_output.cpp text_table.cpp figures.cpp median.cpp)
 target_link_libraries(cfear_cli PUBLIC cfear cfear_vtk)
 target_include_directories(cfear_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cfear_cli PRIVATE ${CFEAR_WARNINGS})

@@ -23,6 +23,7 @@
 #include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "comparison.h"
+#include "median.h"
 #include "staged_output.h"
 
 namespace fs = std::filesystem;
@@ -110,12 +111,6 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-std::optional<cfear::PclMethod> pclMethodFromName(const std::string& name) {
-  for (const auto m : {cfear::PclMethod::kIcp, cfear::PclMethod::kGicp, cfear::PclMethod::kNdt, cfear::PclMethod::kNdt2d})
-    if (cfear::pclMethodName(m) == name) return m;
-  return std::nullopt;
-}
-
 Contender pclContender(const cfear::PclMatcherParams& p, const cfear::OdometryConfig& pipeline) {
   Contender c;
   c.method = cfear::pclMethodName(p.method);
@@ -136,7 +131,7 @@ struct Row {
 };
 
 Row rowOf(const Contender& c, const cfear::Trajectory& gt) {
-  Row r{c.method, c.setting, c.ours, cfear::cli::accuracyOf(c, gt), cfear::cli::medianOf(c.ms_per_scan), c.fallbacks,
+  Row r{c.method, c.setting, !c.pcl, cfear::cli::accuracyOf(c, gt), cfear::cli::medianOf(c.ms_per_scan), c.fallbacks,
         c.ms_per_scan.size(), c.error};
   return r;
 }
@@ -145,12 +140,13 @@ Row rowOf(const Contender& c, const cfear::Trajectory& gt) {
 // Ties go to fewer fallbacks.
 double score(const Row& r) { return std::isfinite(r.accuracy.translation) ? r.accuracy.translation : 1e300; }
 
-std::string number(double v, int decimals) {
-  if (!std::isfinite(v)) return "-";
-  char text[32];
+std::string fixed(double v, int decimals) {  // as printf's %.*f, "nan" included
+  char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
   return text;
 }
+// For the tables: a dash where there is no value.
+std::string number(double v, int decimals) { return std::isfinite(v) ? fixed(v, decimals) : "-"; }
 
 void writeMarkdownTable(std::ostream& o, const std::vector<Row>& rows, bool drift, double reference_ms) {
   o << (drift ? "| method | setting | drift % | deg/100 m |" : "| method | setting | error m/pair | error deg/pair |")
@@ -172,12 +168,10 @@ void writeCsv(const fs::path& path, const std::vector<Row>& rows, double referen
     o << "method,setting,metric,translation,rotation,median_ms_per_scan,time_ratio_to_cfear_ctf_s10,fallbacks,gross_pairs,"
          "scans,error\n";
     for (const Row& r : rows) {
-      char line[512];
-      std::snprintf(line, sizeof line, "%s,\"%s\",%s,%.6f,%.6f,%.4f,%.4f,%zu,%zu,%zu,\"%s\"\n", r.method.c_str(),
-                    r.setting.c_str(), r.accuracy.drift ? "kitti_drift" : "pair_rpe", r.accuracy.translation,
-                    r.accuracy.rotation, r.median_ms, reference_ms > 0 ? r.median_ms / reference_ms : 0.0, r.fallbacks,
-                    r.accuracy.gross_pairs, r.scans, r.error.c_str());
-      o << line;
+      o << r.method << ",\"" << r.setting << "\"," << (r.accuracy.drift ? "kitti_drift" : "pair_rpe") << ','
+        << fixed(r.accuracy.translation, 6) << ',' << fixed(r.accuracy.rotation, 6) << ',' << fixed(r.median_ms, 4)
+        << ',' << fixed(reference_ms > 0 ? r.median_ms / reference_ms : 0.0, 4) << ',' << r.fallbacks << ','
+        << r.accuracy.gross_pairs << ',' << r.scans << ",\"" << r.error << "\"\n";
     }
   });
 }
@@ -199,11 +193,11 @@ struct CompareSettings {
   bool sweep = true, plot = true, quiet = false;
 };
 
-// The best setting of each PCL method in a sweep: lowest translation error, ties to fewer
-// fallbacks.
-std::vector<cfear::PclMatcherParams> bestSettings(const std::vector<Contender>& swept, const std::vector<Row>& rows,
-                                                  const std::vector<std::string>& pcl_methods) {
-  std::vector<cfear::PclMatcherParams> best;
+// The best setting of each PCL method in a sweep (indices into `swept`): lowest translation
+// error, ties to fewer fallbacks.
+std::vector<std::size_t> bestSettings(const std::vector<Contender>& swept, const std::vector<Row>& rows,
+                                      const std::vector<std::string>& pcl_methods) {
+  std::vector<std::size_t> best;
   for (const auto& name : pcl_methods) {
     std::size_t winner = swept.size();
     for (std::size_t i = 0; i < swept.size(); ++i) {
@@ -212,9 +206,17 @@ std::vector<cfear::PclMatcherParams> bestSettings(const std::vector<Contender>& 
           (score(rows[i]) == score(rows[winner]) && rows[i].fallbacks < rows[winner].fallbacks))
         winner = i;
     }
-    if (winner < swept.size()) best.push_back(*swept[winner].pcl);
+    if (winner < swept.size()) best.push_back(winner);
   }
   return best;
+}
+
+std::vector<Contender*> pointersTo(std::vector<Contender>& a, std::vector<Contender>* b = nullptr) {
+  std::vector<Contender*> all;
+  for (auto& c : a) all.push_back(&c);
+  if (b)
+    for (auto& c : *b) all.push_back(&c);
+  return all;
 }
 
 // One input: the sweep, the final run, the files in `folder`; returns its markdown section.
@@ -227,7 +229,7 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
 
   std::vector<Contender> swept;  // every PCL setting
   for (const auto& name : pcl_methods) {
-    std::vector<cfear::PclMatcherParams> sweep = cfear::pclSweep(*pclMethodFromName(name));
+    std::vector<cfear::PclMatcherParams> sweep = cfear::pclSweep(*cfear::pclMethodFromName(name));
     if (!settings.sweep) sweep.resize(1);
     for (const auto& p : sweep) swept.push_back(pclContender(p, pipeline));
   }
@@ -236,7 +238,6 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
     Contender c;
     c.method = name;
     c.setting = "published";
-    c.ours = true;
     c.config = cfear::presetConfig(name, in.sequence->kind());
     ours.push_back(std::move(c));
   }
@@ -245,36 +246,29 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
   //    every setting together; otherwise the best settings then run the whole input with ours.
   const std::size_t tune_n = std::min(n, settings.tune_scans);
   const bool swept_whole = tune_n == n;
-  std::vector<Contender> final_run = std::move(ours);
-  const std::size_t first_pcl = final_run.size();
-  if (swept_whole) {
-    for (auto& c : swept) final_run.push_back(std::move(c));
-    cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, settings.quiet);
-    swept.assign(std::make_move_iterator(final_run.begin() + static_cast<std::ptrdiff_t>(first_pcl)),
-                 std::make_move_iterator(final_run.end()));
-    final_run.resize(first_pcl);
-  } else if (!swept.empty()) {
-    cfear::cli::runLockstep(*in.sequence, tune_n, swept, in.label + " (sweep)", settings.quiet);
-  }
+  if (swept_whole)
+    cfear::cli::runLockstep(*in.sequence, n, pointersTo(ours, &swept), in.label, settings.quiet);
+  else if (!swept.empty())
+    cfear::cli::runLockstep(*in.sequence, tune_n, pointersTo(swept), in.label + " (sweep)", settings.quiet);
   std::vector<Row> sweep_rows;
   for (const auto& c : swept) sweep_rows.push_back(rowOf(c, gt));
-  const std::vector<cfear::PclMatcherParams> best = bestSettings(swept, sweep_rows, pcl_methods);
+  std::vector<Contender> chosen;  // the winners, run again over the whole input
+  std::vector<const Contender*> table;
+  for (const Contender& c : ours) table.push_back(&c);
   if (swept_whole) {
-    for (const auto& p : best)
-      for (auto& c : swept)
-        if (c.odometry && c.pcl->method == p.method && cfear::pclSettingText(*c.pcl) == cfear::pclSettingText(p))
-          final_run.push_back(std::move(c));
+    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods)) table.push_back(&swept[i]);
   } else {
-    for (const auto& p : best) final_run.push_back(pclContender(p, pipeline));
-    cfear::cli::runLockstep(*in.sequence, n, final_run, in.label, settings.quiet);
+    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods)) chosen.push_back(pclContender(*swept[i].pcl, pipeline));
+    cfear::cli::runLockstep(*in.sequence, n, pointersTo(ours, &chosen), in.label, settings.quiet);
+    for (const Contender& c : chosen) table.push_back(&c);
   }
 
   // 2. The table: ours, then each PCL method with its best setting; trajectories beside it.
   std::vector<Row> rows;
-  for (const auto& c : final_run) {
-    rows.push_back(rowOf(c, gt));
-    if (!c.odometry->trajectory().empty())
-      cfear::writeTrajectory((folder / (c.method + "_kitti.txt")).string(), c.odometry->trajectory(),
+  for (const Contender* c : table) {
+    rows.push_back(rowOf(*c, gt));
+    if (!c->odometry->trajectory().empty())
+      cfear::writeTrajectory((folder / (c->method + "_kitti.txt")).string(), c->odometry->trajectory(),
                              cfear::TrajectoryFormat::kKitti);
   }
   const cfear::Trajectory gt_used(gt.begin(), gt.begin() + static_cast<std::ptrdiff_t>(n));
@@ -339,7 +333,7 @@ int run(int argc, char** argv) {
   if (methods.empty()) throw cfear::Error("", "--methods names no method");
   const std::vector<std::string> known_presets = cfear::presetNames();
   for (const auto& m : methods) {
-    if (pclMethodFromName(m))
+    if (cfear::pclMethodFromName(m))
       pcl_methods.push_back(m);
     else if (std::find(known_presets.begin(), known_presets.end(), m) != known_presets.end())
       presets.push_back(m);

@@ -24,6 +24,7 @@
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cli_args.h"
 #include "figures.h"
+#include "median.h"
 #include "progress.h"
 
 namespace fs = std::filesystem;
@@ -58,12 +59,6 @@ benchmark format), scans.csv (one row per scan), config.txt and, with ground tru
 ground_truth_kitti.txt and drift.txt; keyframe_map.pcd holds every keyframe's surface
 points in the world frame (cfear::PointSurface).
 )";
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 int run(int argc, char** argv) {
   const cfear::cli::Args args(argc, argv,
@@ -218,6 +213,8 @@ int run(int argc, char** argv) {
     }
     for (const auto& f : cfear::cli::writeFigures(figures, out)) std::printf("cfear_odometry: wrote %s\n", f.c_str());
   }
+  // Zero rather than NaN when interrupted before the first scan.
+  auto median = [](const std::vector<double>& v) { return v.empty() ? 0.0 : cfear::cli::medianOf(v); };
   const double total_median = median(t_total);
   std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(), done, n,
               g_interrupted ? " (interrupted)" : "");

@@ -11,9 +11,10 @@
 
 namespace cfear::cli {
 
-void runLockstep(const ScanSequence& sequence, std::size_t scans, std::vector<Contender>& contenders,
+void runLockstep(const ScanSequence& sequence, std::size_t scans, const std::vector<Contender*>& contenders,
                  const std::string& label, bool quiet) {
-  for (Contender& c : contenders) {
+  for (Contender* p : contenders) {
+    Contender& c = *p;
     c.odometry = c.pcl ? std::make_unique<RadarOdometry>(c.config, makePclMatcher(*c.pcl))
                        : std::make_unique<RadarOdometry>(c.config);
     c.ms_per_scan.clear();
@@ -25,7 +26,8 @@ void runLockstep(const ScanSequence& sequence, std::size_t scans, std::vector<Co
   for (std::size_t i = 0; i < scans; ++i) {
     const PolarScan scan = next.get();
     if (i + 1 < scans) next = std::async(std::launch::async, [&, i] { return sequence.read(i + 1); });
-    for (Contender& c : contenders) {
+    for (Contender* p : contenders) {
+      Contender& c = *p;
       if (!c.error.empty()) continue;
       try {
         const auto t0 = std::chrono::steady_clock::now();
@@ -62,13 +64,6 @@ Accuracy accuracyOf(const Contender& c, const Trajectory& ground_truth) {
     a.rotation = e.rpe_mean_deg;
   }
   return a;
-}
-
-double medianOf(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
 }
 
 }  // namespace cfear::cli

@@ -21,9 +21,8 @@ namespace cfear::cli {
 struct Contender {
   std::string method;   // "cfear-ctf-s10", "pcl-icp", ...
   std::string setting;  // what was chosen, in words
-  bool ours = false;
   OdometryConfig config;                       // the pipeline (and, for ours, the registration)
-  std::optional<PclMatcherParams> pcl;         // set for the PCL methods
+  std::optional<PclMatcherParams> pcl;         // set for the PCL methods, empty for CFEAR's
   // Filled by runLockstep:
   std::unique_ptr<RadarOdometry> odometry;
   std::vector<double> ms_per_scan;  // wall time of each process() call
@@ -33,7 +32,7 @@ struct Contender {
 
 // Runs every contender over the first `scans` scans of `sequence` (decoding the next scan on
 // a second thread meanwhile). `label` names the progress line.
-void runLockstep(const ScanSequence& sequence, std::size_t scans, std::vector<Contender>& contenders,
+void runLockstep(const ScanSequence& sequence, std::size_t scans, const std::vector<Contender*>& contenders,
                  const std::string& label, bool quiet);
 
 // Accuracy against ground truth: the KITTI drift when the path allows a 100 m segment,
@@ -48,7 +47,5 @@ struct Accuracy {
 };
 constexpr double kGrossPairError_m = 1.0, kGrossPairError_deg = 2.0;
 Accuracy accuracyOf(const Contender& c, const Trajectory& ground_truth);
-
-double medianOf(std::vector<double> values);
 
 }  // namespace cfear::cli

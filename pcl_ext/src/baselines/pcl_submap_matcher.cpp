@@ -161,6 +161,23 @@ std::string pclMethodName(PclMethod method) {
   return "?";
 }
 
+std::optional<PclMethod> pclMethodFromName(const std::string& name) {
+  for (const auto m : {PclMethod::kIcp, PclMethod::kGicp, PclMethod::kNdt, PclMethod::kNdt2d})
+    if (pclMethodName(m) == name) return m;
+  return std::nullopt;
+}
+
+PclMatcherParams pclSetting(PclMethod method, PclInput input, double value, double ndt2d_step_size) {
+  PclMatcherParams p;
+  p.method = method;
+  p.input = input;
+  p.voxel_leaf_m = input == PclInput::kFilteredPoints ? 0.5 : 0.0;
+  p.max_correspondence_m = value;
+  p.cell_m = value;
+  p.ndt2d_step_size = ndt2d_step_size;
+  return p;
+}
+
 std::string pclSettingText(const PclMatcherParams& p) {
   std::string input = p.input == PclInput::kSurfacePoints ? "surface points" : "filtered points";
   if (p.input == PclInput::kFilteredPoints && p.voxel_leaf_m > 0) input += " (voxel " + metres(p.voxel_leaf_m) + ")";
@@ -183,16 +200,7 @@ std::unique_ptr<ScanMatcher> makePclMatcher(const PclMatcherParams& params) {
 
 std::vector<PclMatcherParams> pclSweep(PclMethod method) {
   std::vector<PclMatcherParams> sweep;
-  auto add = [&](PclInput input, double value, double step) {
-    PclMatcherParams p;
-    p.method = method;
-    p.input = input;
-    p.voxel_leaf_m = input == PclInput::kFilteredPoints ? 0.5 : 0.0;
-    p.max_correspondence_m = value;
-    p.cell_m = value;
-    p.ndt2d_step_size = step;
-    sweep.push_back(p);
-  };
+  auto add = [&](PclInput input, double value, double step) { sweep.push_back(pclSetting(method, input, value, step)); };
   switch (method) {
     case PclMethod::kIcp:
     case PclMethod::kGicp:

@@ -30,7 +30,10 @@ struct MatchResult {
   // Degenerate geometry (a tunnel): the estimate in the directions the scene constrains,
   // the guess along the other one. Only matchers that detect degeneracy set it.
   std::optional<Planar> constrained_pose;
-  int outer_iterations = 0, inner_iterations = 0, correspondences = 0;
+  int outer_iterations = 0, inner_iterations = 0;
+  // The pairs used; the PCL matchers give the number of source points registered instead,
+  // since pcl::Registration does not expose its correspondences.
+  int correspondences = 0;
 };
 
 class ScanMatcher {
