@@ -20,11 +20,12 @@ int main(int argc, char** argv) {
     ndt.input = cfear::PclInput::kFilteredPoints;
     ndt.voxel_leaf_m = 0.5;
     ndt.cell_m = 4;
-    cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10", scans->kind()), cfear::makePclMatcher(ndt));
+    cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10", scans->kind()),
+                                  cfear::makePclMatcher(ndt));
     for (std::size_t i = 0; i < scans->size(); ++i) {
       const cfear::ScanReport r = odometry.process(scans->read(i));
-      std::printf("%lld %.3f %.3f %.4f%s\n", static_cast<long long>(r.timestamp_us), r.pose.x_m, r.pose.y_m,
-                  r.pose.yaw_rad, r.fallback ? " (guess)" : "");
+      std::printf("%lld %.3f %.3f %.4f%s\n", static_cast<long long>(r.timestamp_us), r.pose.x_m,
+                  r.pose.y_m, r.pose.yaw_rad, r.fallback ? " (guess)" : "");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s <scan_a.pcd> <scan_b.pcd>\n", argv[0]);
     return 2;
   }
-  pcl::PointCloud<pcl::PointXYZI>::Ptr a(new pcl::PointCloud<pcl::PointXYZI>), b(new pcl::PointCloud<pcl::PointXYZI>);
+  pcl::PointCloud<pcl::PointXYZI>::Ptr a(new pcl::PointCloud<pcl::PointXYZI>),
+      b(new pcl::PointCloud<pcl::PointXYZI>);
   if (pcl::io::loadPCDFile(argv[1], *a) != 0 || pcl::io::loadPCDFile(argv[2], *b) != 0) return 1;
 
   // 1. The only line that changes in an ICP pipeline is the type.
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   surface_reg.setInputTarget(fa);
   pcl::PointCloud<cfear::PointSurface> aligned_features;
   surface_reg.align(aligned_features);
-  std::printf("surface points (%zu and %zu): converged %d\n", fa->size(), fb->size(), surface_reg.hasConverged());
+  std::printf("surface points (%zu and %zu): converged %d\n", fa->size(), fb->size(),
+              surface_reg.hasConverged());
 
   // 3. Keyframes at fixed poses (here: scan a at the origin, and again 0.5 m behind), with
   //    the coarse-to-fine schedule of the 2024 paper.
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
   surface_reg.addKeyframe(fa, Eigen::Matrix4f::Identity());
   Eigen::Matrix4f behind = Eigen::Matrix4f::Identity();
   behind(0, 3) = -0.5f;
-  pcl::PointCloud<cfear::PointSurface>::Ptr fa_behind(new pcl::PointCloud<cfear::PointSurface>(*fa));
+  pcl::PointCloud<cfear::PointSurface>::Ptr fa_behind(
+      new pcl::PointCloud<cfear::PointSurface>(*fa));
   for (auto& p : *fa_behind) p.x += 0.5f;  // the same scene seen from 0.5 m behind
   surface_reg.addKeyframe(fa_behind, behind);
   surface_reg.setInputSource(fb);

@@ -21,13 +21,13 @@ std::vector<BoreasPoseRow> readBoreasRadarPoses(const std::string& csv_path) {
     bool ok = detail::parseInt64(f[0], r.gps_time_us);
     double* values[] = {&r.easting, &r.northing, &r.altitude};
     for (int k = 0; k < 3 && ok; ++k) ok = detail::parseFiniteDouble(f[1 + k], *values[k]);
-    ok = ok && detail::parseFiniteDouble(f[7], r.roll) && detail::parseFiniteDouble(f[8], r.pitch) &&
-         detail::parseFiniteDouble(f[9], r.heading);
+    ok = ok && detail::parseFiniteDouble(f[7], r.roll) &&
+         detail::parseFiniteDouble(f[8], r.pitch) && detail::parseFiniteDouble(f[9], r.heading);
     if (!ok) failAt(csv_path, i, "a field is not a number (or not finite)");
     if (!rows.empty() && r.gps_time_us <= rows.back().gps_time_us)
-      failAt(csv_path, i, "GPSTime " + std::to_string(r.gps_time_us) +
-                              " does not increase (previous " +
-                              std::to_string(rows.back().gps_time_us) + ")");
+      failAt(csv_path, i,
+             "GPSTime " + std::to_string(r.gps_time_us) + " does not increase (previous " +
+                 std::to_string(rows.back().gps_time_us) + ")");
     rows.push_back(r);
   }
   return rows;
@@ -48,9 +48,9 @@ Trajectory boreasPlanarTrajectory(const std::vector<BoreasPoseRow>& rows,
   Trajectory poses;
   Eigen::Matrix4d first_inv = Eigen::Matrix4d::Identity();
   for (std::size_t i = 0; i < scan_stamps_us.size(); ++i) {
-    const auto it = std::lower_bound(
-        rows.begin(), rows.end(), scan_stamps_us[i],
-        [](const BoreasPoseRow& r, std::int64_t t) { return r.gps_time_us < t; });
+    const auto it =
+        std::lower_bound(rows.begin(), rows.end(), scan_stamps_us[i],
+                         [](const BoreasPoseRow& r, std::int64_t t) { return r.gps_time_us < t; });
     if (it == rows.end() || it->gps_time_us != scan_stamps_us[i])
       throw Error(csv_path, "no pose for radar scan " + std::to_string(scan_stamps_us[i]));
     const Eigen::Matrix4d T = boreasEnuPose(*it);

@@ -27,13 +27,15 @@ double rotationAngle(const Eigen::Matrix4d& E) {
 DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step,
                        const std::vector<double>& lengths_m, bool planar) {
   if (ground_truth.size() != estimate.size())
-    throw Error("", "trajectories differ in length: ground truth " + std::to_string(ground_truth.size()) +
-                        " poses, estimate " + std::to_string(estimate.size()));
+    throw Error("", "trajectories differ in length: ground truth " +
+                        std::to_string(ground_truth.size()) + " poses, estimate " +
+                        std::to_string(estimate.size()));
   const auto gt = relativeToFirstGeneral(ground_truth);
   const auto est = relativeToFirstGeneral(estimate);
   std::vector<double> dist(gt.size(), 0.0);
   for (std::size_t i = 1; i < gt.size(); ++i)
-    dist[i] = dist[i - 1] + (gt[i].topRightCorner<3, 1>() - gt[i - 1].topRightCorner<3, 1>()).norm();
+    dist[i] =
+        dist[i - 1] + (gt[i].topRightCorner<3, 1>() - gt[i - 1].topRightCorner<3, 1>()).norm();
   DriftResult result;
   double t_sum = 0, r_sum = 0;
   for (std::size_t first = 0; first < gt.size(); first += std::max(1, step)) {
@@ -61,19 +63,22 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
 
 TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajectory& estimate) {
   if (ground_truth.size() != estimate.size())
-    throw Error("", "trajectories differ in length: ground truth " + std::to_string(ground_truth.size()) +
-                        " poses, estimate " + std::to_string(estimate.size()));
+    throw Error("", "trajectories differ in length: ground truth " +
+                        std::to_string(ground_truth.size()) + " poses, estimate " +
+                        std::to_string(estimate.size()));
   TrajectoryErrors e;
   if (ground_truth.empty()) return e;
   const auto gt = relativeToFirstGeneral(ground_truth);
   const auto est = relativeToFirstGeneral(estimate);
   double se = 0, t1 = 0, t2 = 0, r1 = 0, r2 = 0;
-  for (std::size_t i = 0; i < gt.size(); ++i) se += (gt[i].topRightCorner<3, 1>() - est[i].topRightCorner<3, 1>()).squaredNorm();
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    se += (gt[i].topRightCorner<3, 1>() - est[i].topRightCorner<3, 1>()).squaredNorm();
   e.ate_rmse_m = std::sqrt(se / gt.size());
   const std::size_t n = gt.size() - 1;
   if (n == 0) return e;
   for (std::size_t i = 1; i < gt.size(); ++i) {
-    const Eigen::Matrix4d E = (gt[i - 1].inverse() * gt[i]).inverse() * (est[i - 1].inverse() * est[i]);
+    const Eigen::Matrix4d E =
+        (gt[i - 1].inverse() * gt[i]).inverse() * (est[i - 1].inverse() * est[i]);
     const double t = E.topRightCorner<3, 1>().norm(), r = rotationAngle(E) * 180.0 / M_PI;
     t1 += t, t2 += t * t, r1 += r, r2 += r * r;
   }

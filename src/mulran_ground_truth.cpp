@@ -22,7 +22,8 @@ std::vector<MulranPoseRow> readMulranGlobalPose(const std::string& csv_path) {
     }
     for (int k = 0; k < 12; ++k) {
       double v = 0;
-      if (!detail::parseFiniteDouble(f[1 + k], v)) failAt(csv_path, i, "pose value is not a finite number");
+      if (!detail::parseFiniteDouble(f[1 + k], v))
+        failAt(csv_path, i, "pose value is not a finite number");
       r.pose(k / 4, k % 4) = v;
     }
     if (!rows.empty() && r.t_ns <= rows.back().t_ns)
@@ -38,10 +39,12 @@ Trajectory mulranPlanarTrajectory(const std::vector<MulranPoseRow>& rows,
                                   const std::string& csv_path) {
   Trajectory poses;
   for (std::int64_t t : scan_times_ns) {
-    const auto hi = std::lower_bound(rows.begin(), rows.end(), t,
-                                     [](const MulranPoseRow& r, std::int64_t v) { return r.t_ns < v; });
+    const auto hi =
+        std::lower_bound(rows.begin(), rows.end(), t,
+                         [](const MulranPoseRow& r, std::int64_t v) { return r.t_ns < v; });
     if (hi == rows.end() || (hi == rows.begin() && hi->t_ns != t))
-      throw Error(csv_path, "scan time " + std::to_string(t) + " ns is outside the pose file's span");
+      throw Error(csv_path,
+                  "scan time " + std::to_string(t) + " ns is outside the pose file's span");
     if (hi->t_ns == t) {  // a pose exactly at the scan time is taken as it is
       const Planar q = toPlanar(hi->pose);
       poses.push_back({t / 1000, planarPose(q.x_m, q.y_m, q.yaw_rad)});

@@ -21,7 +21,8 @@ std::string stemOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto start = slash == std::string::npos ? 0 : slash + 1;
   const auto dot = path.find_last_of('.');
-  return path.substr(start, dot == std::string::npos || dot < start ? std::string::npos : dot - start);
+  return path.substr(start,
+                     dot == std::string::npos || dot < start ? std::string::npos : dot - start);
 }
 
 void applyMulranSensor(PolarScan& scan, double resolution_override_m) {
@@ -55,7 +56,8 @@ PolarScan decodeMulranPolarPng(const std::string& path, double resolution_overri
   const cv::Mat image = detail::readPngChecked(path);
   if (image.type() != CV_8UC1) throw Error(path, "expected an 8-bit single-channel image");
   if (image.rows != kMulranBins || image.cols != kMulranAzimuths)
-    throw Error(path, "image is " + std::to_string(image.rows) + " x " + std::to_string(image.cols) +
+    throw Error(path, "image is " + std::to_string(image.rows) + " x " +
+                          std::to_string(image.cols) +
                           "; MulRan polar scans are 3360 range rows x 400 azimuth columns");
   PolarScan scan;
   scan.num_azimuths = image.cols;
@@ -68,7 +70,8 @@ PolarScan decodeMulranPolarPng(const std::string& path, double resolution_overri
     for (int a = 0; a < image.cols; ++a) scan.row(a)[b] = px[a];
   }
   scan.azimuth_time_us = mulranAzimuthTimes_us(last_azimuth_ns);
-  for (int a = 0; a < scan.num_azimuths; ++a) scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);
+  for (int a = 0; a < scan.num_azimuths; ++a)
+    scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);
   applyMulranSensor(scan, resolution_override_m);
   validatePolarScan(scan, path);
   return scan;

@@ -19,7 +19,8 @@ class MulranSequence : public ScanSequence {
       : ScanSequence(DatasetKind::kMulran, folder), options_(options) {
     const std::string polar = folder + "/sensor_data/radar/polar";
     ray_csv_ = !detail::isDirectory(polar);
-    entries_ = detail::listStampedFiles(ray_csv_ ? folder : polar, ray_csv_ ? ".csv" : ".png", 1000);
+    entries_ =
+        detail::listStampedFiles(ray_csv_ ? folder : polar, ray_csv_ ? ".csv" : ".png", 1000);
     std::string gt_path = folder + "/global_pose.csv";
     if (!detail::isFile(gt_path)) gt_path = folder + "/gt/global_pose.csv";
     if (options.load_ground_truth && detail::isFile(gt_path) && !entries_.empty()) {

@@ -44,8 +44,8 @@ PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allo
   for (int b : allowed_bins) width_ok = width_ok || b == bins;
   if (!width_ok)
     throw Error(path, "image is " + std::to_string(image.cols) + " pixels wide (" +
-                          std::to_string(bins) + " range bins); expected " +
-                          listOf(allowed_bins) + " bins + 11 metadata columns");
+                          std::to_string(bins) + " range bins); expected " + listOf(allowed_bins) +
+                          " bins + 11 metadata columns");
   if (image.rows < 2) throw Error(path, "image has fewer than 2 azimuth rows");
 
   PolarScan scan;

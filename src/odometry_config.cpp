@@ -43,7 +43,9 @@ OdometryConfig presetConfig(const std::string& name, DatasetKind dataset) {
     r.coarse_to_fine = name != "cfear-3-p2d";
     r.regularization = dataset == DatasetKind::kBoreas ? 1.0 : 0.1;
   } else {
-    throw Error("", "unknown preset '" + name + "' (expected cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf or cfear-ctf-s10)");
+    throw Error(
+        "", "unknown preset '" + name +
+                "' (expected cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf or cfear-ctf-s10)");
   }
   return c;
 }
@@ -62,7 +64,8 @@ double toNumber(const std::string& key, const std::string& v) {
 }
 int toInt(const std::string& key, const std::string& v) {
   std::int64_t x = 0;
-  if (!detail::parseInt64(v, x) || x < 0 || x > 1000000) throw Error("", key + " needs a whole number >= 0, got '" + v + "'");
+  if (!detail::parseInt64(v, x) || x < 0 || x > 1000000)
+    throw Error("", key + " needs a whole number >= 0, got '" + v + "'");
   return static_cast<int>(x);
 }
 bool toBool(const std::string& key, const std::string& v) {
@@ -77,14 +80,31 @@ std::string num(double v) {
 }
 
 const std::map<std::string, Field>& fields() {
-#define CFEAR_NUM(key, member) \
-  {key, {[](const OdometryConfig& c) { return num(c.member); }, [](OdometryConfig& c, const std::string& v) { c.member = toNumber(key, v); }}}
-#define CFEAR_INT(key, member) \
-  {key, {[](const OdometryConfig& c) { return std::to_string(c.member); }, [](OdometryConfig& c, const std::string& v) { c.member = toInt(key, v); }}}
-#define CFEAR_BOOL(key, member) \
-  {key, {[](const OdometryConfig& c) { return std::string(c.member ? "true" : "false"); }, [](OdometryConfig& c, const std::string& v) { c.member = toBool(key, v); }}}
+#define CFEAR_NUM(key, member)                                                         \
+  {                                                                                    \
+    key, {                                                                             \
+      [](const OdometryConfig& c) { return num(c.member); },                           \
+          [](OdometryConfig& c, const std::string& v) { c.member = toNumber(key, v); } \
+    }                                                                                  \
+  }
+#define CFEAR_INT(key, member)                                                      \
+  {                                                                                 \
+    key, {                                                                          \
+      [](const OdometryConfig& c) { return std::to_string(c.member); },             \
+          [](OdometryConfig& c, const std::string& v) { c.member = toInt(key, v); } \
+    }                                                                               \
+  }
+#define CFEAR_BOOL(key, member)                                                         \
+  {                                                                                     \
+    key, {                                                                              \
+      [](const OdometryConfig& c) { return std::string(c.member ? "true" : "false"); }, \
+          [](OdometryConfig& c, const std::string& v) { c.member = toBool(key, v); }    \
+    }                                                                                   \
+  }
   static const std::map<std::string, Field> kFields = {
-      {"preset", {[](const OdometryConfig& c) { return c.preset; }, [](OdometryConfig& c, const std::string& v) { c.preset = v; }}},
+      {"preset",
+       {[](const OdometryConfig& c) { return c.preset; },
+        [](OdometryConfig& c, const std::string& v) { c.preset = v; }}},
       CFEAR_INT("k", filter.k),
       CFEAR_NUM("z_min", filter.z_min),
       CFEAR_NUM("min_distance_m", filter.min_distance_m),
@@ -92,10 +112,16 @@ const std::map<std::string, Field>& fields() {
       CFEAR_NUM("grid_resolution_m", features.resolution_m),
       CFEAR_INT("min_points_per_cell", features.min_points),
       CFEAR_BOOL("intensity_weighting", features.intensity_weighting),
-      {"cost", {[](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
-                [](OdometryConfig& c, const std::string& v) { c.registration.cost = costTypeFromName(v); }}},
-      {"loss", {[](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
-                [](OdometryConfig& c, const std::string& v) { c.registration.loss = lossTypeFromName(v); }}},
+      {"cost",
+       {[](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
+        [](OdometryConfig& c, const std::string& v) {
+          c.registration.cost = costTypeFromName(v);
+        }}},
+      {"loss",
+       {[](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
+        [](OdometryConfig& c, const std::string& v) {
+          c.registration.loss = lossTypeFromName(v);
+        }}},
       CFEAR_NUM("loss_scale", registration.loss_scale),
       CFEAR_BOOL("coarse_to_fine", registration.coarse_to_fine),
       CFEAR_BOOL("similarity_weights", registration.similarity_weights),

@@ -17,7 +17,8 @@ std::vector<OxfordOdometryRow> readOxfordRadarOdometry(const std::string& csv_pa
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const auto f = detail::splitFields(lines[i], ',');
-    if (f.size() != 10) failAt(csv_path, i, "expected 10 fields, found " + std::to_string(f.size()));
+    if (f.size() != 10)
+      failAt(csv_path, i, "expected 10 fields, found " + std::to_string(f.size()));
     OxfordOdometryRow r;
     double* values[] = {&r.x, &r.y, &r.z, &r.roll, &r.pitch, &r.yaw};
     bool ok = detail::parseInt64(f[0], r.source_timestamp_us) &&

@@ -21,17 +21,20 @@ class OxfordSequence : public ScanSequence {
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const auto first = lines[i].find_first_not_of(" \t");
       if (first == std::string::npos) continue;
-      const std::string token = lines[i].substr(first, lines[i].find_first_of(" \t", first) - first);
+      const std::string token =
+          lines[i].substr(first, lines[i].find_first_of(" \t", first) - first);
       std::int64_t stamp = 0;
       if (!detail::parseInt64(token, stamp))
         detail::failAt(list_path, i, "'" + token + "' is not a timestamp");
       if (!entries_.empty() && stamp <= entries_.back().name_stamp_us)
-        detail::failAt(list_path, i,
-                       std::string(stamp == entries_.back().name_stamp_us ? "duplicate" : "non-monotonic") +
-                           " timestamp " + token + " (previous " + entries_.back().name + ")");
+        detail::failAt(
+            list_path, i,
+            std::string(stamp == entries_.back().name_stamp_us ? "duplicate" : "non-monotonic") +
+                " timestamp " + token + " (previous " + entries_.back().name + ")");
       const std::string path = folder + "/radar/" + token + ".png";
       if (!detail::isFile(path))
-        detail::failAt(list_path, i, "scan " + token + " is listed but radar/" + token + ".png is missing");
+        detail::failAt(list_path, i,
+                       "scan " + token + " is listed but radar/" + token + ".png is missing");
       entries_.push_back({path, token, stamp});
     }
     const std::string gt_path = folder + "/gt/radar_odometry.csv";
@@ -47,7 +50,8 @@ class OxfordSequence : public ScanSequence {
     const ScanEntry& e = entry(i);
     PolarScan scan = decodeOxfordScan(e.path, options_.range_resolution_m);
     if (scan.azimuth_time_us.front() != e.name_stamp_us)
-      throw Error(e.path, "first azimuth timestamp " + std::to_string(scan.azimuth_time_us.front()) +
+      throw Error(e.path, "first azimuth timestamp " +
+                              std::to_string(scan.azimuth_time_us.front()) +
                               " does not match the file name (Oxford names scans by it)");
     return scan;
   }

@@ -13,7 +13,8 @@ namespace cfear::detail {
 
 namespace {
 std::uint32_t bigEndian32(const unsigned char* p) {
-  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         p[3];
 }
 }  // namespace
 
@@ -30,7 +31,8 @@ cv::Mat readPngChecked(const std::string& path) {
   std::size_t pos = 8;
   bool ended = false;
   while (!ended) {
-    if (pos + 12 > bytes.size()) throw Error(path, "not a readable PNG image (truncated: no end marker)");
+    if (pos + 12 > bytes.size())
+      throw Error(path, "not a readable PNG image (truncated: no end marker)");
     const std::uint32_t length = bigEndian32(&bytes[pos]);
     if (length > bytes.size() - pos - 12)
       throw Error(path, "not a readable PNG image (truncated inside a chunk)");

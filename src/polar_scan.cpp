@@ -15,7 +15,8 @@ int PolarScan::firstBinAtRange(double min_range_m) const {
 
 double PolarScan::sweepDuration_s() const {
   if (num_azimuths < 2) return 0.0;
-  const double first_to_last = 1e-6 * static_cast<double>(azimuth_time_us.back() - azimuth_time_us.front());
+  const double first_to_last =
+      1e-6 * static_cast<double>(azimuth_time_us.back() - azimuth_time_us.front());
   return first_to_last * num_azimuths / (num_azimuths - 1);
 }
 

@@ -43,9 +43,9 @@ Eigen::Matrix4d rigidInverse(const Eigen::Matrix4d& pose) {
 double pathLength_m(const Trajectory& trajectory) {
   double length = 0.0;
   for (std::size_t i = 1; i < trajectory.size(); ++i)
-    length += (trajectory[i].pose.topRightCorner<3, 1>() -
-               trajectory[i - 1].pose.topRightCorner<3, 1>())
-                  .norm();
+    length +=
+        (trajectory[i].pose.topRightCorner<3, 1>() - trajectory[i - 1].pose.topRightCorner<3, 1>())
+            .norm();
   return length;
 }
 

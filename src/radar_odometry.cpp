@@ -14,12 +14,16 @@ namespace cfear {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 Eigen::Matrix4d toMatrix(const Planar& p) { return planarPose(p.x_m, p.y_m, p.yaw_rad); }
 
 // Motion between two poses, expressed in the first one's frame.
-Planar between(const Planar& a, const Planar& b) { return toPlanar(rigidInverse(toMatrix(a)) * toMatrix(b)); }
+Planar between(const Planar& a, const Planar& b) {
+  return toPlanar(rigidInverse(toMatrix(a)) * toMatrix(b));
+}
 
 Planar scaled(const Planar& m, double f) { return {m.x_m * f, m.y_m * f, m.yaw_rad * f}; }
 
@@ -53,9 +57,11 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   ScanReport report;
   report.timestamp_us = scan.timestamp_us;
   if (!trajectory_.empty() && scan.timestamp_us <= trajectory_.back().timestamp_us)
-    throw Error(scan.name, "scan timestamp " + std::to_string(scan.timestamp_us) + " does not increase (previous " +
+    throw Error(scan.name, "scan timestamp " + std::to_string(scan.timestamp_us) +
+                               " does not increase (previous " +
                                std::to_string(trajectory_.back().timestamp_us) + ")");
-  const double dt = trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
+  const double dt =
+      trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
 
   auto t0 = Clock::now();
   // A matcher may have kept the last cloud as a keyframe: then this scan needs a fresh one,
@@ -67,7 +73,8 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
 
   // Step 2: the previous motion, scaled to one sweep, undistorts the scan to mid-sweep.
   t0 = Clock::now();
-  if (config_.motion_compensation) compensateMotion(*s.points, scaled(s.velocity, scan.sweepDuration_s()), scan.sweepDuration_s());
+  if (config_.motion_compensation)
+    compensateMotion(*s.points, scaled(s.velocity, scan.sweepDuration_s()), scan.sweepDuration_s());
   report.compensation_ms = msSince(t0);
 
   t0 = Clock::now();
@@ -131,9 +138,10 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   // constrains, and without new keyframes the map would be left behind.
   const bool usable = !report.fallback || report.reason == StopReason::kDegenerate;
   if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
-                           std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
+                 std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
     s.matcher->addKeyframe(current, pose);
-    if (static_cast<int>(s.matcher->keyframeCount()) > config_.keyframes) s.matcher->removeOldestKeyframe();
+    if (static_cast<int>(s.matcher->keyframeCount()) > config_.keyframes)
+      s.matcher->removeOldestKeyframe();
     s.last_keyframe = pose;
     report.keyframe = true;
     addToMap(pose);

@@ -10,30 +10,42 @@ namespace cfear {
 
 std::string costTypeName(CostType c) {
   switch (c) {
-    case CostType::kP2P: return "p2p";
-    case CostType::kP2L: return "p2l";
-    case CostType::kP2D: return "p2d";
+    case CostType::kP2P:
+      return "p2p";
+    case CostType::kP2L:
+      return "p2l";
+    case CostType::kP2D:
+      return "p2d";
   }
   return "p2d";
 }
 
 std::string lossTypeName(LossType l) {
   switch (l) {
-    case LossType::kNone: return "none";
-    case LossType::kHuber: return "huber";
-    case LossType::kCauchy: return "cauchy";
+    case LossType::kNone:
+      return "none";
+    case LossType::kHuber:
+      return "huber";
+    case LossType::kCauchy:
+      return "cauchy";
   }
   return "none";
 }
 
 std::string stopReasonName(StopReason r) {
   switch (r) {
-    case StopReason::kNotRun: return "not run";
-    case StopReason::kConverged: return "converged";
-    case StopReason::kIterationLimit: return "iteration limit";
-    case StopReason::kTooFewCorrespondences: return "too few correspondences";
-    case StopReason::kDegenerate: return "degenerate geometry";
-    case StopReason::kInvalidInput: return "invalid input";
+    case StopReason::kNotRun:
+      return "not run";
+    case StopReason::kConverged:
+      return "converged";
+    case StopReason::kIterationLimit:
+      return "iteration limit";
+    case StopReason::kTooFewCorrespondences:
+      return "too few correspondences";
+    case StopReason::kDegenerate:
+      return "degenerate geometry";
+    case StopReason::kInvalidInput:
+      return "invalid input";
   }
   return "not run";
 }
@@ -76,9 +88,12 @@ struct Loss {
   double rho(double s) const {
     const double a2 = scale * scale;
     switch (type) {
-      case LossType::kHuber: return s <= a2 ? s : 2.0 * scale * std::sqrt(s) - a2;
-      case LossType::kCauchy: return a2 * std::log1p(s / a2);
-      case LossType::kNone: break;
+      case LossType::kHuber:
+        return s <= a2 ? s : 2.0 * scale * std::sqrt(s) - a2;
+      case LossType::kCauchy:
+        return a2 * std::log1p(s / a2);
+      case LossType::kNone:
+        break;
     }
     return s;
   }
@@ -86,9 +101,12 @@ struct Loss {
   double drho(double s) const {
     const double a2 = scale * scale;
     switch (type) {
-      case LossType::kHuber: return s <= a2 ? 1.0 : scale / std::sqrt(s);
-      case LossType::kCauchy: return 1.0 / (1.0 + s / a2);
-      case LossType::kNone: break;
+      case LossType::kHuber:
+        return s <= a2 ? 1.0 : scale / std::sqrt(s);
+      case LossType::kCauchy:
+        return 1.0 / (1.0 + s / a2);
+      case LossType::kNone:
+        break;
     }
     return 1.0;
   }
@@ -102,7 +120,8 @@ struct Problem {
   // Cost 1/2 sum w rho(s) and, if asked, the Gauss-Newton normal equations.
   double evaluate(const Eigen::Vector3d& x, Eigen::Matrix3d* H, Eigen::Vector3d* g) const {
     const Eigen::Matrix2d R = rotation(x(2));
-    const Eigen::Matrix2d dR = (Eigen::Matrix2d() << -R(1, 0), -R(0, 0), R(0, 0), -R(1, 0)).finished();  // dR/dyaw
+    const Eigen::Matrix2d dR =
+        (Eigen::Matrix2d() << -R(1, 0), -R(0, 0), R(0, 0), -R(1, 0)).finished();  // dR/dyaw
     double total = 0;
     if (H) H->setZero();
     if (g) g->setZero();
@@ -139,11 +158,13 @@ struct Problem {
 }  // namespace
 
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
-                                       const std::vector<KeyframeView>& keyframes, const Planar& guess,
-                                       const RegistrationParams& params, const IterationCallback& callback) {
+                                       const std::vector<KeyframeView>& keyframes,
+                                       const Planar& guess, const RegistrationParams& params,
+                                       const IterationCallback& callback) {
   RegistrationResult result;
   result.pose = guess;
-  if (!std::isfinite(guess.x_m) || !std::isfinite(guess.y_m) || !std::isfinite(guess.yaw_rad) || keyframes.empty()) {
+  if (!std::isfinite(guess.x_m) || !std::isfinite(guess.y_m) || !std::isfinite(guess.yaw_rad) ||
+      keyframes.empty()) {
     result.reason = StopReason::kInvalidInput;
     return result;
   }
@@ -157,9 +178,11 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
     const Eigen::Matrix2d Rk = rotation(keyframes[k].pose.yaw_rad);
     const Eigen::Vector2d tk(keyframes[k].pose.x_m, keyframes[k].pose.y_m);
     for (const auto& f : *keyframes[k].features) {
-      const Eigen::Matrix2d Cw = params.regularization * Eigen::Matrix2d::Identity() + Rk * f.covariance * Rk.transpose();
+      const Eigen::Matrix2d Cw =
+          params.regularization * Eigen::Matrix2d::Identity() + Rk * f.covariance * Rk.transpose();
       world[k].push_back({Rk * f.mean + tk, Rk * f.normal,
-                          params.cost == CostType::kP2D ? Eigen::Matrix2d(Cw.inverse()) : Eigen::Matrix2d::Identity()});
+                          params.cost == CostType::kP2D ? Eigen::Matrix2d(Cw.inverse())
+                                                        : Eigen::Matrix2d::Identity()});
     }
   }
   const double cos_gate = std::cos(params.normal_gate_deg * M_PI / 180.0);
@@ -178,8 +201,10 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
     // The schedule. Coarse-to-fine: convex Huber while far from the solution, then Cauchy
     // (stronger outlier rejection) with a tighter association radius.
     const bool fine = params.coarse_to_fine && outer >= 2;
-    problem.loss.type = params.coarse_to_fine ? (fine ? LossType::kCauchy : LossType::kHuber) : params.loss;
-    const double radius = outer == 0 ? params.first_radius_m : (fine ? params.fine_radius_m : params.radius_m);
+    problem.loss.type =
+        params.coarse_to_fine ? (fine ? LossType::kCauchy : LossType::kHuber) : params.loss;
+    const double radius =
+        outer == 0 ? params.first_radius_m : (fine ? params.fine_radius_m : params.radius_m);
 
     // Association: each source feature to its nearest feature in each keyframe.
     const Eigen::Matrix2d R = rotation(x(2));
@@ -191,7 +216,8 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
       const Eigen::Vector2d n_w = R * source[i].normal;
       for (std::size_t k = 0; k < keyframes.size(); ++k) {
         const Eigen::Matrix2d RkT = rotation(-keyframes[k].pose.yaw_rad);
-        const Eigen::Vector2d q = RkT * (mu_w - Eigen::Vector2d(keyframes[k].pose.x_m, keyframes[k].pose.y_m));
+        const Eigen::Vector2d q =
+            RkT * (mu_w - Eigen::Vector2d(keyframes[k].pose.x_m, keyframes[k].pose.y_m));
         int j = -1;
         float d2 = 0;
         if (!keyframes[k].index->nearestWithin(static_cast<float>(q.x()), static_cast<float>(q.y()),
@@ -201,10 +227,11 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
         const double alignment = n_w.dot(t.normal);
         if (alignment <= cos_gate) continue;
         const SurfaceFeature& tf = (*keyframes[k].features)[j];
-        const double w = params.similarity_weights ? similarity(source[i].num_points, tf.num_points) +
-                                                         std::max(alignment, 0.0) +
-                                                         similarity(source[i].planarity, tf.planarity)
-                                                   : 1.0;
+        const double w = params.similarity_weights
+                             ? similarity(source[i].num_points, tf.num_points) +
+                                   std::max(alignment, 0.0) +
+                                   similarity(source[i].planarity, tf.planarity)
+                             : 1.0;
         problem.terms.push_back({source[i].mean, t.mean, t.normal, t.information, w});
         matches.push_back({static_cast<int>(i), static_cast<int>(k), j});
         normal_scatter += t.normal * t.normal.transpose();

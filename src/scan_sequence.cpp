@@ -21,10 +21,14 @@ DatasetKind datasetKindFromName(const std::string& name) {
 
 std::string datasetKindName(DatasetKind kind) {
   switch (kind) {
-    case DatasetKind::kAuto: return "auto";
-    case DatasetKind::kOxford: return "oxford";
-    case DatasetKind::kBoreas: return "boreas";
-    case DatasetKind::kMulran: return "mulran";
+    case DatasetKind::kAuto:
+      return "auto";
+    case DatasetKind::kOxford:
+      return "oxford";
+    case DatasetKind::kBoreas:
+      return "boreas";
+    case DatasetKind::kMulran:
+      return "mulran";
   }
   return "auto";
 }
@@ -86,10 +90,17 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, Datase
   if (kind == DatasetKind::kAuto) kind = detectDatasetKind(folder);
   std::unique_ptr<ScanSequence> sequence;
   switch (kind) {
-    case DatasetKind::kOxford: sequence = openOxfordSequence(folder, options); break;
-    case DatasetKind::kBoreas: sequence = openBoreasSequence(folder, options); break;
-    case DatasetKind::kMulran: sequence = openMulranSequence(folder, options); break;
-    case DatasetKind::kAuto: break;
+    case DatasetKind::kOxford:
+      sequence = openOxfordSequence(folder, options);
+      break;
+    case DatasetKind::kBoreas:
+      sequence = openBoreasSequence(folder, options);
+      break;
+    case DatasetKind::kMulran:
+      sequence = openMulranSequence(folder, options);
+      break;
+    case DatasetKind::kAuto:
+      break;
   }
   if (!sequence || sequence->size() == 0)
     throw Error(folder, "no radar scans found in the " + datasetKindName(kind) + " layout");

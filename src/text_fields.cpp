@@ -14,7 +14,8 @@ std::vector<std::string> splitFields(const std::string& line, char delimiter) {
   std::size_t start = 0;
   while (true) {
     const std::size_t end = line.find(delimiter, start);
-    std::string field = line.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    std::string field =
+        line.substr(start, end == std::string::npos ? std::string::npos : end - start);
     const auto first = field.find_first_not_of(" \t");
     const auto last = field.find_last_not_of(" \t\r");
     fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));

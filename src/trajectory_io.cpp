@@ -21,9 +21,12 @@ TrajectoryFormat trajectoryFormatFromName(const std::string& name) {
 
 std::string trajectoryFormatName(TrajectoryFormat format) {
   switch (format) {
-    case TrajectoryFormat::kKitti: return "kitti";
-    case TrajectoryFormat::kTum: return "tum";
-    case TrajectoryFormat::kBoreas: return "boreas";
+    case TrajectoryFormat::kKitti:
+      return "kitti";
+    case TrajectoryFormat::kTum:
+      return "tum";
+    case TrajectoryFormat::kBoreas:
+      return "boreas";
   }
   return "kitti";
 }
@@ -95,13 +98,17 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
           break;
         case TrajectoryFormat::kBoreas:
           out << p.timestamp_us << ' ';
-          putTopRows(out, Eigen::Matrix4d(p.pose.inverse()));  // general inverse: exact for rounded rotations too
+          putTopRows(out,
+                     Eigen::Matrix4d(
+                         p.pose.inverse()));  // general inverse: exact for rounded rotations too
           break;
         case TrajectoryFormat::kTum: {
           // Seconds with 6 decimals keep the microseconds exactly.
           char stamp[40];
-          const long long us = p.timestamp_us < 0 ? -static_cast<long long>(p.timestamp_us) : p.timestamp_us;
-          std::snprintf(stamp, sizeof stamp, "%s%lld.%06lld", p.timestamp_us < 0 ? "-" : "", us / 1000000, us % 1000000);
+          const long long us =
+              p.timestamp_us < 0 ? -static_cast<long long>(p.timestamp_us) : p.timestamp_us;
+          std::snprintf(stamp, sizeof stamp, "%s%lld.%06lld", p.timestamp_us < 0 ? "-" : "",
+                        us / 1000000, us % 1000000);
           out << stamp;
           const Eigen::Quaterniond q(Eigen::Matrix3d(p.pose.topLeftCorner<3, 3>()));
           for (double v : {p.pose(0, 3), p.pose(1, 3), p.pose(2, 3), q.x(), q.y(), q.z(), q.w()}) {

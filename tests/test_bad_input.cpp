@@ -39,7 +39,8 @@ struct OxfordCopy {
   }
 };
 
-void expectError(const std::function<void()>& f, const std::string& where, const std::string& what) {
+void expectError(const std::function<void()>& f, const std::string& where,
+                 const std::string& what) {
   try {
     f();
     FAIL() << "no error; expected '" << what << "'";
@@ -60,7 +61,8 @@ void expectConvertFails(const std::string& args, const std::string& what, const 
   if (!out.empty()) {
     EXPECT_FALSE(fs::exists(out)) << "partial output left at " << out;
     for (const auto& e : fs::directory_iterator(out.parent_path()))
-      EXPECT_EQ(e.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos);
+      EXPECT_EQ(e.path().filename().string().find(out.filename().string() + ".partial"),
+                std::string::npos);
   }
 }
 
@@ -90,7 +92,8 @@ TEST_F(BadOxford, CorruptPng) {
   expectError([&] { cfear::decodeOxfordScan(copy.scan(1).string()); }, copy.scan(1).string(),
               "corrupt: CRC mismatch in chunk IDAT");
   std::ofstream(victim, std::ios::binary) << "this is not a png at all";
-  expectError([&] { cfear::decodeOxfordScan(victim.string()); }, victim.string(), "not a readable PNG image (no PNG signature)");
+  expectError([&] { cfear::decodeOxfordScan(victim.string()); }, victim.string(),
+              "not a readable PNG image (no PNG signature)");
 }
 
 TEST_F(BadOxford, PngOfTheWrongWidth) {
@@ -117,11 +120,13 @@ TEST_F(BadOxford, NonMonotonicAndDuplicateTimestamps) {
   auto swapped = lines;
   std::swap(swapped[3], swapped[4]);
   write(swapped);
-  expectError([&] { cfear::openScanSequence(copy.dir.str()); }, "radar.timestamps:5", "non-monotonic timestamp");
+  expectError([&] { cfear::openScanSequence(copy.dir.str()); }, "radar.timestamps:5",
+              "non-monotonic timestamp");
   auto duplicated = lines;
   duplicated[5] = duplicated[4];
   write(duplicated);
-  expectError([&] { cfear::openScanSequence(copy.dir.str()); }, "radar.timestamps:6", "duplicate timestamp");
+  expectError([&] { cfear::openScanSequence(copy.dir.str()); }, "radar.timestamps:6",
+              "duplicate timestamp");
   const fs::path out = copy.dir.path / "out";
   expectConvertFails(copy.dir.str() + " " + out.string(), "duplicate timestamp", out);
 }
@@ -182,7 +187,8 @@ TEST_F(BadOxford, RefusesToOverwriteWithoutForce) {
   std::ofstream(out / "keep.txt") << "mine";
   const RunResult r = runConvert(copy.dir.str() + " " + out.string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.stderr_text.find("output folder is not empty (use --force to overwrite)"), std::string::npos);
+  EXPECT_NE(r.stderr_text.find("output folder is not empty (use --force to overwrite)"),
+            std::string::npos);
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
   EXPECT_EQ(runConvert(copy.dir.str() + " " + out.string() + " --force").exit_code, 0);
   EXPECT_TRUE(fs::exists(out / "keep.txt"));

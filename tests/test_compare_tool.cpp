@@ -24,14 +24,14 @@ Result compare(const std::string& args, bool no_display = false) {
   return cfear::test::runTool("cfear_compare", args + " --quiet", no_display);
 }
 
-
 struct CsvRow {
   std::string method, setting;
   double translation = 0, rotation = 0, median_ms = 0;
   int fallbacks = 0, gross_pairs = 0;
 };
 
-// results.csv / sweep.csv: method,"setting",metric,translation,rotation,median_ms,ratio,fallbacks,gross_pairs,scans,"error"
+// results.csv / sweep.csv:
+// method,"setting",metric,translation,rotation,median_ms,ratio,fallbacks,gross_pairs,scans,"error"
 std::vector<CsvRow> readRows(const fs::path& path) {
   std::ifstream in(path);
   std::vector<CsvRow> rows;
@@ -59,14 +59,16 @@ std::vector<CsvRow> readRows(const fs::path& path) {
 TEST(CompareTool, RealOxfordScansSamePipelineReproducibleAndMeasured) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   cfear::test::TempFolder dir("cmp");
-  const std::string args = cfear::test::dataPath("oxford_tiny") + " --methods cfear-3-p2d,cfear-ctf-s10,pcl-icp,pcl-ndt --out ";
+  const std::string args = cfear::test::dataPath("oxford_tiny") +
+                           " --methods cfear-3-p2d,cfear-ctf-s10,pcl-icp,pcl-ndt --out ";
   const Result first = compare(args + (dir.path / "a").string(), true);
   ASSERT_EQ(first.code, 0) << first.err;
   const Result second = compare(args + (dir.path / "b").string() + " --no-plot");
   ASSERT_EQ(second.code, 0) << second.err;
   EXPECT_NE(first.out.find("| method | setting | error m/pair |"), std::string::npos) << first.out;
   EXPECT_TRUE(fs::exists(dir.path / "a" / "comparison.md"));
-  EXPECT_GT(fs::file_size(dir.path / "a" / "oxford_tiny" / "accuracy_vs_time.png"), 10000u);  // drawn under Xvfb
+  EXPECT_GT(fs::file_size(dir.path / "a" / "oxford_tiny" / "accuracy_vs_time.png"),
+            10000u);  // drawn under Xvfb
   EXPECT_FALSE(fs::exists(dir.path / "b" / "oxford_tiny" / "accuracy_vs_time.png"));
 
   // Reproducible: the same accuracy figures, to the last digit, in two runs.
@@ -93,18 +95,26 @@ TEST(CompareTool, RealOxfordScansSamePipelineReproducibleAndMeasured) {
 
   // The same pipeline as cfear_odometry: its trajectory for the preset is identical.
   const fs::path odo = dir.path / "odo";
-  ASSERT_EQ(cfear::test::runTool("cfear_odometry", cfear::test::dataPath("oxford_tiny") + " --quiet --preset cfear-ctf-s10 --out " + odo.string()).code, 0);
-  const auto mine = cfear::readTrajectory((dir.path / "a" / "oxford_tiny" / "cfear-ctf-s10_kitti.txt").string(),
-                                          cfear::TrajectoryFormat::kKitti);
-  const auto theirs = cfear::readTrajectory((odo / "trajectory_kitti.txt").string(), cfear::TrajectoryFormat::kKitti);
+  ASSERT_EQ(cfear::test::runTool("cfear_odometry", cfear::test::dataPath("oxford_tiny") +
+                                                       " --quiet --preset cfear-ctf-s10 --out " +
+                                                       odo.string())
+                .code,
+            0);
+  const auto mine =
+      cfear::readTrajectory((dir.path / "a" / "oxford_tiny" / "cfear-ctf-s10_kitti.txt").string(),
+                            cfear::TrajectoryFormat::kKitti);
+  const auto theirs = cfear::readTrajectory((odo / "trajectory_kitti.txt").string(),
+                                            cfear::TrajectoryFormat::kKitti);
   ASSERT_EQ(mine.size(), theirs.size());
-  for (std::size_t i = 0; i < mine.size(); ++i) EXPECT_TRUE(mine[i].pose.isApprox(theirs[i].pose, 1e-12)) << i;
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    EXPECT_TRUE(mine[i].pose.isApprox(theirs[i].pose, 1e-12)) << i;
 }
 
 TEST(CompareTool, SweepsOnTheFirstScansAndKeepsTheBestSetting) {
   cfear::test::TempFolder dir("cmpsim");
-  const Result r = compare("sim:suburban:400 --methods cfear-ctf-s10,pcl-icp --tune-scans 60 --no-plot --out " +
-                           (dir.path / "res").string());
+  const Result r =
+      compare("sim:suburban:400 --methods cfear-ctf-s10,pcl-icp --tune-scans 60 --no-plot --out " +
+              (dir.path / "res").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const fs::path folder = dir.path / "res" / "sim_suburban_400m";
   const auto sweep = readRows(folder / "sweep.csv");
@@ -116,7 +126,8 @@ TEST(CompareTool, SweepsOnTheFirstScansAndKeepsTheBestSetting) {
     if (s.translation < best->translation) best = &s;
   EXPECT_EQ(rows[1].method, "pcl-icp");
   EXPECT_EQ(rows[1].setting, best->setting);
-  EXPECT_NE(r.out.find("KITTI drift"), std::string::npos) << r.out;  // 400 m: drift, not pair errors
+  EXPECT_NE(r.out.find("KITTI drift"), std::string::npos)
+      << r.out;  // 400 m: drift, not pair errors
   EXPECT_NE(r.out.find("Sweep (first 60 scans)"), std::string::npos) << r.out;
   EXPECT_TRUE(std::isfinite(rows[0].translation));
   EXPECT_LT(rows[0].translation, 2.0);  // cfear-ctf-s10 on a simulated drive

@@ -1,10 +1,9 @@
 // cfear_convert end to end: real Oxford scans to PCD files that PCL reads back, with the
 // ground truth as a trajectory, and the simulated demo drive.
 #include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
 
 #include <filesystem>
-
-#include <pcl/io/pcd_io.h>
 
 #include "cfear/k_strongest.h"
 #include "cfear/pcl/pcd_io.h"
@@ -17,7 +16,9 @@ using cfear::test::dataPath;
 
 namespace {
 
-int runTool(const std::string& arguments) { return cfear::test::runTool("cfear_convert", arguments).code; }
+int runTool(const std::string& arguments) {
+  return cfear::test::runTool("cfear_convert", arguments).code;
+}
 
 TEST(ConvertTool, RealOxfordSequenceToPcd) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
@@ -38,11 +39,14 @@ TEST(ConvertTool, RealOxfordSequenceToPcd) {
     cfear::loadPcd(pcd.string(), cloud);
     EXPECT_EQ(cloud.size(), cfear::kStrongestBins(seq->read(i), {}).size());
   }
-  const auto gt = cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
+  const auto gt =
+      cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
   ASSERT_EQ(gt.size(), 11u);
   EXPECT_EQ(gt[1].timestamp_us, 1547131046732448);
   EXPECT_NEAR(gt[1].pose(0, 3), 2.402550, 1e-9);
-  EXPECT_EQ(cfear::readTrajectory((out / "ground_truth_kitti.txt").string(), cfear::TrajectoryFormat::kKitti).size(),
+  EXPECT_EQ(cfear::readTrajectory((out / "ground_truth_kitti.txt").string(),
+                                  cfear::TrajectoryFormat::kKitti)
+                .size(),
             11u);
   // Nothing temporary is left behind.
   for (const auto& e : fs::directory_iterator(dir.path))
@@ -62,14 +66,16 @@ TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
   float max_intensity = 0;
   for (const auto& p : cloud) max_intensity = std::max(max_intensity, p.intensity);
   EXPECT_EQ(max_intensity, 136.0f);
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 3);  // 1 pcd + 2 gt
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()),
+            3);  // 1 pcd + 2 gt
 }
 
 TEST(ConvertTool, SimulatedDemoSequence) {
   cfear::test::TempFolder dir("simulated");
   const fs::path out = dir.path / "demo";
   ASSERT_EQ(runTool("--simulate urban --length-m 100 " + out.string()), 0);
-  const auto gt = cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
+  const auto gt =
+      cfear::readTrajectory((out / "ground_truth.tum").string(), cfear::TrajectoryFormat::kTum);
   ASSERT_GT(gt.size(), 10u);
   // The drive is 100 m long; the last scan is taken within one sweep of its end.
   EXPECT_NEAR(cfear::pathLength_m(gt), 100.0, 4.0);

@@ -2,14 +2,14 @@
 // Where the real data is, and a uniform skip when it is absent (a user's fresh clone has no
 // ../shared). CFEAR_DATA_DIR in the environment overrides the compiled-in location.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace cfear::test {
 
@@ -18,7 +18,9 @@ inline std::string sharedDataDir() {
   return env && *env ? env : CFEAR_SHARED_DATA_DIR;
 }
 
-inline std::string dataPath(const std::string& relative) { return sharedDataDir() + "/" + relative; }
+inline std::string dataPath(const std::string& relative) {
+  return sharedDataDir() + "/" + relative;
+}
 
 inline bool haveData(const std::string& relative) {
   return std::filesystem::exists(dataPath(relative));
@@ -29,8 +31,9 @@ struct TempFolder {
   std::filesystem::path path;
   explicit TempFolder(const std::string& tag) {
     static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("cfear_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    path =
+        std::filesystem::temp_directory_path() /
+        ("cfear_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }
@@ -48,11 +51,12 @@ struct ToolResult {
   std::string out, err;
 };
 
-inline ToolResult runTool(const std::string& tool, const std::string& args, bool no_display = false) {
+inline ToolResult runTool(const std::string& tool, const std::string& args,
+                          bool no_display = false) {
   TempFolder log("toollog");
   const std::string o = (log.path / "out").string(), e = (log.path / "err").string();
-  const std::string cmd = std::string(no_display ? "env -u DISPLAY " : "") + CFEAR_TOOLS_DIR + "/" + tool + " " + args +
-                          " > " + o + " 2> " + e;
+  const std::string cmd = std::string(no_display ? "env -u DISPLAY " : "") + CFEAR_TOOLS_DIR + "/" +
+                          tool + " " + args + " > " + o + " 2> " + e;
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -63,9 +67,9 @@ inline ToolResult runTool(const std::string& tool, const std::string& args, bool
 
 }  // namespace cfear::test
 
-#define CFEAR_REQUIRE_DATA(relative)                                                   \
-  do {                                                                                 \
-    if (!cfear::test::haveData(relative))                                              \
-      GTEST_SKIP() << "real data not found at " << cfear::test::dataPath(relative)     \
-                   << " (place ../shared/data beside the project): skipping";          \
+#define CFEAR_REQUIRE_DATA(relative)                                               \
+  do {                                                                             \
+    if (!cfear::test::haveData(relative))                                          \
+      GTEST_SKIP() << "real data not found at " << cfear::test::dataPath(relative) \
+                   << " (place ../shared/data beside the project): skipping";      \
   } while (0)

@@ -42,7 +42,8 @@ std::vector<Eigen::Vector2d> filteredPoints(const cfear::PolarScan& scan) {
   std::vector<Eigen::Vector2d> points;
   for (const auto& kb : cfear::kStrongestBins(scan, {})) {
     const double r = scan.binRange_m(kb.bin);
-    points.emplace_back(r * std::cos(scan.azimuth_rad[kb.azimuth]), r * std::sin(scan.azimuth_rad[kb.azimuth]));
+    points.emplace_back(r * std::cos(scan.azimuth_rad[kb.azimuth]),
+                        r * std::sin(scan.azimuth_rad[kb.azimuth]));
   }
   return points;
 }
@@ -52,7 +53,8 @@ std::vector<Eigen::Vector2d> filteredPoints(const cfear::PolarScan& scan) {
 double meanNearestDistance(const std::vector<Eigen::Vector2d>& target,
                            const std::vector<Eigen::Vector2d>& source, const Eigen::Matrix4d& T) {
   auto key = [](int ix, int iy) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) | static_cast<std::uint32_t>(iy);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+           static_cast<std::uint32_t>(iy);
   };
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> grid;
   for (const auto& p : target) grid[key(std::floor(p.x()), std::floor(p.y()))].push_back(p);
@@ -120,13 +122,15 @@ TEST(BoreasSequence, FolderWithRas6FrameAndPoses) {
   EXPECT_TRUE((*seq->groundTruth())[0].pose.isApprox(Eigen::Matrix4d::Identity(), 1e-12));
 
   // A scan without a pose row is an error naming the pose file and the scan.
-  fs::copy_file(dataPath("boreas_rt_frame/test_frame.png"), dir.path / "radar" / "1733239502233835.png");
+  fs::copy_file(dataPath("boreas_rt_frame/test_frame.png"),
+                dir.path / "radar" / "1733239502233835.png");
   try {
     cfear::openScanSequence(dir.str());
     FAIL() << "missing pose row accepted";
   } catch (const cfear::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("radar_poses.csv: no pose for radar scan 1733239502233835"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("radar_poses.csv: no pose for radar scan 1733239502233835"),
+        std::string::npos)
         << e.what();
   }
 }

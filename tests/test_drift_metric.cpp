@@ -18,24 +18,30 @@ struct Oracle {
 class AuthorsEvaluation : public ::testing::TestWithParam<Oracle> {};
 
 TEST_P(AuthorsEvaluation, ReproducesResultTxt) {
-  const std::string base = std::string("cfear_eval_oracle/") + GetParam().dataset + "_cfear-3-p2d_job1/";
+  const std::string base =
+      std::string("cfear_eval_oracle/") + GetParam().dataset + "_cfear-3-p2d_job1/";
   CFEAR_REQUIRE_DATA(base + "est/01.txt");
-  const auto gt = cfear::readTrajectory(cfear::test::dataPath(base + "gt/01.txt"), cfear::TrajectoryFormat::kKitti);
-  const auto est = cfear::readTrajectory(cfear::test::dataPath(base + "est/01.txt"), cfear::TrajectoryFormat::kKitti);
+  const auto gt = cfear::readTrajectory(cfear::test::dataPath(base + "gt/01.txt"),
+                                        cfear::TrajectoryFormat::kKitti);
+  const auto est = cfear::readTrajectory(cfear::test::dataPath(base + "est/01.txt"),
+                                         cfear::TrajectoryFormat::kKitti);
   const auto drift = cfear::kittiDrift(gt, est);
   // Within 0.5 % relative of the authors' figures (in practice equal to all printed digits).
-  EXPECT_NEAR(drift.translation_percent, GetParam().translation_percent, 0.005 * GetParam().translation_percent);
-  EXPECT_NEAR(drift.rotation_deg_per_100m, GetParam().rotation_deg_per_100m, 0.005 * GetParam().rotation_deg_per_100m);
+  EXPECT_NEAR(drift.translation_percent, GetParam().translation_percent,
+              0.005 * GetParam().translation_percent);
+  EXPECT_NEAR(drift.rotation_deg_per_100m, GetParam().rotation_deg_per_100m,
+              0.005 * GetParam().rotation_deg_per_100m);
   const auto errors = cfear::trajectoryErrors(gt, est);
   EXPECT_NEAR(errors.ate_rmse_m, GetParam().ate_m, 0.005 * GetParam().ate_m);
   EXPECT_NEAR(errors.rpe_mean_m, GetParam().rpe_m, 0.005 * GetParam().rpe_m);
   EXPECT_NEAR(errors.rpe_mean_deg, GetParam().rpe_deg, 0.005 * GetParam().rpe_deg);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeDatasets, AuthorsEvaluation,
-                         ::testing::Values(Oracle{"oxford", 1.17769, 0.43857, 48.06191, 0.04878, 0.67538},
-                                           Oracle{"mulran", 0.96944, 0.40891, 6.60255, 0.05766, 0.76448},
-                                           Oracle{"boreas", 0.79502, 0.34901, 158.41470, 0.08449, 0.77505}));
+INSTANTIATE_TEST_SUITE_P(
+    ThreeDatasets, AuthorsEvaluation,
+    ::testing::Values(Oracle{"oxford", 1.17769, 0.43857, 48.06191, 0.04878, 0.67538},
+                      Oracle{"mulran", 0.96944, 0.40891, 6.60255, 0.05766, 0.76448},
+                      Oracle{"boreas", 0.79502, 0.34901, 158.41470, 0.08449, 0.77505}));
 
 TEST(DriftMetric, KnownAnswers) {
   // A straight 1 km drive sampled every 0.1 m; the estimate is 1 % too long: 1 % drift. (A
@@ -51,7 +57,8 @@ TEST(DriftMetric, KnownAnswers) {
   EXPECT_NEAR(d.translation_percent, 1.0, 1e-3);
   EXPECT_NEAR(d.rotation_deg_per_100m, 0.0, 1e-9);
   // A path shorter than 100 m has no segment: no figure rather than 0 %.
-  const cfear::Trajectory short_gt(gt.begin(), gt.begin() + 500), short_est(est.begin(), est.begin() + 500);
+  const cfear::Trajectory short_gt(gt.begin(), gt.begin() + 500),
+      short_est(est.begin(), est.begin() + 500);
   EXPECT_TRUE(cfear::kittiDrift(short_gt, short_est).segments.empty());
   EXPECT_THROW(cfear::kittiDrift(gt, short_est), cfear::Error);
 }

@@ -21,8 +21,8 @@ TEST(EvalTool, ReproducesTheAuthorsOxfordFigures) {
   CFEAR_REQUIRE_DATA(kOxford);
   cfear::test::TempFolder dir("eval");
   const std::string csv = (dir.path / "r.csv").string();
-  const Result r = evaluate("--gt " + cfear::test::dataPath(kOxford + "/gt") + " --est " + cfear::test::dataPath(kOxford + "/est") +
-                            " --csv " + csv);
+  const Result r = evaluate("--gt " + cfear::test::dataPath(kOxford + "/gt") + " --est " +
+                            cfear::test::dataPath(kOxford + "/est") + " --csv " + csv);
   ASSERT_EQ(r.code, 0) << r.err;
   // result.txt: Trans.err.(%) 1.17769, Rot.err.(deg/100m) 0.43857, ATE 48.06191 m.
   EXPECT_NE(r.out.find("| 01 | 8617 |"), std::string::npos) << r.out;
@@ -32,8 +32,9 @@ TEST(EvalTool, ReproducesTheAuthorsOxfordFigures) {
   std::getline(in, header);
   EXPECT_EQ(header.rfind("sequence,poses,path_m,segments,translation_percent", 0), 0u);
   // The Boreas protocol (every 4th frame, 2-D) gives a figure of the same size.
-  const Result b = evaluate("--protocol boreas --gt " + cfear::test::dataPath(kOxford + "/gt/01.txt") + " --est " +
-                            cfear::test::dataPath(kOxford + "/est/01.txt"));
+  const Result b =
+      evaluate("--protocol boreas --gt " + cfear::test::dataPath(kOxford + "/gt/01.txt") +
+               " --est " + cfear::test::dataPath(kOxford + "/est/01.txt"));
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_NE(b.out.find("mean of sequences"), std::string::npos);
 }
@@ -41,8 +42,10 @@ TEST(EvalTool, ReproducesTheAuthorsOxfordFigures) {
 TEST(EvalTool, PairsByTimestamp) {
   CFEAR_REQUIRE_DATA(kOxford);
   cfear::test::TempFolder dir("evaltime");
-  auto gt = cfear::readTrajectory(cfear::test::dataPath(kOxford + "/gt/01.txt"), cfear::TrajectoryFormat::kKitti);
-  auto est = cfear::readTrajectory(cfear::test::dataPath(kOxford + "/est/01.txt"), cfear::TrajectoryFormat::kKitti);
+  auto gt = cfear::readTrajectory(cfear::test::dataPath(kOxford + "/gt/01.txt"),
+                                  cfear::TrajectoryFormat::kKitti);
+  auto est = cfear::readTrajectory(cfear::test::dataPath(kOxford + "/est/01.txt"),
+                                   cfear::TrajectoryFormat::kKitti);
   for (std::size_t i = 0; i < gt.size(); ++i) {
     gt[i].timestamp_us = 100000000 + 250000 * static_cast<std::int64_t>(i);
     est[i].timestamp_us = gt[i].timestamp_us + 300;  // e.g. mid-sweep against file stamps
@@ -53,9 +56,11 @@ TEST(EvalTool, PairsByTimestamp) {
   longer_gt.insert(longer_gt.end(), gt.begin(), gt.end());
   // The Boreas format keeps the files' rounded (non-orthonormal) rotations exactly; TUM's
   // quaternions would orthonormalise them and shift the rotation error by 5 %.
-  cfear::writeTrajectory((dir.path / "gt.txt").string(), longer_gt, cfear::TrajectoryFormat::kBoreas);
+  cfear::writeTrajectory((dir.path / "gt.txt").string(), longer_gt,
+                         cfear::TrajectoryFormat::kBoreas);
   cfear::writeTrajectory((dir.path / "est.txt").string(), est, cfear::TrajectoryFormat::kBoreas);
-  const Result r = evaluate("--gt " + (dir.path / "gt.txt").string() + " --est " + (dir.path / "est.txt").string());
+  const Result r = evaluate("--gt " + (dir.path / "gt.txt").string() + " --est " +
+                            (dir.path / "est.txt").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("| 1.1777 | 0.4386 |"), std::string::npos) << r.out;
 }
@@ -66,9 +71,11 @@ TEST(EvalTool, BadInputIsOneErrorLine) {
   const std::string gt = cfear::test::dataPath(kOxford + "/gt/01.txt");
   auto poses = cfear::readTrajectory(gt, cfear::TrajectoryFormat::kKitti);
   const std::string shorter = (dir.path / "short.txt").string();
-  cfear::writeTrajectory(shorter, cfear::Trajectory(poses.begin(), poses.begin() + 500), cfear::TrajectoryFormat::kKitti);
+  cfear::writeTrajectory(shorter, cfear::Trajectory(poses.begin(), poses.begin() + 500),
+                         cfear::TrajectoryFormat::kKitti);
   const std::string tiny = (dir.path / "tiny.txt").string();  // 10 poses: a few metres
-  cfear::writeTrajectory(tiny, cfear::Trajectory(poses.begin(), poses.begin() + 10), cfear::TrajectoryFormat::kKitti);
+  cfear::writeTrajectory(tiny, cfear::Trajectory(poses.begin(), poses.begin() + 10),
+                         cfear::TrajectoryFormat::kKitti);
   const std::string nan = (dir.path / "nan.txt").string();
   std::ofstream(nan) << "1 0 0 nan 0 1 0 0 0 0 1 0\n";
   cfear::Trajectory a, b;
@@ -83,7 +90,8 @@ TEST(EvalTool, BadInputIsOneErrorLine) {
            {"--gt " + gt + " --est " + shorter, "500 poses but the ground truth"},
            {"--gt " + tiny + " --est " + tiny, "no drift segment: the ground-truth path is"},
            {"--gt " + gt + " --est " + nan, "nan.txt:1: 'nan' is not a finite number"},
-           {"--gt " + gt + " --est " + (dir.path / "none.txt").string(), "none.txt: trajectory file not found"},
+           {"--gt " + gt + " --est " + (dir.path / "none.txt").string(),
+            "none.txt: trajectory file not found"},
            {"--gt " + ta + " --est " + tb, "has no ground-truth pose within"},
            {"--gt " + gt + " --est " + gt + " --protocol euroc", "unknown protocol 'euroc'"},
            {"--est " + gt, "expected --gt and --est"},

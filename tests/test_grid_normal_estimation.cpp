@@ -2,10 +2,10 @@
 // against a brute-force recomputation on the real Oxford scans, and the PCD round trip of
 // the surface-point type.
 #include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <pcl/io/pcd_io.h>
 
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/radar_k_strongest.h"
@@ -39,7 +39,8 @@ pcl::PointCloud<cfear::PointSurface> features(const Cloud::Ptr& cloud, bool weig
 TEST(GridNormalEstimation, WallGivesANormalFacingTheSensor) {
   // A wall 5 m to the left of the sensor, slightly rough: one orientation, normal -y.
   Cloud::Ptr cloud(new Cloud);
-  for (int i = 0; i < 40; ++i) cloud->push_back(radarPoint(-1.0f + 0.05f * i, 5.0f + 0.02f * (i % 3), 90));
+  for (int i = 0; i < 40; ++i)
+    cloud->push_back(radarPoint(-1.0f + 0.05f * i, 5.0f + 0.02f * (i % 3), 90));
   const auto out = features(cloud);
   ASSERT_GE(out.size(), 1u);
   for (const auto& f : out) {
@@ -60,7 +61,8 @@ TEST(GridNormalEstimation, AppliesTheValidityRules) {
   for (int i = 0; i < 10; ++i) collinear->push_back(radarPoint(10.0f + 0.2f * i, 2.0f, 90));
   EXPECT_TRUE(features(collinear).empty());
   Cloud::Ptr weightless(new Cloud);  // all at the offset 60: weights are all zero
-  for (int i = 0; i < 10; ++i) weightless->push_back(radarPoint(10.0f + 0.2f * i, 2.0f + 0.1f * (i % 3), 60));
+  for (int i = 0; i < 10; ++i)
+    weightless->push_back(radarPoint(10.0f + 0.2f * i, 2.0f + 0.1f * (i % 3), 60));
   EXPECT_TRUE(features(weightless).empty());
   EXPECT_FALSE(features(weightless, /*weighting=*/false).empty());
   Cloud::Ptr empty(new Cloud);

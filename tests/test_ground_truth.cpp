@@ -23,17 +23,19 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kData = CFEAR_SHARED_DATA_DIR;
-const std::string kOxfordFullCsv = kData + "/oxford_trajectory_gt/2019-01-10-11-46-21_radar_odometry.csv";
-const std::string kOxfordFullStamps = kData + "/oxford_trajectory_gt/2019-01-10-11-46-21_radar.timestamps";
+const std::string kOxfordFullCsv =
+    kData + "/oxford_trajectory_gt/2019-01-10-11-46-21_radar_odometry.csv";
+const std::string kOxfordFullStamps =
+    kData + "/oxford_trajectory_gt/2019-01-10-11-46-21_radar.timestamps";
 const std::string kTinyCsv = kData + "/oxford_tiny/gt/radar_odometry.csv";
 const std::string kTinyStamps = kData + "/oxford_tiny/radar.timestamps";
 const std::string kBoreasCsv = kData + "/boreas_gt/boreas-2021-09-02-11-42_radar_poses.csv";
 
 // A user's fresh clone has no ../shared: skip visibly rather than pass silently.
-#define REQUIRE_SHARED_DATA()                                                          \
-  do {                                                                                 \
-    if (!fs::is_directory(kData))                                                      \
-      GTEST_SKIP() << "shared data not found at " << kData << ": skipping";            \
+#define REQUIRE_SHARED_DATA()                                               \
+  do {                                                                      \
+    if (!fs::is_directory(kData))                                           \
+      GTEST_SKIP() << "shared data not found at " << kData << ": skipping"; \
   } while (0)
 
 // First column of an Oxford radar.timestamps file ("<us> <valid>").
@@ -52,13 +54,15 @@ Eigen::Matrix4d relative(const cfear::Trajectory& t, std::size_t k) {
   return cfear::rigidInverse(t[k - 1].pose) * t[k].pose;
 }
 
-void expectErrorContaining(const std::function<void()>& f, const std::vector<std::string>& needles) {
+void expectErrorContaining(const std::function<void()>& f,
+                           const std::vector<std::string>& needles) {
   try {
     f();
     ADD_FAILURE() << "no exception";
   } catch (const cfear::Error& e) {
     for (const auto& n : needles)
-      EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << "'" << e.what() << "' lacks '" << n << "'";
+      EXPECT_NE(std::string(e.what()).find(n), std::string::npos)
+          << "'" << e.what() << "' lacks '" << n << "'";
   }
 }
 
@@ -68,7 +72,10 @@ struct TempFolder {
                   ("cfear_gt_" + std::to_string(::getpid()) + "_" +
                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempFolder() { fs::remove_all(path), fs::create_directories(path); }
-  ~TempFolder() { std::error_code ec; fs::remove_all(path, ec); }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
 };
 
 }  // namespace
@@ -137,7 +144,9 @@ TEST(OxfordGroundTruth, MissingRowThrowsNamingBothScans) {
   ASSERT_EQ(scans.size(), 11u);
   const auto n = rows.size();
   rows.erase(std::remove_if(rows.begin(), rows.end(),
-                            [&](const cfear::OxfordOdometryRow& r) { return r.source_radar_timestamp_us == scans[5]; }),
+                            [&](const cfear::OxfordOdometryRow& r) {
+                              return r.source_radar_timestamp_us == scans[5];
+                            }),
              rows.end());
   ASSERT_EQ(rows.size(), n - 1);
   expectErrorContaining([&] { cfear::chainOxfordRadarOdometry(rows, scans, kTinyCsv); },
@@ -198,7 +207,8 @@ TEST(BoreasGroundTruth, PlanarTrajectoryOfTheRealSequence) {
   // altitude changes account for well under 1%).
   double enu_length = 0;
   for (std::size_t k = 1; k < rows.size(); ++k)
-    enu_length += std::hypot(rows[k].easting - rows[k - 1].easting, rows[k].northing - rows[k - 1].northing);
+    enu_length +=
+        std::hypot(rows[k].easting - rows[k - 1].easting, rows[k].northing - rows[k - 1].northing);
   EXPECT_GT(enu_length, 100.0);
   EXPECT_NEAR(cfear::pathLength_m(poses), enu_length, 0.01 * enu_length);
 }
@@ -207,7 +217,8 @@ TEST(BoreasGroundTruth, StampWithoutRowThrows) {
   REQUIRE_SHARED_DATA();
   const auto rows = cfear::readBoreasRadarPoses(kBoreasCsv);
   ASSERT_GT(rows.size(), 10u);
-  for (std::int64_t bad : {rows[5].gps_time_us + 1, rows.front().gps_time_us - 1, rows.back().gps_time_us + 1}) {
+  for (std::int64_t bad :
+       {rows[5].gps_time_us + 1, rows.front().gps_time_us - 1, rows.back().gps_time_us + 1}) {
     const std::vector<std::int64_t> stamps = {rows[0].gps_time_us, bad};
     expectErrorContaining([&] { cfear::boreasPlanarTrajectory(rows, stamps, kBoreasCsv); },
                           {kBoreasCsv, std::to_string(bad)});
@@ -217,7 +228,8 @@ TEST(BoreasGroundTruth, StampWithoutRowThrows) {
 TEST(BoreasGroundTruth, BackwardsGpsTimeNamesFileAndLine) {
   TempFolder tmp;
   const std::string header =
-      "GPSTime,easting,northing,altitude,vel_east,vel_north,vel_up,roll,pitch,heading,angvel_z,angvel_y,angvel_x\n";
+      "GPSTime,easting,northing,altitude,vel_east,vel_north,vel_up,roll,pitch,heading,angvel_z,"
+      "angvel_y,angvel_x\n";
   const auto row = [](long long t) {
     return std::to_string(t) + ",623422.85,4848820.47,153.97,0,0,0,3.126,0.0318,0.2567,0,0,0\n";
   };
@@ -238,7 +250,9 @@ constexpr double kRadius = 20.0, kStepRad = 0.2;
 constexpr std::int64_t kT0 = 1564718976000000000, kDtNs = 100000000;  // 10 Hz INS
 constexpr int kRows = 40;                                             // 8 rad: crosses +-pi
 // Vehicle heading theta at (R sin theta, R (1 - cos theta)): starts at the origin facing +x.
-cfear::Planar circle(double theta) { return {kRadius * std::sin(theta), kRadius * (1 - std::cos(theta)), theta}; }
+cfear::Planar circle(double theta) {
+  return {kRadius * std::sin(theta), kRadius * (1 - std::cos(theta)), theta};
+}
 
 std::string writeCircle(const fs::path& folder) {
   const std::string path = (folder / "global_pose.csv").string();
@@ -294,7 +308,8 @@ TEST(MulranGroundTruth, PosesAreRelativeToTheFirstScan) {
   const auto path = writeCircle(tmp.path);
   const auto rows = cfear::readMulranGlobalPose(path);
   // Start at row 10: that scan becomes identity and row 20 is the circle's motion in its frame.
-  const auto poses = cfear::mulranPlanarTrajectory(rows, {kT0 + 10 * kDtNs, kT0 + 20 * kDtNs}, path);
+  const auto poses =
+      cfear::mulranPlanarTrajectory(rows, {kT0 + 10 * kDtNs, kT0 + 20 * kDtNs}, path);
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_TRUE(poses[0].pose.isApprox(Eigen::Matrix4d::Identity(), 1e-12));
   const auto a = circle(10 * kStepRad), b = circle(20 * kStepRad);
@@ -308,6 +323,9 @@ TEST(MulranGroundTruth, TimeOutsideTheSpanThrows) {
   const auto path = writeCircle(tmp.path);
   const auto rows = cfear::readMulranGlobalPose(path);
   for (std::int64_t t : {kT0 - 1, kT0 + (kRows - 1) * kDtNs + 1})
-    expectErrorContaining([&] { cfear::mulranPlanarTrajectory(rows, {kT0, t}, path); },
-                          {path, std::to_string(t)});
+    expectErrorContaining(
+        [&] {
+          cfear::mulranPlanarTrajectory(rows, {kT0, t}, path);
+        },
+        {path, std::to_string(t)});
 }

@@ -19,7 +19,8 @@ using cfear::test::dataPath;
 
 // The definition, written as plainly as possible: among bins at or beyond min_distance with
 // intensity >= z_min, a stable sort by intensity (descending) keeps the nearer bin on ties.
-std::set<std::pair<int, int>> bruteForce(const cfear::PolarScan& scan, int k, int z_min, double min_distance) {
+std::set<std::pair<int, int>> bruteForce(const cfear::PolarScan& scan, int k, int z_min,
+                                         double min_distance) {
   std::set<std::pair<int, int>> kept;
   for (int a = 0; a < scan.num_azimuths; ++a) {
     std::vector<int> candidates;
@@ -89,7 +90,8 @@ TEST_F(RealOxfordScans, PclPathEqualsDirectPath) {
   pcl::Indices indices;
   filter.filter(indices);
   std::vector<int> direct;
-  for (const auto& kb : cfear::kStrongestBins(scan, filter.getParams())) direct.push_back(kb.azimuth * 3768 + kb.bin);
+  for (const auto& kb : cfear::kStrongestBins(scan, filter.getParams()))
+    direct.push_back(kb.azimuth * 3768 + kb.bin);
   ASSERT_EQ(std::vector<int>(indices.begin(), indices.end()), direct);
   EXPECT_EQ(filter.getRemovedIndices()->size() + indices.size(), polar->size());
 
@@ -104,7 +106,8 @@ TEST_F(RealOxfordScans, PclPathEqualsDirectPath) {
     EXPECT_FLOAT_EQ(p.y, q.y);
     EXPECT_EQ(p.z, 0.0f);
     EXPECT_EQ(p.intensity, q.intensity);
-    EXPECT_FLOAT_EQ(p.time_offset_s, static_cast<float>(scan.azimuthTimeOffset_s(indices[i] / 3768)));
+    EXPECT_FLOAT_EQ(p.time_offset_s,
+                    static_cast<float>(scan.azimuthTimeOffset_s(indices[i] / 3768)));
   }
   EXPECT_EQ(points.header.stamp, static_cast<std::uint64_t>(scan.timestamp_us));
 
@@ -128,7 +131,8 @@ TEST_F(RealOxfordScans, WorksOnPclPointXYZI) {
   const auto scan = sequence_->read(5);
   pcl::PointCloud<cfear::PointRadar> polar;
   cfear::polarScanToCloud(scan, polar);
-  pcl::PointCloud<pcl::PointXYZI>::Ptr xyzi(new pcl::PointCloud<pcl::PointXYZI>(polar.width, polar.height));
+  pcl::PointCloud<pcl::PointXYZI>::Ptr xyzi(
+      new pcl::PointCloud<pcl::PointXYZI>(polar.width, polar.height));
   for (std::size_t i = 0; i < polar.size(); ++i) {
     (*xyzi)[i].x = polar[i].x;
     (*xyzi)[i].y = polar[i].y;

@@ -18,7 +18,8 @@ struct PairErrors {
   double mean_m = 0, mean_deg = 0;
 };
 
-PairErrors runOnOxford(const cfear::test::OxfordScans& data, const std::string& preset, bool print) {
+PairErrors runOnOxford(const cfear::test::OxfordScans& data, const std::string& preset,
+                       bool print) {
   cfear::RadarOdometry odometry(cfear::presetConfig(preset));
   for (const auto& scan : data.scans) odometry.process(scan);
   const auto& est = odometry.trajectory();
@@ -27,7 +28,8 @@ PairErrors runOnOxford(const cfear::test::OxfordScans& data, const std::string& 
   for (std::size_t i = 1; i < est.size(); ++i) {
     const cfear::Planar m = cfear::toPlanar(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
     const cfear::Planar g = data.groundTruthMotion(i);
-    const double et = std::hypot(m.x_m - g.x_m, m.y_m - g.y_m), er = std::abs(m.yaw_rad - g.yaw_rad) * 180 / M_PI;
+    const double et = std::hypot(m.x_m - g.x_m, m.y_m - g.y_m),
+                 er = std::abs(m.yaw_rad - g.yaw_rad) * 180 / M_PI;
     if (print) std::printf(" %.3f/%.3f", et, er);
     e.mean_m += et / (est.size() - 1);
     e.mean_deg += er / (est.size() - 1);
@@ -62,8 +64,9 @@ TEST(Odometry, SimulatedUrbanDriveDriftsLessThanOnePointFivePercent) {
   std::size_t fallbacks = 0;
   for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
   const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
-  std::printf("simulated 2 km urban, cfear-ctf-s10: %.2f %% / %.2f deg/100m, %zu fallbacks of %zu scans\n",
-              drift.translation_percent, drift.rotation_deg_per_100m, fallbacks, sim.size());
+  std::printf(
+      "simulated 2 km urban, cfear-ctf-s10: %.2f %% / %.2f deg/100m, %zu fallbacks of %zu scans\n",
+      drift.translation_percent, drift.rotation_deg_per_100m, fallbacks, sim.size());
   ASSERT_FALSE(drift.segments.empty());
   EXPECT_LT(drift.translation_percent, 1.5);
 }
@@ -75,7 +78,8 @@ TEST(Odometry, CorridorStaysBoundedAndIsReportedDegenerate) {
   const cfear::sim::SimulatedSequence sim(params);
   cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
   std::size_t degenerate = 0;
-  for (std::size_t i = 0; i < sim.size(); ++i) degenerate += odometry.process(sim.read(i)).reason == cfear::StopReason::kDegenerate;
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    degenerate += odometry.process(sim.read(i)).reason == cfear::StopReason::kDegenerate;
   const auto& est = odometry.trajectory();
   const auto& gt = *sim.groundTruth();
   // The tunnel runs along x. Along it nothing is observable (every scan looks the same), so
@@ -87,9 +91,10 @@ TEST(Odometry, CorridorStaysBoundedAndIsReportedDegenerate) {
     worst_heading = std::max(worst_heading, std::abs(e.yaw_rad - g.yaw_rad) * 180 / M_PI);
     along = e.x_m - g.x_m;
   }
-  std::printf("corridor 400 m: %zu of %zu scans degenerate; worst lateral error %.2f m, heading %.2f deg; "
-              "along-track error at the end %.1f m (unobservable)\n",
-              degenerate, est.size(), worst_lateral, worst_heading, along);
+  std::printf(
+      "corridor 400 m: %zu of %zu scans degenerate; worst lateral error %.2f m, heading %.2f deg; "
+      "along-track error at the end %.1f m (unobservable)\n",
+      degenerate, est.size(), worst_lateral, worst_heading, along);
   EXPECT_GT(degenerate, est.size() / 2);
   EXPECT_LT(worst_lateral, 1.0);
   EXPECT_LT(worst_heading, 2.0);
@@ -112,7 +117,9 @@ TEST(OdometryConfig, TextRoundTripAndErrors) {
   EXPECT_EQ(c.filter.z_min, 70);
   EXPECT_EQ(c.keyframes, 3);
   EXPECT_EQ(c.registration.cost, cfear::CostType::kP2L);
-  EXPECT_EQ(cfear::presetConfig("cfear-ctf", cfear::DatasetKind::kBoreas).registration.regularization, 1.0);
+  EXPECT_EQ(
+      cfear::presetConfig("cfear-ctf", cfear::DatasetKind::kBoreas).registration.regularization,
+      1.0);
   cfear::OdometryConfig d = cfear::presetConfig("cfear-ctf-s10");
   cfear::applyConfigText(cfear::configToText(c), "c.txt", d);
   EXPECT_EQ(cfear::configToText(c), cfear::configToText(d));
@@ -120,7 +127,8 @@ TEST(OdometryConfig, TextRoundTripAndErrors) {
     cfear::applyConfigText("k = 12\nbogus = 3\n", "run.cfg", d);
     FAIL();
   } catch (const cfear::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("run.cfg:2: unknown parameter 'bogus'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run.cfg:2: unknown parameter 'bogus'"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(cfear::setConfigValue(d, "z_min", "abc"), cfear::Error);
   EXPECT_THROW(cfear::setConfigValue(d, "keyframes", "0"), cfear::Error);

@@ -13,25 +13,32 @@ namespace fs = std::filesystem;
 namespace {
 
 using Result = cfear::test::ToolResult;
-Result odometry(const std::string& args) { return cfear::test::runTool("cfear_odometry", args + " --quiet"); }
+Result odometry(const std::string& args) {
+  return cfear::test::runTool("cfear_odometry", args + " --quiet");
+}
 
 TEST(OdometryTool, RealOxfordScans) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   cfear::test::TempFolder dir("odo");
   const fs::path out = dir.path / "res";
-  const Result r = odometry(cfear::test::dataPath("oxford_tiny") + " --out " + out.string() + " --preset cfear-3-p2d");
+  const Result r = odometry(cfear::test::dataPath("oxford_tiny") + " --out " + out.string() +
+                            " --preset cfear-3-p2d");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("| registration |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("shorter than 100 m"), std::string::npos) << r.out;  // 19 m of ground truth: no drift figure
-  const auto kitti = cfear::readTrajectory((out / "trajectory_kitti.txt").string(), cfear::TrajectoryFormat::kKitti);
-  const auto tum = cfear::readTrajectory((out / "trajectory.tum").string(), cfear::TrajectoryFormat::kTum);
-  const auto boreas = cfear::readTrajectory((out / "oxford_tiny.txt").string(), cfear::TrajectoryFormat::kBoreas);
+  EXPECT_NE(r.out.find("shorter than 100 m"), std::string::npos)
+      << r.out;  // 19 m of ground truth: no drift figure
+  const auto kitti = cfear::readTrajectory((out / "trajectory_kitti.txt").string(),
+                                           cfear::TrajectoryFormat::kKitti);
+  const auto tum =
+      cfear::readTrajectory((out / "trajectory.tum").string(), cfear::TrajectoryFormat::kTum);
+  const auto boreas =
+      cfear::readTrajectory((out / "oxford_tiny.txt").string(), cfear::TrajectoryFormat::kBoreas);
   ASSERT_EQ(kitti.size(), 11u);
   ASSERT_EQ(tum.size(), 11u);
   ASSERT_EQ(boreas.size(), 11u);
-  EXPECT_EQ(tum[1].timestamp_us, 1547131046732448);      // mid-sweep stamps
-  EXPECT_EQ(boreas[1].timestamp_us, 1547131046606586);   // file stamps
-  EXPECT_NEAR(tum[10].pose(0, 3), 19.4, 0.3);            // about the real 19.4 m driven
+  EXPECT_EQ(tum[1].timestamp_us, 1547131046732448);     // mid-sweep stamps
+  EXPECT_EQ(boreas[1].timestamp_us, 1547131046606586);  // file stamps
+  EXPECT_NEAR(tum[10].pose(0, 3), 19.4, 0.3);           // about the real 19.4 m driven
   std::ifstream csv(out / "scans.csv");
   int lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
@@ -42,8 +49,8 @@ TEST(OdometryTool, RealOxfordScans) {
   EXPECT_NE(text.find("keyframes = 4"), std::string::npos);
   // The recorded configuration runs again and gives the same trajectory.
   const fs::path again = dir.path / "again";
-  ASSERT_EQ(odometry(cfear::test::dataPath("oxford_tiny") + " --out " + again.string() + " --config " +
-                     (out / "config.txt").string() + " --preset cfear-3-p2d")
+  ASSERT_EQ(odometry(cfear::test::dataPath("oxford_tiny") + " --out " + again.string() +
+                     " --config " + (out / "config.txt").string() + " --preset cfear-3-p2d")
                 .code,
             0);
   std::ifstream a(out / "trajectory_kitti.txt"), b(again / "trajectory_kitti.txt");

@@ -23,7 +23,6 @@ using cfear::PclInput;
 using cfear::PclMatcherParams;
 using cfear::PclMethod;
 
-
 struct PairError {
   double mean_m = 0, mean_deg = 0;
   int failures = 0;
@@ -37,15 +36,16 @@ PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherPa
     const auto matcher = cfear::makePclMatcher(params);
     const cfear::Planar gt = data.groundTruthMotion(i);
     matcher->addKeyframe({data.points(i - 1), data.features(i - 1)}, {0, 0, 0});
-    const cfear::MatchResult r =
-        matcher->match({data.points(i), data.features(i)}, {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
+    const cfear::MatchResult r = matcher->match(
+        {data.points(i), data.features(i)}, {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
     e.failures += !r.converged;
     e.source_points += r.correspondences / 10.0;  // the PCL matchers report the source size here
     e.mean_m += std::hypot(r.pose.x_m - gt.x_m, r.pose.y_m - gt.y_m) / 10;
     e.mean_deg += std::abs(r.pose.yaw_rad - gt.yaw_rad) * 180 / M_PI / 10;
   }
-  std::printf("%s, %s: %.3f m, %.3f deg, %d failures, %.0f points per scan\n", cfear::pclMethodName(params.method).c_str(),
-              cfear::pclSettingText(params).c_str(), e.mean_m, e.mean_deg, e.failures, e.source_points);
+  std::printf("%s, %s: %.3f m, %.3f deg, %d failures, %.0f points per scan\n",
+              cfear::pclMethodName(params.method).c_str(), cfear::pclSettingText(params).c_str(),
+              e.mean_m, e.mean_deg, e.failures, e.source_points);
   return e;
 }
 
@@ -68,14 +68,16 @@ TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
   const cfear::test::OxfordScans data;
   const cfear::MatcherScan scan{data.points(0), data.features(0)};
   auto offsetAfter = [&](double step) {
-    const auto matcher = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
+    const auto matcher = cfear::makePclMatcher(
+        cfear::pclSetting(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
     matcher->addKeyframe(scan, {0, 0, 0});
     const cfear::MatchResult r = matcher->match(scan, {0.3, 0, 0});  // the answer is (0, 0, 0)
     EXPECT_TRUE(std::isfinite(r.pose.x_m) && std::isfinite(r.pose.yaw_rad));
     return std::hypot(r.pose.x_m, r.pose.y_m);
   };
   const double default_step = offsetAfter(1.0), damped = offsetAfter(0.03);
-  std::printf("NDT-2D from 0.3 m off: ends %.2f m off (step 1), %.2f m off (step 0.03)\n", default_step, damped);
+  std::printf("NDT-2D from 0.3 m off: ends %.2f m off (step 1), %.2f m off (step 0.03)\n",
+              default_step, damped);
   EXPECT_GT(default_step, 1.0);  // PCL 1.13: undamped Newton on an indefinite Hessian
   EXPECT_LT(damped, 0.35);
 }
@@ -83,7 +85,8 @@ TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
 TEST(PclBaselines, KeyframeFifoAndBadInput) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
-  const auto matcher = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+  const auto matcher =
+      cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
   EXPECT_EQ(matcher->name(), "pcl-icp");
   EXPECT_FALSE(matcher->usesSurfacePoints());
   const cfear::MatcherScan scan{data.points(0), data.features(0)};
@@ -96,8 +99,9 @@ TEST(PclBaselines, KeyframeFifoAndBadInput) {
   EXPECT_EQ(matcher->keyframeCount(), 2u);
   matcher->removeOldestKeyframe();
   EXPECT_EQ(matcher->keyframeCount(), 1u);
-  const cfear::MatcherScan empty{pcl::PointCloud<cfear::PointRadar>::ConstPtr(new pcl::PointCloud<cfear::PointRadar>),
-                                 pcl::PointCloud<cfear::PointSurface>::ConstPtr(new pcl::PointCloud<cfear::PointSurface>)};
+  const cfear::MatcherScan empty{
+      pcl::PointCloud<cfear::PointRadar>::ConstPtr(new pcl::PointCloud<cfear::PointRadar>),
+      pcl::PointCloud<cfear::PointSurface>::ConstPtr(new pcl::PointCloud<cfear::PointSurface>)};
   EXPECT_EQ(matcher->match(empty, {0, 0, 0}).reason, cfear::StopReason::kTooFewCorrespondences);
   PclMatcherParams bad = cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 2);
   bad.cell_m = -1;
@@ -108,7 +112,8 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
   const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10");
-  cfear::RadarOdometry odometry(pipeline, cfear::makePclMatcher(cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 4)));
+  cfear::RadarOdometry odometry(pipeline, cfear::makePclMatcher(cfear::pclSetting(
+                                              PclMethod::kNdt, PclInput::kFilteredPoints, 4)));
   int fallbacks = 0;
   for (const auto& scan : data.scans) fallbacks += odometry.process(scan).fallback;
   EXPECT_TRUE(odometry.keyframeMap().empty());  // NDT on points: no surface points computed
@@ -120,7 +125,8 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
     const cfear::Planar g = data.groundTruthMotion(i);
     mean_m += std::hypot(m.x_m - g.x_m, m.y_m - g.y_m) / 10;
   }
-  std::printf("odometry with pcl-ndt (cell 4 m): %.3f m per pair, %d fallbacks\n", mean_m, fallbacks);
+  std::printf("odometry with pcl-ndt (cell 4 m): %.3f m per pair, %d fallbacks\n", mean_m,
+              fallbacks);
   EXPECT_EQ(fallbacks, 0);
   EXPECT_LT(mean_m, 0.15);  // cfear_compare measures 0.069 m
   EXPECT_THROW(cfear::RadarOdometry(pipeline, nullptr), cfear::Error);
@@ -155,13 +161,16 @@ TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
     const auto cfear_matcher = cfear::makeCfearMatcher(config.registration);
     cfear_matcher->addKeyframe(previous, {0, 0, 0});
     const cfear::MatchResult ours = cfear_matcher->match(current, motion);
-    const auto icp = cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+    const auto icp =
+        cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
     icp->addKeyframe(previous, {0, 0, 0});
     const cfear::MatchResult theirs = icp->match(current, motion);
-    std::printf("highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m, ICP at %.2f m\n", i,
-                motion.x_m, ours.pose.x_m, theirs.pose.x_m);
+    std::printf(
+        "highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m, ICP at %.2f m\n", i,
+        motion.x_m, ours.pose.x_m, theirs.pose.x_m);
     EXPECT_LT(std::abs(theirs.pose.x_m - motion.x_m), 0.2);
-    EXPECT_LT(std::abs(ours.pose.x_m - 3.0), std::abs(motion.x_m - 3.0) * 0.6);  // pulled towards 3 m
+    EXPECT_LT(std::abs(ours.pose.x_m - 3.0),
+              std::abs(motion.x_m - 3.0) * 0.6);  // pulled towards 3 m
   }
 }
 

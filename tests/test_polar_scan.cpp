@@ -14,7 +14,9 @@ namespace {
 
 using cfear::test::dataPath;
 
-int encoderOf(double azimuth_rad) { return static_cast<int>(std::lround(azimuth_rad / (2 * M_PI) * 5600)); }
+int encoderOf(double azimuth_rad) {
+  return static_cast<int>(std::lround(azimuth_rad / (2 * M_PI) * 5600));
+}
 
 TEST(OxfordScanFile, MatchesDecodedFacts) {
   CFEAR_REQUIRE_DATA("oxford_tiny/radar/1547131046353776.png");

@@ -14,7 +14,8 @@
 namespace {
 
 using Surface = pcl::PointCloud<cfear::PointSurface>;
-using Registration = cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
+using Registration =
+    cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
 
 Eigen::Matrix4f planar(double x, double y, double yaw_deg) {
   return cfear::planarPose(x, y, yaw_deg * M_PI / 180.0).cast<float>();
@@ -64,8 +65,8 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
       {"p2d cauchy", cfear::CostType::kP2D, cfear::LossType::kCauchy, false},
       {"p2d ctf", cfear::CostType::kP2D, cfear::LossType::kHuber, true},
   };
-  const Eigen::Matrix4f transforms[] = {planar(2.0, 0.0, 0.0), planar(0.0, -1.5, 3.0), planar(1.2, 1.2, -5.0),
-                                        planar(-2.0, 0.5, 5.0)};
+  const Eigen::Matrix4f transforms[] = {planar(2.0, 0.0, 0.0), planar(0.0, -1.5, 3.0),
+                                        planar(1.2, 1.2, -5.0), planar(-2.0, 0.5, 5.0)};
   double worst_t = 0, worst_r = 0;
   for (std::size_t s = 0; s < scans_->scans.size(); ++s) {
     const auto source = scans_->features(s);
@@ -82,7 +83,8 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
         reg.setInputTarget(target);
         Surface aligned;
         reg.align(aligned);
-        ASSERT_TRUE(reg.hasConverged()) << c.name << " scan " << s << ": " << cfear::stopReasonName(reg.getStopReason());
+        ASSERT_TRUE(reg.hasConverged())
+            << c.name << " scan " << s << ": " << cfear::stopReasonName(reg.getStopReason());
         const Eigen::Matrix4f E = reg.getFinalTransformation();
         const double dt = (E.topRightCorner<2, 1>() - T.topRightCorner<2, 1>()).norm();
         const double dr = std::abs(yawDeg(E) - yawDeg(T));
@@ -93,7 +95,8 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
       }
     }
   }
-  std::printf("worst error over 11 scans x 4 transforms x 10 configurations: %.5f m, %.5f deg\n", worst_t, worst_r);
+  std::printf("worst error over 11 scans x 4 transforms x 10 configurations: %.5f m, %.5f deg\n",
+              worst_t, worst_r);
 }
 
 // Scan i registered to scan i-1 with the CFEAR-3 P2D settings (k = 12, z_min = 60, r = 3,
@@ -111,19 +114,22 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
     reg.setInputTarget(target);
     Surface aligned;
     reg.align(aligned, cfear::planarPose(motion.x_m, motion.y_m, motion.yaw_rad).cast<float>());
-    ASSERT_TRUE(reg.hasConverged()) << "pair " << i << ": " << cfear::stopReasonName(reg.getStopReason());
+    ASSERT_TRUE(reg.hasConverged())
+        << "pair " << i << ": " << cfear::stopReasonName(reg.getStopReason());
     const cfear::Planar est = cfear::toPlanar(reg.getFinalTransformation().cast<double>());
     const cfear::Planar gt = scans_->groundTruthMotion(i);
     const double et = std::hypot(est.x_m - gt.x_m, est.y_m - gt.y_m);
     const double er = std::abs(est.yaw_rad - gt.yaw_rad) * 180 / M_PI;
-    std::printf("%4zu | %.3f %.3f %.3f | %.3f %.3f %.3f | %.3f %.3f | spread %.2f\n", i, est.x_m, est.y_m,
-                est.yaw_rad * 180 / M_PI, gt.x_m, gt.y_m, gt.yaw_rad * 180 / M_PI, et, er, reg.getResult().normal_spread);
+    std::printf("%4zu | %.3f %.3f %.3f | %.3f %.3f %.3f | %.3f %.3f | spread %.2f\n", i, est.x_m,
+                est.y_m, est.yaw_rad * 180 / M_PI, gt.x_m, gt.y_m, gt.yaw_rad * 180 / M_PI, et, er,
+                reg.getResult().normal_spread);
     sum_t += et;
     sum_r += er;
     motion = est;
   }
-  std::printf("mean error per pair: %.3f m, %.3f deg (authors' code, 4 keyframes: 0.090 m, 0.107 deg)\n", sum_t / 10,
-              sum_r / 10);
+  std::printf(
+      "mean error per pair: %.3f m, %.3f deg (authors' code, 4 keyframes: 0.090 m, 0.107 deg)\n",
+      sum_t / 10, sum_r / 10);
   EXPECT_LT(sum_t / 10, 0.10);
   EXPECT_LT(sum_r / 10, 0.15);
 }
@@ -131,7 +137,8 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
 TEST_F(RealOxford, PlainCloudsAndPclConventions) {
   // pcl::PointXYZI in, exactly as an ICP user would call it.
   const auto radar = scans_->points(3);
-  pcl::PointCloud<pcl::PointXYZI>::Ptr source(new pcl::PointCloud<pcl::PointXYZI>), target(new pcl::PointCloud<pcl::PointXYZI>);
+  pcl::PointCloud<pcl::PointXYZI>::Ptr source(new pcl::PointCloud<pcl::PointXYZI>),
+      target(new pcl::PointCloud<pcl::PointXYZI>);
   for (const auto& p : *radar) {
     pcl::PointXYZI q;
     q.x = p.x, q.y = p.y, q.z = 0, q.intensity = p.intensity;
@@ -144,13 +151,14 @@ TEST_F(RealOxford, PlainCloudsAndPclConventions) {
   reg.setInputTarget(target);
   reg.setMaximumIterations(6);
   int callbacks = 0;
-  std::function<void(const pcl::PointCloud<pcl::PointXYZI>&, const pcl::Indices&, const pcl::PointCloud<pcl::PointXYZI>&,
-                     const pcl::Indices&)>
+  std::function<void(const pcl::PointCloud<pcl::PointXYZI>&, const pcl::Indices&,
+                     const pcl::PointCloud<pcl::PointXYZI>&, const pcl::Indices&)>
       cb = [&](const auto&, const auto&, const auto&, const auto&) { ++callbacks; };
   reg.registerVisualizationCallback(cb);
   // A 3-D guess: z, roll and pitch are carried through untouched.
   Eigen::Matrix4f guess = Eigen::Matrix4f::Identity();
-  guess.topLeftCorner<3, 3>() = Eigen::AngleAxisf(0.01f, Eigen::Vector3f::UnitX()).toRotationMatrix();
+  guess.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisf(0.01f, Eigen::Vector3f::UnitX()).toRotationMatrix();
   guess(2, 3) = 1.25f;
   pcl::PointCloud<pcl::PointXYZI> aligned;
   reg.align(aligned, guess);
@@ -186,7 +194,8 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   for (int k = 0; k < 3; ++k) reg.addKeyframe(scans_->features(k), gt[k].pose.cast<float>());
   EXPECT_EQ(reg.getNumberOfKeyframes(), 3u);
   reg.setInputSource(scans_->features(3));
-  const Eigen::Matrix4f guess = (gt[2].pose * cfear::rigidInverse(gt[1].pose) * gt[2].pose).cast<float>();
+  const Eigen::Matrix4f guess =
+      (gt[2].pose * cfear::rigidInverse(gt[1].pose) * gt[2].pose).cast<float>();
   Surface aligned;
   reg.align(aligned, guess);
   ASSERT_TRUE(reg.hasConverged()) << cfear::stopReasonName(reg.getStopReason());
@@ -204,7 +213,8 @@ TEST_F(RealOxford, HashGridAndKdTreeGiveTheSameResult) {
   Eigen::Matrix4f results[2];
   for (int i = 0; i < 2; ++i) {
     Registration reg;
-    reg.setNeighbourSearch(i == 0 ? Registration::NeighbourSearch::kHashGrid : Registration::NeighbourSearch::kKdTree);
+    reg.setNeighbourSearch(i == 0 ? Registration::NeighbourSearch::kHashGrid
+                                  : Registration::NeighbourSearch::kKdTree);
     reg.setInputSource(source);
     reg.setInputTarget(target);
     Surface aligned;
@@ -270,7 +280,8 @@ TEST(RegistrationBadInput, CorridorIsDegenerate) {
   Surface aligned;
   reg.align(aligned, guess);
   EXPECT_FALSE(reg.hasConverged());
-  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kDegenerate) << cfear::stopReasonName(reg.getStopReason());
+  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kDegenerate)
+      << cfear::stopReasonName(reg.getStopReason());
   EXPECT_TRUE(reg.getFinalTransformation().isApprox(guess));
   std::printf("corridor normal spread %.4f (threshold %.2f)\n", reg.getResult().normal_spread,
               reg.getRegistrationParams().min_normal_spread);

@@ -26,7 +26,8 @@ std::size_t pixelsNear(const cv::Mat& bgr, int r, int g, int b, int tolerance) {
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
-      n += std::abs(p[2] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[0] - b) <= tolerance;
+      n += std::abs(p[2] - r) <= tolerance && std::abs(p[1] - g) <= tolerance &&
+           std::abs(p[0] - b) <= tolerance;
     }
   return n;
 }
@@ -34,7 +35,8 @@ std::size_t pixelsNear(const cv::Mat& bgr, int r, int g, int b, int tolerance) {
 TEST(RenderTool, FiguresWithoutADisplay) {
   cfear::test::TempFolder dir("render");
   const fs::path res = dir.path / "res";
-  ASSERT_EQ(run("cfear_odometry", "--simulate urban --length-m 300 --quiet --out " + res.string()), 0);
+  ASSERT_EQ(run("cfear_odometry", "--simulate urban --length-m 300 --quiet --out " + res.string()),
+            0);
   std::string err;
   ASSERT_EQ(run("cfear_render", res.string(), &err), 0) << err;
   const std::pair<const char*, cv::Size> expected[] = {{"trajectory.png", {1000, 1000}},
@@ -52,7 +54,8 @@ TEST(RenderTool, FiguresWithoutADisplay) {
   // The ground truth is drawn: hundreds of pixels in its colour (228, 26, 28), and the
   // estimate (31, 100, 200) too.
   const cv::Mat trajectory = cv::imread((res / "trajectory.png").string(), cv::IMREAD_COLOR);
-  EXPECT_GT(pixelsNear(trajectory, 228, 26, 28, 40), 150u);  // partly under the estimate, which follows it closely
+  EXPECT_GT(pixelsNear(trajectory, 228, 26, 28, 40),
+            150u);  // partly under the estimate, which follows it closely
   EXPECT_GT(pixelsNear(trajectory, 31, 100, 200, 40), 300u);
 }
 
@@ -60,9 +63,14 @@ TEST(RenderTool, ScanImageAndBadInput) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   cfear::test::TempFolder dir("renderscan");
   const fs::path res = dir.path / "res";
-  ASSERT_EQ(run("cfear_odometry", cfear::test::dataPath("oxford_tiny") + " --quiet --out " + res.string()), 0);
+  ASSERT_EQ(run("cfear_odometry",
+                cfear::test::dataPath("oxford_tiny") + " --quiet --out " + res.string()),
+            0);
   std::string err;
-  ASSERT_EQ(run("cfear_render", res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 3", &err), 0)
+  ASSERT_EQ(
+      run("cfear_render",
+          res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 3", &err),
+      0)
       << err;
   const cv::Mat scan = cv::imread((res / "scan_1547131047108396.jpg").string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(scan.empty());
@@ -71,15 +79,19 @@ TEST(RenderTool, ScanImageAndBadInput) {
   for (int y = 0; y < scan.rows; ++y)
     for (int x = 0; x < scan.cols; ++x) {
       const cv::Vec3b p = scan.at<cv::Vec3b>(y, x);
-      red += p[2] > 140 && p[2] > p[1] + 60 && p[2] > p[0] + 60;  // k-strongest points
+      red += p[2] > 140 && p[2] > p[1] + 60 && p[2] > p[0] + 60;    // k-strongest points
       green += p[1] > 140 && p[1] > p[2] + 60 && p[1] > p[0] + 60;  // surface points and normals
     }
   EXPECT_GT(red, 200u);
   EXPECT_GT(green, 100u);
   EXPECT_NE(run("cfear_render", (dir.path / "nothing").string(), &err), 0);
   EXPECT_EQ(err.rfind("cfear_render: error: ", 0), 0u) << err;
-  EXPECT_NE(err.find("not found (is this a cfear_odometry results folder?)"), std::string::npos) << err;
-  EXPECT_NE(run("cfear_render", res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 99", &err), 0);
+  EXPECT_NE(err.find("not found (is this a cfear_odometry results folder?)"), std::string::npos)
+      << err;
+  EXPECT_NE(
+      run("cfear_render",
+          res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 99", &err),
+      0);
   EXPECT_NE(err.find("--index 99 is outside 0..10"), std::string::npos) << err;
 }
 

@@ -13,13 +13,18 @@ namespace fs = std::filesystem;
 namespace {
 
 using Result = cfear::test::ToolResult;
-Result simulate(const std::string& args) { return cfear::test::runTool("cfear_simulate", args + " --quiet"); }
+Result simulate(const std::string& args) {
+  return cfear::test::runTool("cfear_simulate", args + " --quiet");
+}
 
 TEST(SimulateTool, WritesAReadableDatasetInEachLayout) {
   cfear::test::TempFolder dir("simtool");
   for (const std::string format : {"oxford", "boreas", "mulran"}) {
     const fs::path out = dir.path / format;
-    ASSERT_EQ(simulate("--scene highway --length-m 100 --seed 2 --max-scans 4 --format " + format + " " + out.string()).code, 0);
+    ASSERT_EQ(simulate("--scene highway --length-m 100 --seed 2 --max-scans 4 --format " + format +
+                       " " + out.string())
+                  .code,
+              0);
     const auto seq = cfear::openScanSequence(out.string());
     EXPECT_EQ(cfear::datasetKindName(seq->kind()), format);
     EXPECT_EQ(seq->size(), 4u);
@@ -33,7 +38,8 @@ TEST(SimulateTool, BadParametersAreOneLineErrors) {
   const std::pair<std::string, std::string> cases[] = {
       {"--scene moon", "unknown scene 'moon'"},
       {"--sensor velodyne", "unknown sensor 'velodyne'"},
-      {"--sensor mulran --format oxford", "sensor 'mulran' is recorded in the mulran layout, not oxford"},
+      {"--sensor mulran --format oxford",
+       "sensor 'mulran' is recorded in the mulran layout, not oxford"},
       {"--length-m -5", "--length-m must be positive"},
       {"--length-m abc", "option '--length-m' needs a number"},
       {"--trajectory " + (dir.path / "missing.csv").string(), "missing.csv: cannot open"},

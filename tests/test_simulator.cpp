@@ -80,8 +80,9 @@ TEST_P(RoundTrip, ReadersReturnWhatWasSimulated) {
   // Boreas stamps its poses at the file stamp (azimuth 199), the others at mid-sweep.
   cfear::Trajectory expected;
   for (std::size_t i = 0; i < sim.size(); ++i) {
-    const std::int64_t t = sensor.format == cfear::DatasetKind::kBoreas ? seq->entry(i).name_stamp_us
-                                                                         : sim.read(i).timestamp_us;
+    const std::int64_t t = sensor.format == cfear::DatasetKind::kBoreas
+                               ? seq->entry(i).name_stamp_us
+                               : sim.read(i).timestamp_us;
     const auto p = sim.simulator().poseAt(t);
     expected.push_back({t, cfear::planarPose(p.x_m, p.y_m, p.yaw_rad)});
   }
@@ -92,7 +93,8 @@ TEST_P(RoundTrip, ReadersReturnWhatWasSimulated) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EverySensor, RoundTrip, ::testing::Values("oxford", "boreas", "boreas-rt", "mulran"));
+INSTANTIATE_TEST_SUITE_P(EverySensor, RoundTrip,
+                         ::testing::Values("oxford", "boreas", "boreas-rt", "mulran"));
 
 // Side by side with the 11 real Oxford scans: the k-strongest filter keeps as many points,
 // of the same intensities, from a simulated Oxford urban scan.
@@ -102,7 +104,8 @@ TEST(Simulator, FilteredPointsLikeTheRealOxfordScans) {
   SimulationParams p;
   p.length_m = 400;
   const SimulatedSequence sim(p);
-  auto measure = [](const cfear::PolarScan& s, double& count, double& mean, double& mid_share, double& zeros) {
+  auto measure = [](const cfear::PolarScan& s, double& count, double& mean, double& mid_share,
+                    double& zeros) {
     const auto kept = cfear::kStrongestBins(s, {});
     double sum = 0, mid = 0;
     for (const auto& k : kept) {
@@ -113,7 +116,8 @@ TEST(Simulator, FilteredPointsLikeTheRealOxfordScans) {
     count = kept.size();
     mean = sum / kept.size();
     mid_share = mid / kept.size();
-    zeros = std::count(s.intensity.begin(), s.intensity.end(), 0) / static_cast<double>(s.intensity.size());
+    zeros = std::count(s.intensity.begin(), s.intensity.end(), 0) /
+            static_cast<double>(s.intensity.size());
   };
   double real_min = 1e9, real_max = 0, real_mean = 0;
   for (std::size_t i = 0; i < real->size(); ++i) {
@@ -193,7 +197,8 @@ TEST(Simulator, SensorMovesDuringTheSweep) {
   // The per-scan ground truth is the pose at the scan timestamp (mid-sweep).
   const auto gt = cfear::toPlanar((*sim.groundTruth())[150].pose);
   const auto origin = sim.simulator().poseAt(sim.read(0).timestamp_us);
-  EXPECT_NEAR(std::hypot(gt.x_m, gt.y_m), std::hypot(mid.x_m - origin.x_m, mid.y_m - origin.y_m), 1e-9);
+  EXPECT_NEAR(std::hypot(gt.x_m, gt.y_m), std::hypot(mid.x_m - origin.x_m, mid.y_m - origin.y_m),
+              1e-9);
 }
 
 TEST(Simulator, RejectsBadParameters) {
@@ -204,8 +209,9 @@ TEST(Simulator, RejectsBadParameters) {
   EXPECT_THROW(cfear::sim::sensorPreset("velodyne"), cfear::Error);
   cfear::test::TempFolder dir("badtraj");
   const std::string csv = (dir.path / "t.csv").string();
-  std::ofstream(csv) << "source_timestamp,destination_timestamp,x,y,z,roll,pitch,yaw,source_radar_timestamp,"
-                        "destination_radar_timestamp\n1,0,abc,0,0,0,0,0,1,0\n";
+  std::ofstream(csv)
+      << "source_timestamp,destination_timestamp,x,y,z,roll,pitch,yaw,source_radar_timestamp,"
+         "destination_radar_timestamp\n1,0,abc,0,0,0,0,0,1,0\n";
   p.length_m = 100;
   p.trajectory_csv = csv;
   try {
@@ -229,7 +235,8 @@ TEST(Simulator, MovingVehiclesAppearInTheScans) {
   busy.radar.moving_vehicles = 30;
   const SimulatedSequence a(still), b(busy);
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < a.size(); i += 5) differing += a.read(i).intensity != b.read(i).intensity;
+  for (std::size_t i = 0; i < a.size(); i += 5)
+    differing += a.read(i).intensity != b.read(i).intensity;
   EXPECT_GT(differing, 0u);
   for (std::size_t i = 0; i < a.size(); ++i)
     EXPECT_EQ((*a.groundTruth())[i].pose, (*b.groundTruth())[i].pose);

@@ -113,7 +113,9 @@ TEST_F(TrajectoryIo, TumRoundTripKeepsStampsAndTranslationExactly) {
     EXPECT_EQ(out[i].timestamp_us, in[i].timestamp_us) << "pose " << i;
     for (int r = 0; r < 3; ++r) EXPECT_EQ(out[i].pose(r, 3), in[i].pose(r, 3)) << "pose " << i;
     // The rotation passes through a quaternion (the TUM format itself); exact to rounding.
-    EXPECT_LT((out[i].pose.topLeftCorner<3, 3>() - in[i].pose.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(),
+    EXPECT_LT((out[i].pose.topLeftCorner<3, 3>() - in[i].pose.topLeftCorner<3, 3>())
+                  .cwiseAbs()
+                  .maxCoeff(),
               1e-15)
         << "pose " << i;
   }
@@ -129,10 +131,14 @@ TEST_F(TrajectoryIo, BoreasRoundTripIsExactUpToTheDoubleInversion) {
   ASSERT_EQ(out.size(), in.size());
   for (std::size_t i = 0; i < in.size(); ++i) {
     EXPECT_EQ(out[i].timestamp_us, in[i].timestamp_us) << "pose " << i;
-    const Eigen::Matrix3d r_out = out[i].pose.topLeftCorner<3, 3>(), r_in = in[i].pose.topLeftCorner<3, 3>();
-    EXPECT_LE((r_out - r_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon()) << "pose " << i;
-    const Eigen::Vector3d t_out = out[i].pose.topRightCorner<3, 1>(), t_in = in[i].pose.topRightCorner<3, 1>();
-    EXPECT_LE((t_out - t_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon() * t_in.norm())
+    const Eigen::Matrix3d r_out = out[i].pose.topLeftCorner<3, 3>(),
+                          r_in = in[i].pose.topLeftCorner<3, 3>();
+    EXPECT_LE((r_out - r_in).cwiseAbs().maxCoeff(), 8 * std::numeric_limits<double>::epsilon())
+        << "pose " << i;
+    const Eigen::Vector3d t_out = out[i].pose.topRightCorner<3, 1>(),
+                          t_in = in[i].pose.topRightCorner<3, 1>();
+    EXPECT_LE((t_out - t_in).cwiseAbs().maxCoeff(),
+              8 * std::numeric_limits<double>::epsilon() * t_in.norm())
         << "pose " << i;
     EXPECT_EQ(out[i].pose.row(3), in[i].pose.row(3)) << "pose " << i;
   }
@@ -154,7 +160,8 @@ TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
       for (int c = 0; c < 4; ++c) {
         std::string token;
         ASSERT_TRUE(tokens >> token) << "line " << i;
-        EXPECT_EQ(std::strtod(token.c_str(), nullptr), inv(r, c)) << "line " << i << " entry " << r << c;
+        EXPECT_EQ(std::strtod(token.c_str(), nullptr), inv(r, c))
+            << "line " << i << " entry " << r << c;
       }
     std::string extra;
     EXPECT_FALSE(tokens >> extra) << "13 fields expected";
@@ -162,7 +169,9 @@ TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
   // Reading gives back the pose to rounding (the printed numbers lose no digits).
   const auto out = cfear::readTrajectory(path("b.txt"), TrajectoryFormat::kBoreas);
   for (std::size_t i = 0; i < in.size(); ++i)
-    EXPECT_LT((out[i].pose - in[i].pose).cwiseAbs().maxCoeff(), 1e-12 * (1 + in[i].pose.cwiseAbs().maxCoeff())) << i;
+    EXPECT_LT((out[i].pose - in[i].pose).cwiseAbs().maxCoeff(),
+              1e-12 * (1 + in[i].pose.cwiseAbs().maxCoeff()))
+        << i;
 }
 
 // Seconds with exactly 6 decimals keep microseconds exact and are what evo expects.
@@ -177,7 +186,8 @@ TEST_F(TrajectoryIo, TumStampsAreSecondsWithSixDecimals) {
   EXPECT_EQ(lines[0].substr(0, 18), "1547131046.480034 ");
   EXPECT_EQ(lines[1].substr(0, 18), "1547131047.000001 ");
   EXPECT_EQ(lines[2].substr(0, 18), "1547131048.000000 ");
-  for (const auto& l : lines) EXPECT_TRUE(std::regex_search(l, std::regex("^[0-9]+\\.[0-9]{6} "))) << l;
+  for (const auto& l : lines)
+    EXPECT_TRUE(std::regex_search(l, std::regex("^[0-9]+\\.[0-9]{6} "))) << l;
 }
 
 TEST_F(TrajectoryIo, MalformedKittiNamesFileAndLine) {
@@ -194,15 +204,14 @@ TEST_F(TrajectoryIo, MalformedKittiNamesFileAndLine) {
 TEST_F(TrajectoryIo, MalformedTumNamesFileAndLine) {
   // A comment and a blank line first: line numbers must count physical lines.
   const std::string head = "# t x y z qx qy qz qw\n\n";
-  for (const std::string& bad : {
-           std::string("3.0 0 0 0 0 0 0"),        // 7 fields
-           std::string("3.0 0 0 0 0 0 0 1 5"),    // 9 fields
-           std::string("3.0 0 zero 0 0 0 0 1"),   // non-numeric
-           std::string("3.0 0 0 NaN 0 0 0 1"),    // NaN
-           std::string("3.0 0 0 0 0 0 0 -inf"),   // inf
-           std::string("1.0 0 0 0 0 0 0 1"),      // stamp goes back
-           std::string("2.0 0 0 0 0 0 0 1"),      // stamp repeats
-           std::string("3.0 0 0 0 0 0 0 0.9")}) {  // non-unit quaternion
+  for (const std::string& bad : {std::string("3.0 0 0 0 0 0 0"),         // 7 fields
+                                 std::string("3.0 0 0 0 0 0 0 1 5"),     // 9 fields
+                                 std::string("3.0 0 zero 0 0 0 0 1"),    // non-numeric
+                                 std::string("3.0 0 0 NaN 0 0 0 1"),     // NaN
+                                 std::string("3.0 0 0 0 0 0 0 -inf"),    // inf
+                                 std::string("1.0 0 0 0 0 0 0 1"),       // stamp goes back
+                                 std::string("2.0 0 0 0 0 0 0 1"),       // stamp repeats
+                                 std::string("3.0 0 0 0 0 0 0 0.9")}) {  // non-unit quaternion
     const auto p = writeText("t.tum", head + "2.0 0 0 0 0 0 0 1\n" + bad + "\n");
     expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kTum); }, p + ":4:");
   }
@@ -214,14 +223,14 @@ TEST_F(TrajectoryIo, MalformedBoreasNamesFileAndLine) {
   const std::string good1 = "1547131046353776 " + kIdentityRows + "\n";
   const std::string good2 = "1547131046606586 " + kIdentityRows + "\n";
   for (const std::string& bad : std::vector<std::string>{
-           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1",           // 12 fields
-           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 0 0",       // 14 fields
-           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 zero",      // non-numeric
-           "1547131046858560 1 0 0 nan 0 1 0 0 0 0 1 0",       // NaN
-           "1547131046858560 1 0 0 inf 0 1 0 0 0 0 1 0",       // inf
-           "1547131046353776 " + kIdentityRows,                // stamp goes back
-           "1547131046606586 " + kIdentityRows,                // stamp repeats
-           "1547131046858560.5 " + kIdentityRows}) {           // stamp is not integer us
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1",       // 12 fields
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 0 0",   // 14 fields
+           "1547131046858560 1 0 0 0 0 1 0 0 0 0 1 zero",  // non-numeric
+           "1547131046858560 1 0 0 nan 0 1 0 0 0 0 1 0",   // NaN
+           "1547131046858560 1 0 0 inf 0 1 0 0 0 0 1 0",   // inf
+           "1547131046353776 " + kIdentityRows,            // stamp goes back
+           "1547131046606586 " + kIdentityRows,            // stamp repeats
+           "1547131046858560.5 " + kIdentityRows}) {       // stamp is not integer us
     const auto p = writeText("b.txt", good1 + good2 + bad + "\n");
     expectErrorContaining([&] { cfear::readTrajectory(p, TrajectoryFormat::kBoreas); }, p + ":3:");
   }
@@ -280,11 +289,13 @@ TEST(Pose, PlanarPoseAndToPlanarAreInverse) {
 // and with both yaw and pitch the order matters, so check one mixed case against the product.
 TEST(Pose, XyzRpyIsZyxIntrinsic) {
   const Eigen::Matrix4d T = cfear::poseFromXyzRpy(1, 2, 3, 0, 0, M_PI / 2);
-  EXPECT_TRUE((T.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(
+      (T.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_EQ(Eigen::Vector3d(T.topRightCorner<3, 1>()), Eigen::Vector3d(1, 2, 3));
   const Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
                                     Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
   const Eigen::Matrix3d R = cfear::poseFromXyzRpy(0, 0, 0, 0.1, 0.2, 0.3).topLeftCorner<3, 3>();
   EXPECT_TRUE(R.isApprox(expected, 1e-15));
 }
@@ -292,7 +303,8 @@ TEST(Pose, XyzRpyIsZyxIntrinsic) {
 TEST(Pose, RigidInversePathLengthAndRelativeToFirst) {
   const auto t = sampleTrajectory();
   for (const auto& p : t)
-    EXPECT_TRUE((cfear::rigidInverse(p.pose) * p.pose).isApprox(Eigen::Matrix4d::Identity(), 1e-12));
+    EXPECT_TRUE(
+        (cfear::rigidInverse(p.pose) * p.pose).isApprox(Eigen::Matrix4d::Identity(), 1e-12));
   cfear::Trajectory line(4);
   for (int i = 0; i < 4; ++i) line[i].pose = cfear::planarPose(3.0 * i, 4.0 * i, 0.2 * i);
   EXPECT_DOUBLE_EQ(cfear::pathLength_m(line), 15.0);  // three steps of a 3-4-5 triangle

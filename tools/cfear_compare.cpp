@@ -84,7 +84,8 @@ Input openInput(const std::string& spec, std::uint32_t seed) {
       if (colon != std::string::npos) {
         char* end = nullptr;
         sim.length_m = std::strtod(rest.c_str() + colon + 1, &end);
-        if (*end != '\0' || !(sim.length_m > 0)) throw cfear::Error(spec, "the drive length must be a positive number of metres");
+        if (*end != '\0' || !(sim.length_m > 0))
+          throw cfear::Error(spec, "the drive length must be a positive number of metres");
       }
       char text[64];
       std::snprintf(text, sizeof text, "_%.0fm", sim.length_m);
@@ -95,10 +96,12 @@ Input openInput(const std::string& spec, std::uint32_t seed) {
   } else {
     in.sequence = cfear::openScanSequence(spec, cfear::DatasetKind::kAuto);
     in.label = fs::path(spec).lexically_normal().filename().string();
-    if (in.label.empty() || in.label == ".") in.label = fs::absolute(spec).lexically_normal().parent_path().filename().string();
+    if (in.label.empty() || in.label == ".")
+      in.label = fs::absolute(spec).lexically_normal().parent_path().filename().string();
     in.description = "real " + cfear::datasetKindName(in.sequence->kind()) + " scans";
   }
-  if (!in.sequence->groundTruth()) throw cfear::Error(spec, "no ground truth: cannot measure accuracy");
+  if (!in.sequence->groundTruth())
+    throw cfear::Error(spec, "no ground truth: cannot measure accuracy");
   if (in.sequence->size() < 2) throw cfear::Error(spec, "fewer than two scans");
   return in;
 }
@@ -131,14 +134,22 @@ struct Row {
 };
 
 Row rowOf(const Contender& c, const cfear::Trajectory& gt) {
-  Row r{c.method, c.setting, !c.pcl, cfear::cli::accuracyOf(c, gt), cfear::cli::medianOf(c.ms_per_scan), c.fallbacks,
-        c.ms_per_scan.size(), c.error};
+  Row r{c.method,
+        c.setting,
+        !c.pcl,
+        cfear::cli::accuracyOf(c, gt),
+        cfear::cli::medianOf(c.ms_per_scan),
+        c.fallbacks,
+        c.ms_per_scan.size(),
+        c.error};
   return r;
 }
 
 // The sweep's score: translation error, lower is better; a pipeline that stopped is worst.
 // Ties go to fewer fallbacks.
-double score(const Row& r) { return std::isfinite(r.accuracy.translation) ? r.accuracy.translation : 1e300; }
+double score(const Row& r) {
+  return std::isfinite(r.accuracy.translation) ? r.accuracy.translation : 1e300;
+}
 
 std::string fixed(double v, int decimals) {  // as printf's %.*f, "nan" included
   char text[64];
@@ -148,30 +159,35 @@ std::string fixed(double v, int decimals) {  // as printf's %.*f, "nan" included
 // For the tables: a dash where there is no value.
 std::string number(double v, int decimals) { return std::isfinite(v) ? fixed(v, decimals) : "-"; }
 
-void writeMarkdownTable(std::ostream& o, const std::vector<Row>& rows, bool drift, double reference_ms) {
-  o << (drift ? "| method | setting | drift % | deg/100 m |" : "| method | setting | error m/pair | error deg/pair |")
+void writeMarkdownTable(std::ostream& o, const std::vector<Row>& rows, bool drift,
+                        double reference_ms) {
+  o << (drift ? "| method | setting | drift % | deg/100 m |"
+              : "| method | setting | error m/pair | error deg/pair |")
     << " median ms/scan | time vs cfear-ctf-s10 | fallbacks | pairs off >1 m or >2 deg |\n";
   o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Row& r : rows) {
     const int d = drift ? 2 : 3;
     std::string gross = std::to_string(r.accuracy.gross_pairs);
     if (!r.error.empty()) gross = "(" + r.error + ")";
-    o << "| " << r.method << " | " << r.setting << " | " << number(r.accuracy.translation, d) << " | "
-      << number(r.accuracy.rotation, d) << " | " << number(r.median_ms, 2) << " | "
-      << (reference_ms > 0 ? number(r.median_ms / reference_ms, 1) + "x" : "-") << " | " << r.fallbacks << " | " << gross
-      << " |\n";
+    o << "| " << r.method << " | " << r.setting << " | " << number(r.accuracy.translation, d)
+      << " | " << number(r.accuracy.rotation, d) << " | " << number(r.median_ms, 2) << " | "
+      << (reference_ms > 0 ? number(r.median_ms / reference_ms, 1) + "x" : "-") << " | "
+      << r.fallbacks << " | " << gross << " |\n";
   }
 }
 
 void writeCsv(const fs::path& path, const std::vector<Row>& rows, double reference_ms) {
   cfear::writeTextFileAtomically(path.string(), [&](std::ostream& o) {
-    o << "method,setting,metric,translation,rotation,median_ms_per_scan,time_ratio_to_cfear_ctf_s10,fallbacks,gross_pairs,"
+    o << "method,setting,metric,translation,rotation,median_ms_per_scan,time_ratio_to_cfear_ctf_"
+         "s10,fallbacks,gross_pairs,"
          "scans,error\n";
     for (const Row& r : rows) {
-      o << r.method << ",\"" << r.setting << "\"," << (r.accuracy.drift ? "kitti_drift" : "pair_rpe") << ','
-        << fixed(r.accuracy.translation, 6) << ',' << fixed(r.accuracy.rotation, 6) << ',' << fixed(r.median_ms, 4)
-        << ',' << fixed(reference_ms > 0 ? r.median_ms / reference_ms : 0.0, 4) << ',' << r.fallbacks << ','
-        << r.accuracy.gross_pairs << ',' << r.scans << ",\"" << r.error << "\"\n";
+      o << r.method << ",\"" << r.setting << "\","
+        << (r.accuracy.drift ? "kitti_drift" : "pair_rpe") << ','
+        << fixed(r.accuracy.translation, 6) << ',' << fixed(r.accuracy.rotation, 6) << ','
+        << fixed(r.median_ms, 4) << ','
+        << fixed(reference_ms > 0 ? r.median_ms / reference_ms : 0.0, 4) << ',' << r.fallbacks
+        << ',' << r.accuracy.gross_pairs << ',' << r.scans << ",\"" << r.error << "\"\n";
     }
   });
 }
@@ -195,7 +211,8 @@ struct CompareSettings {
 
 // The best setting of each PCL method in a sweep (indices into `swept`): lowest translation
 // error, ties to fewer fallbacks.
-std::vector<std::size_t> bestSettings(const std::vector<Contender>& swept, const std::vector<Row>& rows,
+std::vector<std::size_t> bestSettings(const std::vector<Contender>& swept,
+                                      const std::vector<Row>& rows,
                                       const std::vector<std::string>& pcl_methods) {
   std::vector<std::size_t> best;
   for (const auto& name : pcl_methods) {
@@ -221,8 +238,8 @@ std::vector<Contender*> pointersTo(std::vector<Contender>& a, std::vector<Conten
 
 // One input: the sweep, the final run, the files in `folder`; returns its markdown section.
 std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::string>& presets,
-                           const std::vector<std::string>& pcl_methods, const CompareSettings& settings,
-                           const fs::path& folder) {
+                           const std::vector<std::string>& pcl_methods,
+                           const CompareSettings& settings, const fs::path& folder) {
   const cfear::Trajectory& gt = *in.sequence->groundTruth();
   const cfear::OdometryConfig pipeline = cfear::presetConfig("cfear-ctf-s10", in.sequence->kind());
   fs::create_directories(folder);
@@ -249,16 +266,19 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
   if (swept_whole)
     cfear::cli::runLockstep(*in.sequence, n, pointersTo(ours, &swept), in.label, settings.quiet);
   else if (!swept.empty())
-    cfear::cli::runLockstep(*in.sequence, tune_n, pointersTo(swept), in.label + " (sweep)", settings.quiet);
+    cfear::cli::runLockstep(*in.sequence, tune_n, pointersTo(swept), in.label + " (sweep)",
+                            settings.quiet);
   std::vector<Row> sweep_rows;
   for (const auto& c : swept) sweep_rows.push_back(rowOf(c, gt));
   std::vector<Contender> chosen;  // the winners, run again over the whole input
   std::vector<const Contender*> table;
   for (const Contender& c : ours) table.push_back(&c);
   if (swept_whole) {
-    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods)) table.push_back(&swept[i]);
+    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods))
+      table.push_back(&swept[i]);
   } else {
-    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods)) chosen.push_back(pclContender(*swept[i].pcl, pipeline));
+    for (const std::size_t i : bestSettings(swept, sweep_rows, pcl_methods))
+      chosen.push_back(pclContender(*swept[i].pcl, pipeline));
     cfear::cli::runLockstep(*in.sequence, n, pointersTo(ours, &chosen), in.label, settings.quiet);
     for (const Contender& c : chosen) table.push_back(&c);
   }
@@ -268,11 +288,12 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
   for (const Contender* c : table) {
     rows.push_back(rowOf(*c, gt));
     if (!c->odometry->trajectory().empty())
-      cfear::writeTrajectory((folder / (c->method + "_kitti.txt")).string(), c->odometry->trajectory(),
-                             cfear::TrajectoryFormat::kKitti);
+      cfear::writeTrajectory((folder / (c->method + "_kitti.txt")).string(),
+                             c->odometry->trajectory(), cfear::TrajectoryFormat::kKitti);
   }
   const cfear::Trajectory gt_used(gt.begin(), gt.begin() + static_cast<std::ptrdiff_t>(n));
-  cfear::writeTrajectory((folder / "ground_truth_kitti.txt").string(), gt_used, cfear::TrajectoryFormat::kKitti);
+  cfear::writeTrajectory((folder / "ground_truth_kitti.txt").string(), gt_used,
+                         cfear::TrajectoryFormat::kKitti);
   double reference_ms = 0;
   for (const Row& r : rows)
     if (r.method == "cfear-ctf-s10") reference_ms = r.median_ms;
@@ -280,12 +301,15 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
 
   std::ostringstream md;
   char heading[256];
-  std::snprintf(heading, sizeof heading, "\n## %s: %s, %zu scans, %.0f m\n\n", in.label.c_str(), in.description.c_str(), n,
-                cfear::pathLength_m(gt_used));
-  md << heading << (drift ? "KITTI drift (100-800 m segments).\n\n" : "Mean relative pose error per consecutive scan pair.\n\n");
+  std::snprintf(heading, sizeof heading, "\n## %s: %s, %zu scans, %.0f m\n\n", in.label.c_str(),
+                in.description.c_str(), n, cfear::pathLength_m(gt_used));
+  md << heading
+     << (drift ? "KITTI drift (100-800 m segments).\n\n"
+               : "Mean relative pose error per consecutive scan pair.\n\n");
   writeMarkdownTable(md, rows, drift, reference_ms);
   if (!sweep_rows.empty()) {
-    md << "\nSweep" << (swept_whole ? " (the whole input)" : " (first " + std::to_string(tune_n) + " scans)")
+    md << "\nSweep"
+       << (swept_whole ? " (the whole input)" : " (first " + std::to_string(tune_n) + " scans)")
        << ", each PCL method keeps its best translation error:\n\n";
     writeMarkdownTable(md, sweep_rows, sweep_rows.front().accuracy.drift, 0);
   }
@@ -295,16 +319,18 @@ std::string compareOnInput(Input& in, std::size_t n, const std::vector<std::stri
   if (settings.plot) {
     cfear::render::EnsureXDisplay display;
     std::vector<cfear::render::MethodPoint> points;
-    for (const Row& r : rows) points.push_back({r.method, r.median_ms, r.accuracy.translation, r.ours});
-    cfear::render::renderAccuracyVsTime(points, drift ? "translation drift (%)" : "mean error per scan pair (m)",
-                                        in.label + ": accuracy against time per scan",
-                                        (folder / "accuracy_vs_time.png").string());
+    for (const Row& r : rows)
+      points.push_back({r.method, r.median_ms, r.accuracy.translation, r.ours});
+    cfear::render::renderAccuracyVsTime(
+        points, drift ? "translation drift (%)" : "mean error per scan pair (m)",
+        in.label + ": accuracy against time per scan", (folder / "accuracy_vs_time.png").string());
   }
   return md.str();
 }
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv, {"--out", "--methods", "--tune-scans", "--max-scans", "--seed"},
+  const cfear::cli::Args args(argc, argv,
+                              {"--out", "--methods", "--tune-scans", "--max-scans", "--seed"},
                               {"--no-sweep", "--no-plot", "--force", "--quiet", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
@@ -320,7 +346,8 @@ int run(int argc, char** argv) {
   settings.plot = !args.has("--no-plot");
   settings.quiet = args.has("--quiet");
   const int max_scans = args.integer("--max-scans", 0);
-  if (args.has("--max-scans") && max_scans < 2) throw cfear::Error("", "--max-scans must be at least 2");
+  if (args.has("--max-scans") && max_scans < 2)
+    throw cfear::Error("", "--max-scans must be at least 2");
   const auto seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
 
   std::vector<std::string> presets, pcl_methods;
@@ -355,15 +382,18 @@ int run(int argc, char** argv) {
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
-  md << "# cfear_compare\n\nMachine: " << machineText() << "; single thread; " << date << ".\n\nCommand: `cfear_compare";
+  md << "# cfear_compare\n\nMachine: " << machineText() << "; single thread; " << date
+     << ".\n\nCommand: `cfear_compare";
   for (int i = 1; i < argc; ++i) md << ' ' << argv[i];
   md << "`\n";
 
   for (Input& in : inputs) {
-    const std::size_t n = max_scans > 0 ? std::min<std::size_t>(max_scans, in.sequence->size()) : in.sequence->size();
+    const std::size_t n =
+        max_scans > 0 ? std::min<std::size_t>(max_scans, in.sequence->size()) : in.sequence->size();
     md << compareOnInput(in, n, presets, pcl_methods, settings, out / in.label);
   }
-  cfear::writeTextFileAtomically((out / "comparison.md").string(), [&](std::ostream& o) { o << md.str(); });
+  cfear::writeTextFileAtomically((out / "comparison.md").string(),
+                                 [&](std::ostream& o) { o << md.str(); });
   output.commit();
   std::cout << md.str() << "\ncfear_compare: results in " << output.destination().string() << "\n";
   return 0;

@@ -54,10 +54,10 @@ options:
 )";
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(
-      argc, argv,
-      {"--dataset", "--k", "--z-min", "--min-distance", "--resolution", "--limit", "--simulate", "--length-m", "--seed"},
-      {"--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
+  const cfear::cli::Args args(argc, argv,
+                              {"--dataset", "--k", "--z-min", "--min-distance", "--resolution",
+                               "--limit", "--simulate", "--length-m", "--seed"},
+                              {"--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
     return 0;
@@ -65,8 +65,9 @@ int run(int argc, char** argv) {
   const bool simulated = args.has("--simulate");
   const auto& pos = args.positional();
   if (pos.size() != (simulated ? 1u : 2u))
-    throw cfear::Error("", simulated ? "--simulate takes exactly one output folder (see --help)"
-                                     : "expected a dataset folder and an output folder (see --help)");
+    throw cfear::Error("", simulated
+                               ? "--simulate takes exactly one output folder (see --help)"
+                               : "expected a dataset folder and an output folder (see --help)");
   cfear::KStrongestParams filter_params;
   filter_params.k = args.integer("--k", 12);
   filter_params.z_min = args.number("--z-min", 60.0);
@@ -74,7 +75,8 @@ int run(int argc, char** argv) {
   if (filter_params.k < 1) throw cfear::Error("", "--k must be at least 1");
   if (filter_params.z_min < 0 || filter_params.z_min > 255)
     throw cfear::Error("", "--z-min must be within 0..255");
-  if (filter_params.min_distance_m < 0) throw cfear::Error("", "--min-distance must not be negative");
+  if (filter_params.min_distance_m < 0)
+    throw cfear::Error("", "--min-distance must not be negative");
   cfear::SequenceOptions options;
   options.load_ground_truth = !args.has("--no-gt");
   options.range_resolution_m = args.number("--resolution", 0.0);
@@ -92,7 +94,8 @@ int run(int argc, char** argv) {
     sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
     sequence = std::make_unique<cfear::sim::SimulatedSequence>(sim);
   } else {
-    sequence = cfear::openScanSequence(pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")), options);
+    sequence = cfear::openScanSequence(
+        pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")), options);
   }
   const int limit = args.integer("--limit", 0);
   if (args.has("--limit") && limit < 1) throw cfear::Error("", "--limit must be at least 1");
@@ -105,7 +108,8 @@ int run(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
   filter.setParams(filter_params);
-  const auto encoding = args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
+  const auto encoding =
+      args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
   pcl::PointCloud<cfear::PointRadar> cloud;
   cfear::cli::Progress progress(num_scans, "converting", quiet);
   std::size_t total_points = 0;
@@ -136,8 +140,7 @@ int run(int argc, char** argv) {
   std::printf("cfear_convert: %zu %s scans -> %s (%s, mean %.0f points/scan) in %.1f s; %s\n",
               num_scans, cfear::datasetKindName(sequence->kind()).c_str(),
               output.destination().string().c_str(), args.has("--dense") ? "dense" : "k-strongest",
-              static_cast<double>(total_points) / num_scans, progress.elapsed_s(),
-              gt_note.c_str());
+              static_cast<double>(total_points) / num_scans, progress.elapsed_s(), gt_note.c_str());
   return 0;
 }
 

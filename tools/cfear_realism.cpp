@@ -37,7 +37,8 @@ struct ScanStats {
 int run(int argc, char** argv) {
   const cfear::cli::Args args(argc, argv, {"--scans", "--scene", "--seed"}, {"--help"});
   if (args.has("--help") || args.positional().size() != 2) {
-    std::cout << "usage: cfear_realism <real Oxford dataset folder> <output folder> [--scans 11] [--scene urban]\n";
+    std::cout << "usage: cfear_realism <real Oxford dataset folder> <output folder> [--scans 11] "
+                 "[--scene urban]\n";
     return args.has("--help") ? 0 : 1;
   }
   const auto real = cfear::openScanSequence(args.positional()[0]);
@@ -63,15 +64,18 @@ int run(int argc, char** argv) {
     std::printf(fmt, b);
     std::printf(" |\n");
   };
-  std::printf("| k = 12, z_min = 60, %zu scans each | real Oxford | simulated %s |\n| --- | --- | --- |\n", n,
-              cfear::sim::sceneName(params.scene).c_str());
+  std::printf(
+      "| k = 12, z_min = 60, %zu scans each | real Oxford | simulated %s |\n| --- | --- | --- |\n",
+      n, cfear::sim::sceneName(params.scene).c_str());
   row("filtered points per scan", r.kept / r.scans, s.kept / s.scans, "%.0f");
-  row("mean intensity of filtered points", r.intensity_sum / r.kept, s.intensity_sum / s.kept, "%.1f");
+  row("mean intensity of filtered points", r.intensity_sum / r.kept, s.intensity_sum / s.kept,
+      "%.1f");
   row("filtered points within 20 m", 100 * r.near20 / r.kept, 100 * s.near20 / s.kept, "%.0f %%");
   row("bins reading 0", 100 * r.zeros / r.bins, 100 * s.zeros / s.bins, "%.1f %%");
-  const char* labels[] = {"intensity 60-74", "intensity 75-89", "intensity 90-104", "intensity 105-119",
-                          "intensity 120-134", "intensity >= 135"};
-  for (int i = 0; i < 6; ++i) row(labels[i], 100 * r.hist[i] / r.kept, 100 * s.hist[i] / s.kept, "%.1f %%");
+  const char* labels[] = {"intensity 60-74",   "intensity 75-89",   "intensity 90-104",
+                          "intensity 105-119", "intensity 120-134", "intensity >= 135"};
+  for (int i = 0; i < 6; ++i)
+    row(labels[i], 100 * r.hist[i] / r.kept, 100 * s.hist[i] / s.kept, "%.1f %%");
   return 0;
 }
 

@@ -2,13 +2,13 @@
 // (no display needed: a private Xvfb is started when there is none): the trajectory over
 // the ground truth, drift against segment length, time per scan by stage, and the keyframe
 // map; with --scan, one scan of a dataset with its filtered and surface points.
+#include <pcl/io/pcd_io.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-
-#include <pcl/io/pcd_io.h>
 
 #include "cfear/error.h"
 #include "cfear/pcl/grid_normal_estimation.h"
@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kUsage = R"(usage: cfear_render <results folder> [--out FOLDER] [--scan DATASET --index N]
+const char* kUsage =
+    R"(usage: cfear_render <results folder> [--out FOLDER] [--scan DATASET --index N]
 
 Reads trajectory_kitti.txt, and if present ground_truth_kitti.txt, scans.csv and
 keyframe_map.pcd, from a cfear_odometry results folder and writes trajectory.png,
@@ -50,17 +51,21 @@ int run(int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
-  if (args.positional().size() != 1) throw cfear::Error("", "expected one results folder (see --help)");
+  if (args.positional().size() != 1)
+    throw cfear::Error("", "expected one results folder (see --help)");
   const fs::path results(args.positional()[0]);
   const fs::path trajectory = results / "trajectory_kitti.txt";
-  if (!fs::exists(trajectory)) throw cfear::Error(trajectory.string(), "not found (is this a cfear_odometry results folder?)");
+  if (!fs::exists(trajectory))
+    throw cfear::Error(trajectory.string(), "not found (is this a cfear_odometry results folder?)");
   cfear::cli::FigureInputs in;
   in.estimate = cfear::readTrajectory(trajectory.string(), cfear::TrajectoryFormat::kKitti);
   if (fs::exists(results / "ground_truth_kitti.txt")) {
-    in.ground_truth = cfear::readTrajectory((results / "ground_truth_kitti.txt").string(), cfear::TrajectoryFormat::kKitti);
+    in.ground_truth = cfear::readTrajectory((results / "ground_truth_kitti.txt").string(),
+                                            cfear::TrajectoryFormat::kKitti);
     if (in.ground_truth->size() != in.estimate.size())
-      throw cfear::Error((results / "ground_truth_kitti.txt").string(), "has " + std::to_string(in.ground_truth->size()) +
-                                                                            " poses, the trajectory " + std::to_string(in.estimate.size()));
+      throw cfear::Error((results / "ground_truth_kitti.txt").string(),
+                         "has " + std::to_string(in.ground_truth->size()) +
+                             " poses, the trajectory " + std::to_string(in.estimate.size()));
   }
   if (fs::exists(results / "scans.csv")) in.times = readTimes(results / "scans.csv");
   if (fs::exists(results / "keyframe_map.pcd")) {
@@ -74,7 +79,9 @@ int run(int argc, char** argv) {
     const auto seq = cfear::openScanSequence(args.text("--scan", ""));
     const int index = args.integer("--index", 0);
     if (index < 0 || static_cast<std::size_t>(index) >= seq->size())
-      throw cfear::Error(args.text("--scan", ""), "--index " + std::to_string(index) + " is outside 0.." + std::to_string(seq->size() - 1));
+      throw cfear::Error(
+          args.text("--scan", ""),
+          "--index " + std::to_string(index) + " is outside 0.." + std::to_string(seq->size() - 1));
     scan = seq->read(index);
     pcl::PointCloud<cfear::PointRadar>::Ptr points(new pcl::PointCloud<cfear::PointRadar>);
     cfear::RadarKStrongestFilter<cfear::PointRadar>().filterScan(scan, *points);
@@ -87,7 +94,8 @@ int run(int argc, char** argv) {
   }
   const fs::path out(args.text("--out", results.string()));
   fs::create_directories(out);
-  for (const auto& f : cfear::cli::writeFigures(in, out)) std::printf("cfear_render: wrote %s\n", f.c_str());
+  for (const auto& f : cfear::cli::writeFigures(in, out))
+    std::printf("cfear_render: wrote %s\n", f.c_str());
   return 0;
 }
 

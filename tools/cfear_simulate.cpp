@@ -39,14 +39,15 @@ options:
 
 int run(int argc, char** argv) {
   const cfear::cli::Args args(argc, argv,
-                              {"--scene", "--length-m", "--trajectory", "--seed", "--format", "--sensor",
-                               "--max-scans", "--moving-vehicles"},
+                              {"--scene", "--length-m", "--trajectory", "--seed", "--format",
+                               "--sensor", "--max-scans", "--moving-vehicles"},
                               {"--force", "--quiet", "--help"});
   if (args.has("--help")) {
     std::cout << kUsage;
     return 0;
   }
-  if (args.positional().size() != 1) throw cfear::Error("", "expected one output folder (see --help)");
+  if (args.positional().size() != 1)
+    throw cfear::Error("", "expected one output folder (see --help)");
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::sceneFromName(args.text("--scene", "urban"));
   params.length_m = args.number("--length-m", 2000.0);
@@ -55,19 +56,23 @@ int run(int argc, char** argv) {
   if (seed < 0) throw cfear::Error("", "--seed must not be negative");
   params.seed = static_cast<std::uint32_t>(seed);
   const auto format = cfear::datasetKindFromName(args.text("--format", "oxford"));
-  if (format == cfear::DatasetKind::kAuto) throw cfear::Error("", "--format must be oxford, boreas or mulran");
+  if (format == cfear::DatasetKind::kAuto)
+    throw cfear::Error("", "--format must be oxford, boreas or mulran");
   const auto& sensor = args.has("--sensor") ? cfear::sim::sensorPreset(args.text("--sensor", ""))
                                             : cfear::sim::defaultSensorFor(format);
   if (sensor.format != format)
-    throw cfear::Error("", "sensor '" + sensor.name + "' is recorded in the " + cfear::datasetKindName(sensor.format) +
-                               " layout, not " + cfear::datasetKindName(format));
+    throw cfear::Error("", "sensor '" + sensor.name + "' is recorded in the " +
+                               cfear::datasetKindName(sensor.format) + " layout, not " +
+                               cfear::datasetKindName(format));
   params.sensor = sensor.name;
   params.trajectory_csv = args.text("--trajectory", "");
   const int max_scans = args.integer("--max-scans", 0);
-  if (args.has("--max-scans") && max_scans < 1) throw cfear::Error("", "--max-scans must be at least 1");
+  if (args.has("--max-scans") && max_scans < 1)
+    throw cfear::Error("", "--max-scans must be at least 1");
   params.max_scans = static_cast<std::size_t>(max_scans);
   params.radar.moving_vehicles = args.integer("--moving-vehicles", 0);
-  if (params.radar.moving_vehicles < 0) throw cfear::Error("", "--moving-vehicles must not be negative");
+  if (params.radar.moving_vehicles < 0)
+    throw cfear::Error("", "--moving-vehicles must not be negative");
 
   cfear::cli::StagedOutput output(args.positional()[0], args.has("--force"));
   const cfear::sim::SimulatedSequence sequence(params);
@@ -81,10 +86,13 @@ int run(int argc, char** argv) {
   });
   progress.finish();
   output.commit();
-  std::printf("cfear_simulate: %zu %s scans (%s layout, %s) -> %s: %.1f m in %.0f s of driving, simulated in %.1f s\n",
-              sequence.size(), cfear::sim::sceneName(params.scene).c_str(), cfear::datasetKindName(format).c_str(),
-              sensor.model.c_str(), output.destination().string().c_str(), cfear::pathLength_m(*sequence.groundTruth()),
-              (sequence.size() - 1) * params.radar.sweep_s, progress.elapsed_s());
+  std::printf(
+      "cfear_simulate: %zu %s scans (%s layout, %s) -> %s: %.1f m in %.0f s of driving, simulated "
+      "in %.1f s\n",
+      sequence.size(), cfear::sim::sceneName(params.scene).c_str(),
+      cfear::datasetKindName(format).c_str(), sensor.model.c_str(),
+      output.destination().string().c_str(), cfear::pathLength_m(*sequence.groundTruth()),
+      (sequence.size() - 1) * params.radar.sweep_s, progress.elapsed_s());
   return 0;
 }
 

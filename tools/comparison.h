@@ -19,10 +19,10 @@ namespace cfear::cli {
 
 // One method with one setting.
 struct Contender {
-  std::string method;   // "cfear-ctf-s10", "pcl-icp", ...
-  std::string setting;  // what was chosen, in words
-  OdometryConfig config;                       // the pipeline (and, for ours, the registration)
-  std::optional<PclMatcherParams> pcl;         // set for the PCL methods, empty for CFEAR's
+  std::string method;                   // "cfear-ctf-s10", "pcl-icp", ...
+  std::string setting;                  // what was chosen, in words
+  OdometryConfig config;                // the pipeline (and, for ours, the registration)
+  std::optional<PclMatcherParams> pcl;  // set for the PCL methods, empty for CFEAR's
   // Filled by runLockstep:
   std::unique_ptr<RadarOdometry> odometry;
   std::vector<double> ms_per_scan;  // wall time of each process() call
@@ -32,8 +32,8 @@ struct Contender {
 
 // Runs every contender over the first `scans` scans of `sequence` (decoding the next scan on
 // a second thread meanwhile). `label` names the progress line.
-void runLockstep(const ScanSequence& sequence, std::size_t scans, const std::vector<Contender*>& contenders,
-                 const std::string& label, bool quiet);
+void runLockstep(const ScanSequence& sequence, std::size_t scans,
+                 const std::vector<Contender*>& contenders, const std::string& label, bool quiet);
 
 // Accuracy against ground truth: the KITTI drift when the path allows a 100 m segment,
 // otherwise the mean relative pose error per consecutive scan pair.

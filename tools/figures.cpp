@@ -17,24 +17,29 @@ std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesys
     drift = kittiDrift(*in.ground_truth, in.estimate);
     char text[160];
     if (drift->segments.empty())
-      std::snprintf(text, sizeof text, "Trajectory (%.0f m: too short for the drift metric)", pathLength_m(*in.ground_truth));
+      std::snprintf(text, sizeof text, "Trajectory (%.0f m: too short for the drift metric)",
+                    pathLength_m(*in.ground_truth));
     else
-      std::snprintf(text, sizeof text, "Trajectory: drift %.2f %% / %.2f deg/100m", drift->translation_percent,
-                    drift->rotation_deg_per_100m);
+      std::snprintf(text, sizeof text, "Trajectory: drift %.2f %% / %.2f deg/100m",
+                    drift->translation_percent, drift->rotation_deg_per_100m);
     title = text;
   }
   auto add = [&](const std::string& name) {
     written.push_back((folder / name).string());
     return written.back();
   };
-  render::renderTrajectoryPlot(in.estimate, in.ground_truth ? &*in.ground_truth : nullptr, title, add("trajectory.png"));
+  render::renderTrajectoryPlot(in.estimate, in.ground_truth ? &*in.ground_truth : nullptr, title,
+                               add("trajectory.png"));
   if (drift && !drift->segments.empty()) render::renderDriftPlot(*drift, add("drift.png"));
-  if (in.times && !in.times->filter_ms.empty()) render::renderTimingPlot(*in.times, add("timing.png"));
-  if (!in.keyframe_map.empty()) render::renderKeyframeMap(in.keyframe_map, in.estimate, add("keyframe_map.png"));
+  if (in.times && !in.times->filter_ms.empty())
+    render::renderTimingPlot(*in.times, add("timing.png"));
+  if (!in.keyframe_map.empty())
+    render::renderKeyframeMap(in.keyframe_map, in.estimate, add("keyframe_map.png"));
   if (in.scan) {
     CartesianImageParams params;
     params.features = &in.scan_features;
-    writeCartesianImage(*in.scan, add("scan_" + in.scan->name + ".jpg"), params);  // a photo-like image: JPEG
+    writeCartesianImage(*in.scan, add("scan_" + in.scan->name + ".jpg"),
+                        params);  // a photo-like image: JPEG
   }
   return written;
 }

@@ -12,7 +12,8 @@ StagedOutput::StagedOutput(const std::string& folder, bool force) : final_(folde
   std::error_code ec;
   final_existed_ = fs::exists(final_, ec);
   if (!final_existed_) return;
-  if (!fs::is_directory(final_, ec)) throw Error(final_.string(), "output exists and is not a folder");
+  if (!fs::is_directory(final_, ec))
+    throw Error(final_.string(), "output exists and is not a folder");
   if (!fs::is_empty(final_, ec) && !force)
     throw Error(final_.string(), "output folder is not empty (use --force to overwrite)");
 }
@@ -24,7 +25,8 @@ StagedOutput::~StagedOutput() {
 
 const fs::path& StagedOutput::begin() {
   const std::string tag = ".partial." + std::to_string(::getpid());
-  stage_ = final_existed_ ? final_ / ("." + final_.filename().string() + tag) : fs::path(final_.string() + tag);
+  stage_ = final_existed_ ? final_ / ("." + final_.filename().string() + tag)
+                          : fs::path(final_.string() + tag);
   std::error_code ec;
   if (!final_existed_ && final_.has_parent_path()) fs::create_directories(final_.parent_path(), ec);
   fs::create_directories(stage_, ec);

@@ -19,6 +19,7 @@ struct CartesianImageParams {
 
 // Writes the image (PNG or JPEG by the extension, atomically); throws cfear::Error naming
 // the file on failure.
-void writeCartesianImage(const PolarScan& scan, const std::string& path, const CartesianImageParams& params = {});
+void writeCartesianImage(const PolarScan& scan, const std::string& path,
+                         const CartesianImageParams& params = {});
 
 }  // namespace cfear

@@ -21,15 +21,16 @@ struct DriftSegment {
 };
 
 struct DriftResult {
-  double translation_percent = 0;     // mean over segments, %
-  double rotation_deg_per_100m = 0;   // mean over segments, deg / 100 m
+  double translation_percent = 0;      // mean over segments, %
+  double rotation_deg_per_100m = 0;    // mean over segments, deg / 100 m
   std::vector<DriftSegment> segments;  // empty when the path is shorter than the first length
 };
 
 // Throws cfear::Error if the two trajectories differ in length. `planar`: pyboreas' 2-D
 // mode, the segment error projected to the plane (x, y, yaw) before measuring it.
 DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step = 10,
-                       const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700, 800},
+                       const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700,
+                                                               800},
                        bool planar = false);
 
 // Absolute and relative trajectory errors as the authors' evaluation prints them: ATE is the

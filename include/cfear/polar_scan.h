@@ -20,16 +20,16 @@ enum class SpinDirection { kClockwise, kCounterClockwise };
 struct PolarScan {
   int num_azimuths = 0;
   int num_bins = 0;
-  std::vector<std::uint8_t> intensity;  // row-major: num_azimuths rows x num_bins range bins
-  std::vector<double> azimuth_rad;      // angle of each row, [0, 2pi), from the encoder
+  std::vector<std::uint8_t> intensity;        // row-major: num_azimuths rows x num_bins range bins
+  std::vector<double> azimuth_rad;            // angle of each row, [0, 2pi), from the encoder
   std::vector<std::int64_t> azimuth_time_us;  // acquisition time of each row
-  std::vector<std::uint8_t> valid;      // 1 = measured, 0 = interpolated by the sensor
-  double range_resolution_m = 0.0;      // metres per range bin
-  double range_offset_m = 0.0;          // added to every range (pyboreas: -0.31 m for Boreas)
+  std::vector<std::uint8_t> valid;            // 1 = measured, 0 = interpolated by the sensor
+  double range_resolution_m = 0.0;            // metres per range bin
+  double range_offset_m = 0.0;                // added to every range (pyboreas: -0.31 m for Boreas)
   SpinDirection spin = SpinDirection::kClockwise;
-  std::int64_t timestamp_us = 0;        // mid-sweep, see the convention above
-  std::string name;                     // the dataset's own name for the scan (file stem)
-  std::string sensor;                   // e.g. "CTS350-X"
+  std::int64_t timestamp_us = 0;  // mid-sweep, see the convention above
+  std::string name;               // the dataset's own name for the scan (file stem)
+  std::string sensor;             // e.g. "CTS350-X"
 
   const std::uint8_t* row(int azimuth) const {
     return intensity.data() + static_cast<std::size_t>(azimuth) * num_bins;

@@ -2,8 +2,8 @@
 // Poses are 4x4 homogeneous transforms (double). The radar works in the plane, but the
 // datasets' ground truth and the output formats are 3-D, so one type serves both.
 #include <Eigen/Core>
-#include <Eigen/LU>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cstdint>
 #include <vector>
 

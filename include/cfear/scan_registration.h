@@ -24,7 +24,14 @@ namespace cfear {
 
 enum class CostType { kP2P, kP2L, kP2D };
 enum class LossType { kNone, kHuber, kCauchy };
-enum class StopReason { kNotRun, kConverged, kIterationLimit, kTooFewCorrespondences, kDegenerate, kInvalidInput };
+enum class StopReason {
+  kNotRun,
+  kConverged,
+  kIterationLimit,
+  kTooFewCorrespondences,
+  kDegenerate,
+  kInvalidInput
+};
 
 std::string costTypeName(CostType c);
 std::string lossTypeName(LossType l);
@@ -39,14 +46,14 @@ struct RegistrationParams {
   // Coarse-to-fine (2024): Huber in the first two outer iterations, then Cauchy, with the
   // association radius shrinking first_radius -> radius -> fine_radius (see README).
   bool coarse_to_fine = false;
-  bool similarity_weights = true;    // option 4, else uniform weights
-  double regularization = 0.1;       // lambda of P2D (0.1 Oxford/MulRan, 1.0 Boreas)
-  double normal_gate_deg = 30.0;     // correspondences need n_s . n_t > cos(this)
-  double first_radius_m = 4.0;       // association radius of the first outer iteration
-  double radius_m = 2.0;             // afterwards
-  double fine_radius_m = 1.5;        // coarse-to-fine: once the Cauchy loss is on
+  bool similarity_weights = true;  // option 4, else uniform weights
+  double regularization = 0.1;     // lambda of P2D (0.1 Oxford/MulRan, 1.0 Boreas)
+  double normal_gate_deg = 30.0;   // correspondences need n_s . n_t > cos(this)
+  double first_radius_m = 4.0;     // association radius of the first outer iteration
+  double radius_m = 2.0;           // afterwards
+  double fine_radius_m = 1.5;      // coarse-to-fine: once the Cauchy loss is on
   int max_outer = 8;
-  int min_outer = 2;                 // coarse-to-fine forces at least 3
+  int min_outer = 2;  // coarse-to-fine forces at least 3
   int max_inner = 20;
   double relative_cost_epsilon = 1e-5;
   double translation_epsilon_m = 1e-4;  // outer loop: stop when the estimate moves less
@@ -62,7 +69,8 @@ struct RegistrationParams {
 class FeatureIndex {
  public:
   virtual ~FeatureIndex() = default;
-  virtual bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const = 0;
+  virtual bool nearestWithin(float x, float y, float radius, int& index,
+                             float& sqr_distance) const = 0;
 };
 
 struct KeyframeView {
@@ -76,14 +84,14 @@ struct Correspondence {
 };
 
 struct RegistrationResult {
-  Planar pose;                        // estimate (the guess if it did not converge)
+  Planar pose;  // estimate (the guess if it did not converge)
   bool converged = false;
   StopReason reason = StopReason::kNotRun;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (t_x, t_y, yaw)
   int outer_iterations = 0, inner_iterations = 0;
   int correspondences = 0;
-  double cost = 0;                    // final 1/2 sum w L(s)
-  double normal_spread = 0;           // eigenvalue ratio of the matched normals' scatter
+  double cost = 0;           // final 1/2 sum w L(s)
+  double normal_spread = 0;  // eigenvalue ratio of the matched normals' scatter
   // With degenerate geometry: the estimate in the directions the scene constrains (yaw and
   // the translation along the dominant normal), the guess along the unconstrained one.
   Planar constrained_pose;
@@ -93,7 +101,8 @@ struct RegistrationResult {
 using IterationCallback = std::function<void(const Planar&, const std::vector<Correspondence>&)>;
 
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
-                                       const std::vector<KeyframeView>& keyframes, const Planar& guess,
-                                       const RegistrationParams& params, const IterationCallback& callback = {});
+                                       const std::vector<KeyframeView>& keyframes,
+                                       const Planar& guess, const RegistrationParams& params,
+                                       const IterationCallback& callback = {});
 
 }  // namespace cfear

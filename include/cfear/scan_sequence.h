@@ -24,14 +24,14 @@ std::string datasetKindName(DatasetKind kind);
 DatasetKind detectDatasetKind(const std::string& folder);
 
 struct ScanEntry {
-  std::string path;              // the scan file
-  std::string name;              // file stem: the dataset's own stamp for the scan
+  std::string path;                // the scan file
+  std::string name;                // file stem: the dataset's own stamp for the scan
   std::int64_t name_stamp_us = 0;  // that stamp in microseconds
 };
 
 struct SequenceOptions {
-  bool load_ground_truth = true;   // false: ignore ground-truth files even if present
-  double range_resolution_m = 0;   // > 0 overrides the dataset's value
+  bool load_ground_truth = true;  // false: ignore ground-truth files even if present
+  double range_resolution_m = 0;  // > 0 overrides the dataset's value
 };
 
 class ScanSequence {
@@ -61,8 +61,11 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder,
                                                DatasetKind kind = DatasetKind::kAuto,
                                                const SequenceOptions& options = {});
 
-std::unique_ptr<ScanSequence> openOxfordSequence(const std::string& folder, const SequenceOptions& options);
-std::unique_ptr<ScanSequence> openBoreasSequence(const std::string& folder, const SequenceOptions& options);
-std::unique_ptr<ScanSequence> openMulranSequence(const std::string& folder, const SequenceOptions& options);
+std::unique_ptr<ScanSequence> openOxfordSequence(const std::string& folder,
+                                                 const SequenceOptions& options);
+std::unique_ptr<ScanSequence> openBoreasSequence(const std::string& folder,
+                                                 const SequenceOptions& options);
+std::unique_ptr<ScanSequence> openMulranSequence(const std::string& folder,
+                                                 const SequenceOptions& options);
 
 }  // namespace cfear

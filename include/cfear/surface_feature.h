@@ -9,12 +9,12 @@
 namespace cfear {
 
 struct SurfaceFeatureParams {
-  double resolution_m = 3.0;         // grid cell size r, also the gathering radius
-  int min_points = 6;                // a feature needs at least this many points
-  bool intensity_weighting = true;   // w = max(I - intensity_offset, 0), else w = 1
-  double intensity_offset = 60.0;    // the constant 60 of the authors' release (not z_min)
-  double max_condition = 1e4;        // lambda_max / lambda_min must not exceed this
-  double min_eigen_product = 1e-5;   // lambda_min * lambda_max must exceed this
+  double resolution_m = 3.0;        // grid cell size r, also the gathering radius
+  int min_points = 6;               // a feature needs at least this many points
+  bool intensity_weighting = true;  // w = max(I - intensity_offset, 0), else w = 1
+  double intensity_offset = 60.0;   // the constant 60 of the authors' release (not z_min)
+  double max_condition = 1e4;       // lambda_max / lambda_min must not exceed this
+  double min_eigen_product = 1e-5;  // lambda_min * lambda_max must exceed this
 };
 
 struct SurfaceFeature {
@@ -35,7 +35,8 @@ class SurfaceFeatureAccumulator {
   std::size_t size() const { return points_.size(); }
   // False if the cell does not make a valid feature (too few points, zero weight, a
   // degenerate or ill-conditioned covariance). `sensor` is where normals must face.
-  bool evaluate(const SurfaceFeatureParams& params, const Eigen::Vector2d& sensor, SurfaceFeature& out) const;
+  bool evaluate(const SurfaceFeatureParams& params, const Eigen::Vector2d& sensor,
+                SurfaceFeature& out) const;
 
  private:
   struct P {

@@ -9,12 +9,15 @@ namespace {
 
 class CfearMatcher : public ScanMatcher {
  public:
-  explicit CfearMatcher(const RegistrationParams& params) { registration_.setRegistrationParams(params); }
+  explicit CfearMatcher(const RegistrationParams& params) {
+    registration_.setRegistrationParams(params);
+  }
   std::string name() const override { return "cfear"; }
   bool usesSurfacePoints() const override { return true; }
 
   void addKeyframe(const MatcherScan& scan, const Planar& pose) override {
-    registration_.addKeyframe(scan.surface, planarPose(pose.x_m, pose.y_m, pose.yaw_rad).cast<float>());
+    registration_.addKeyframe(scan.surface,
+                              planarPose(pose.x_m, pose.y_m, pose.yaw_rad).cast<float>());
   }
   void removeOldestKeyframe() override { registration_.removeOldestKeyframe(); }
   std::size_t keyframeCount() const override { return registration_.getNumberOfKeyframes(); }
@@ -26,7 +29,8 @@ class CfearMatcher : public ScanMatcher {
     const RegistrationResult& r = registration_.getResult();
     MatchResult out;
     out.converged = registration_.hasConverged();
-    out.pose = out.converged ? toPlanar(registration_.getFinalTransformation().cast<double>()) : guess;
+    out.pose =
+        out.converged ? toPlanar(registration_.getFinalTransformation().cast<double>()) : guess;
     out.reason = r.reason;
     if (r.reason == StopReason::kDegenerate) out.constrained_pose = r.constrained_pose;
     out.outer_iterations = r.outer_iterations;

@@ -1,8 +1,9 @@
 // Explicit instantiations of GridNormalEstimation for the project's radar points and PCL's
 // common types, and the PointSurface conversions.
+#include "cfear/pcl/impl/grid_normal_estimation.hpp"
+
 #include <pcl/impl/pcl_base.hpp>
 
-#include "cfear/pcl/impl/grid_normal_estimation.hpp"
 #include "cfear/pcl/point_types.h"
 
 namespace cfear {

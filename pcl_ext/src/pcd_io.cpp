@@ -11,10 +11,11 @@ void savePcdAtomically(const std::string& path, const pcl::PointCloud<PointRadar
                        PcdEncoding encoding) {
   AtomicFile file(path);
   pcl::PCDWriter writer;
-  const int status = cloud.empty()
-                         // PCL refuses to write an empty cloud in binary; ASCII keeps a valid header.
-                         ? writer.writeASCII(file.tempPath(), cloud)
-                         : writer.write(file.tempPath(), cloud, encoding == PcdEncoding::kBinary);
+  const int status =
+      cloud.empty()
+          // PCL refuses to write an empty cloud in binary; ASCII keeps a valid header.
+          ? writer.writeASCII(file.tempPath(), cloud)
+          : writer.write(file.tempPath(), cloud, encoding == PcdEncoding::kBinary);
   if (status != 0) throw Error(path, "cannot write PCD file");
   file.commit();
 }

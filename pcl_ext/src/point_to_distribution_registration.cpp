@@ -1,12 +1,13 @@
 // Explicit instantiations of PointToDistributionRegistration. PCL's registration, search and
 // k-d tree template bodies are included in this one translation unit (it takes a while to
 // compile), so the project's point types link.
+#include "cfear/pcl/impl/point_to_distribution_registration.hpp"
+
 #include <pcl/impl/pcl_base.hpp>
 #include <pcl/kdtree/impl/kdtree_flann.hpp>
 #include <pcl/search/impl/kdtree.hpp>
 #include <pcl/search/impl/search.hpp>
 
-#include "cfear/pcl/impl/point_to_distribution_registration.hpp"
 #include "cfear/pcl/point_types.h"
 
 template class pcl::search::KdTree<cfear::PointSurface>;

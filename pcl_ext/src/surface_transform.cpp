@@ -2,8 +2,8 @@
 
 namespace cfear {
 
-void transformSurfaceCloud(const pcl::PointCloud<PointSurface>& in, pcl::PointCloud<PointSurface>& out,
-                           const Eigen::Matrix4f& T) {
+void transformSurfaceCloud(const pcl::PointCloud<PointSurface>& in,
+                           pcl::PointCloud<PointSurface>& out, const Eigen::Matrix4f& T) {
   out = in;
   const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
   const Eigen::Matrix2f R2 = R.topLeftCorner<2, 2>();

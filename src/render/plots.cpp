@@ -53,7 +53,8 @@ void savePng(vtkRenderWindow* window, const std::string& path) {
   file.commit();
 }
 
-vtkSmartPointer<vtkTable> table(const std::vector<std::pair<std::string, std::vector<double>>>& columns) {
+vtkSmartPointer<vtkTable> table(
+    const std::vector<std::pair<std::string, std::vector<double>>>& columns) {
   auto t = vtkSmartPointer<vtkTable>::New();
   for (const auto& [name, values] : columns) {
     vtkNew<vtkDoubleArray> a;
@@ -90,8 +91,8 @@ struct Chart {
 
 }  // namespace
 
-void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std::string& title, const std::string& path,
-                          int width, int height) {
+void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std::string& title,
+                          const std::string& path, int width, int height) {
   Chart c(width, height, title);
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
   auto columns = [&](const Trajectory& t) {
@@ -160,8 +161,8 @@ void renderDriftPlot(const DriftResult& drift, const std::string& path, int widt
     rv.push_back(r[len].first / r[len].second);
   }
   char title[160];
-  std::snprintf(title, sizeof title, "Drift against segment length: %.2f %% / %.2f deg/100m", drift.translation_percent,
-                drift.rotation_deg_per_100m);
+  std::snprintf(title, sizeof title, "Drift against segment length: %.2f %% / %.2f deg/100m",
+                drift.translation_percent, drift.rotation_deg_per_100m);
   Chart c(width, height, title);
   auto data = table({{"length", lengths}, {"translation [%]", tv}, {"rotation [deg/100m]", rv}});
   c.line(data, 0, 1, kEstimateRgb, 3.0f);
@@ -173,7 +174,8 @@ void renderDriftPlot(const DriftResult& drift, const std::string& path, int widt
   for (int axis : {vtkAxis::LEFT, vtkAxis::RIGHT}) {
     c.chart->GetAxis(axis)->SetBehavior(vtkAxis::FIXED);
     const auto& v = axis == vtkAxis::LEFT ? tv : rv;
-    c.chart->GetAxis(axis)->SetRange(0, v.empty() ? 1 : 1.2 * *std::max_element(v.begin(), v.end()) + 1e-9);
+    c.chart->GetAxis(axis)->SetRange(
+        0, v.empty() ? 1 : 1.2 * *std::max_element(v.begin(), v.end()) + 1e-9);
   }
   savePng(c.view->GetRenderWindow(), path);
 }
@@ -182,7 +184,8 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
   std::vector<double> index, total;
   for (std::size_t i = 0; i < times.filter_ms.size(); ++i) {
     index.push_back(static_cast<double>(i));
-    total.push_back(times.filter_ms[i] + times.compensation_ms[i] + times.features_ms[i] + times.registration_ms[i]);
+    total.push_back(times.filter_ms[i] + times.compensation_ms[i] + times.features_ms[i] +
+                    times.registration_ms[i]);
   }
   Chart c(width, height, "Time per scan, stage by stage");
   auto data = table({{"scan", index},
@@ -191,15 +194,16 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
                      {"surface points", times.features_ms},
                      {"registration", times.registration_ms},
                      {"total", total}});
-  const unsigned char colours[5][3] = {{77, 175, 74}, {152, 78, 163}, {255, 127, 0}, {31, 100, 200}, {40, 40, 40}};
+  const unsigned char colours[5][3] = {
+      {77, 175, 74}, {152, 78, 163}, {255, 127, 0}, {31, 100, 200}, {40, 40, 40}};
   for (int k = 0; k < 5; ++k) c.line(data, 0, k + 1, colours[k], k == 4 ? 2.0f : 1.5f);
   c.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("scan");
   c.chart->GetAxis(vtkAxis::LEFT)->SetTitle("ms");
   savePng(c.view->GetRenderWindow(), path);
 }
 
-void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajectory& trajectory, const std::string& path,
-                       int width, int height) {
+void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajectory& trajectory,
+                       const std::string& path, int width, int height) {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   vtkNew<vtkRenderWindow> window;
@@ -211,7 +215,8 @@ void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajec
   vtkNew<vtkCellArray> verts, lines;
   for (const auto& f : features) {
     const vtkIdType a = points->InsertNextPoint(f.mean.x(), f.mean.y(), 0.0);
-    const vtkIdType b = points->InsertNextPoint(f.mean.x() + 1.5 * f.normal.x(), f.mean.y() + 1.5 * f.normal.y(), 0.0);
+    const vtkIdType b = points->InsertNextPoint(f.mean.x() + 1.5 * f.normal.x(),
+                                                f.mean.y() + 1.5 * f.normal.y(), 0.0);
     verts->InsertNextCell(1, &a);
     const vtkIdType seg[2] = {a, b};
     lines->InsertNextCell(2, seg);
@@ -245,7 +250,9 @@ void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajec
   path_poly->SetLines(path_line);
   actorOf(path_poly, kEstimateRgb, 3.0);
   vtkNew<vtkTextActor> caption;
-  caption->SetInput(("Keyframe map: " + std::to_string(features.size()) + " surface points with normals").c_str());
+  caption->SetInput(
+      ("Keyframe map: " + std::to_string(features.size()) + " surface points with normals")
+          .c_str());
   caption->GetTextProperty()->SetFontSize(18);
   caption->GetTextProperty()->SetColor(0, 0, 0);
   caption->SetPosition(12, height - 32);
@@ -265,11 +272,12 @@ void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajec
 namespace cfear::render {
 
 void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::string& error_label,
-                          const std::string& title, const std::string& path, int width, int height) {
+                          const std::string& title, const std::string& path, int width,
+                          int height) {
   // Colour-blind safe palette (Okabe-Ito), in the order the methods come.
-  static const unsigned char kPalette[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167},
-                                              {230, 159, 0}, {86, 180, 233}, {0, 0, 0}, {240, 228, 66},
-                                              {120, 120, 120}, {150, 60, 30}};
+  static const unsigned char kPalette[][3] = {
+      {0, 114, 178},  {213, 94, 0}, {0, 158, 115},  {204, 121, 167}, {230, 159, 0},
+      {86, 180, 233}, {0, 0, 0},    {240, 228, 66}, {120, 120, 120}, {150, 60, 30}};
   Chart c(width, height, title);
   std::vector<vtkSmartPointer<vtkTable>> keep;
   double lo_t = 1e300, hi_t = 0, lo_e = 1e300, hi_e = 0;

@@ -41,7 +41,9 @@ EnsureXDisplay::EnsureXDisplay() {
   }
   const std::string xvfb = findXvfb();
   if (xvfb.empty())
-    throw Error("", "no X display for VTK's offscreen rendering and no Xvfb: install it (apt-get install xvfb) or set DISPLAY");
+    throw Error("",
+                "no X display for VTK's offscreen rendering and no Xvfb: install it (apt-get "
+                "install xvfb) or set DISPLAY");
   // A display number unlikely to be taken: derived from the pid, skipping used ones.
   for (int attempt = 0; attempt < 20; ++attempt) {
     const int number = 100 + (::getpid() + attempt * 7) % 800;
@@ -53,8 +55,8 @@ EnsureXDisplay::EnsureXDisplay() {
       const int null = ::open("/dev/null", O_RDWR);
       ::dup2(null, 1);
       ::dup2(null, 2);
-      ::execl(xvfb.c_str(), "Xvfb", name.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp", "-noreset",
-              static_cast<char*>(nullptr));
+      ::execl(xvfb.c_str(), "Xvfb", name.c_str(), "-screen", "0", "1920x1080x24", "-nolisten",
+              "tcp", "-noreset", static_cast<char*>(nullptr));
       ::_exit(127);
     }
     if (pid < 0) break;

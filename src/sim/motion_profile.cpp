@@ -30,13 +30,15 @@ Planar MotionProfile::at(double t_s) const {
   const auto& b = *hi;
   const auto& a = *(hi - 1);
   const double u = (t_s - a.t_s) / (b.t_s - a.t_s);
-  return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m), a.yaw_rad + u * (b.yaw_rad - a.yaw_rad)};
+  return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m),
+          a.yaw_rad + u * (b.yaw_rad - a.yaw_rad)};
 }
 
 double MotionProfile::length_m() const {
   double length = 0;
   for (std::size_t i = 1; i < samples_.size(); ++i)
-    length += std::hypot(samples_[i].x_m - samples_[i - 1].x_m, samples_[i].y_m - samples_[i - 1].y_m);
+    length +=
+        std::hypot(samples_[i].x_m - samples_[i - 1].x_m, samples_[i].y_m - samples_[i - 1].y_m);
   return length;
 }
 
@@ -44,9 +46,9 @@ MotionProfile generateDrive(const DriveParams& params) {
   if (!(params.length_m > 0)) throw Error("", "drive length must be positive");
   std::mt19937 rng(params.seed * 7919u + 17u);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  constexpr double kDt = 0.01;        // 100 Hz samples
-  constexpr double kAccel = 2.0;      // m/s^2, a calm driver
-  constexpr double kLateral = 2.5;    // m/s^2 lateral acceleration in turns
+  constexpr double kDt = 0.01;             // 100 Hz samples
+  constexpr double kAccel = 2.0;           // m/s^2, a calm driver
+  constexpr double kLateral = 2.5;         // m/s^2 lateral acceleration in turns
   constexpr double kCurvatureRate = 0.02;  // 1/m per metre: steering is turned gradually
   std::vector<ProfileSample> samples{{0.0, 0.0, 0.0, 0.0}};
   double t = 0, x = 0, y = 0, yaw = 0, v = 0, k = 0, travelled = 0;
@@ -74,7 +76,8 @@ MotionProfile generateDrive(const DriveParams& params) {
     const double r = uni(rng);
     if (params.straight || r < 0.55) {  // a straight at a cruising speed
       const double target_v = params.max_speed_mps * (0.5 + 0.5 * uni(rng));
-      for (double done = 0, len = 60 + 240 * uni(rng); done < len && travelled < params.length_m;) done += step(target_v, 0);
+      for (double done = 0, len = 60 + 240 * uni(rng); done < len && travelled < params.length_m;)
+        done += step(target_v, 0);
     } else if (r < 0.9) {  // a turn: brake before it, then steer in, hold, steer out
       const double radius = 8 + 52 * uni(rng) * uni(rng);  // more sharp turns than wide ones
       const double angle = M_PI / 6 + uni(rng) * M_PI / 3;
@@ -83,7 +86,8 @@ MotionProfile generateDrive(const DriveParams& params) {
       while (v > turn_v + 1e-6 && travelled < params.length_m) step(turn_v, 0);
       const double yaw0 = yaw;
       // Hold the turn until the exit ramp will complete the planned heading change.
-      while (std::abs(yaw - yaw0) < angle - k * k / (2 * kCurvatureRate) && travelled < params.length_m)
+      while (std::abs(yaw - yaw0) < angle - k * k / (2 * kCurvatureRate) &&
+             travelled < params.length_m)
         if (step(turn_v, sign / radius) == 0) break;
     } else {  // a stop of a few seconds
       const double hold_s = 2 + 6 * uni(rng);

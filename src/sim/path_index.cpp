@@ -8,7 +8,8 @@ namespace cfear::sim {
 namespace {
 constexpr double kCell = 5.0;
 long long cellKey(double x, double y) {
-  const auto ix = static_cast<long long>(std::floor(x / kCell)), iy = static_cast<long long>(std::floor(y / kCell));
+  const auto ix = static_cast<long long>(std::floor(x / kCell)),
+             iy = static_cast<long long>(std::floor(y / kCell));
   return ix * 1000003LL + iy;
 }
 }  // namespace
@@ -18,7 +19,8 @@ PathIndex::PathIndex(const MotionProfile& profile) {
   const auto& samples = profile.samples();
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (i > 0) {
-      const double ds = std::hypot(samples[i].x_m - samples[i - 1].x_m, samples[i].y_m - samples[i - 1].y_m);
+      const double ds =
+          std::hypot(samples[i].x_m - samples[i - 1].x_m, samples[i].y_m - samples[i - 1].y_m);
       if (ds < 1e-6) continue;  // standing still adds no path
       s += ds;
     }
@@ -44,7 +46,8 @@ Planar PathIndex::at(double s_m) const {
   const double u = (s_m - s_[j - 1]) / (s_[j] - s_[j - 1]);
   const Planar& a = poses_[j - 1];
   const Planar& b = poses_[j];
-  return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m), a.yaw_rad + u * (b.yaw_rad - a.yaw_rad)};
+  return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m),
+          a.yaw_rad + u * (b.yaw_rad - a.yaw_rad)};
 }
 
 double PathIndex::distanceToPath(const Eigen::Vector2d& p, double radius_m) const {

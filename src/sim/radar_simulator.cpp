@@ -38,8 +38,9 @@ double toUnits(double power) { return 20.0 * std::log10(power); }
 
 }  // namespace
 
-RadarSimulator::RadarSimulator(const World& world, const MotionProfile& profile, const SensorPreset& sensor,
-                               const RadarModel& model, std::uint32_t seed)
+RadarSimulator::RadarSimulator(const World& world, const MotionProfile& profile,
+                               const SensorPreset& sensor, const RadarModel& model,
+                               std::uint32_t seed)
     : world_(world), profile_(profile), sensor_(sensor), model_(model), seed_(seed) {
   // The noise floor of a log-detector radar: after the sensor's own background subtraction
   // a third of the bins read 0, the rest follow a long-tailed (exponential) law whose mean
@@ -85,13 +86,15 @@ PolarScan RadarSimulator::render(std::size_t k) const {
   scan.valid.assign(n_az, 1);
   FastRng rng(static_cast<std::uint64_t>(seed_) * 1000003ULL + k);
   const double max_range = res * n_bins + sensor_.range_offset_m;
-  const PathIndex* path = vehicles_.empty() ? nullptr : path_.get();  // vehicles move along the road
+  const PathIndex* path =
+      vehicles_.empty() ? nullptr : path_.get();  // vehicles move along the road
 
   // Per-bin noise mean: falls linearly from near to far over the first 100 m.
   std::vector<std::uint32_t> noise_scale(n_bins);
   for (int b = 0; b < n_bins; ++b) {
     const double r = res * (b + 0.5);
-    const double mean = model_.noise_mean_near + (model_.noise_mean_far - model_.noise_mean_near) * std::min(1.0, r / 100.0);
+    const double mean = model_.noise_mean_near +
+                        (model_.noise_mean_far - model_.noise_mean_near) * std::min(1.0, r / 100.0);
     noise_scale[b] = static_cast<std::uint32_t>(mean * 256.0);  // 8.8 fixed point
   }
   const auto zero_threshold = static_cast<std::uint32_t>(model_.noise_zero_fraction * 65536.0);
@@ -122,7 +125,9 @@ PolarScan RadarSimulator::render(std::size_t k) const {
         const Eigen::Vector2d c = Eigen::Vector2d(p.x_m, p.y_m) + v.lateral_offset_m * nor;
         const Eigen::Vector2d q[4] = {c - 2.25 * tan - 0.9 * nor, c + 2.25 * tan - 0.9 * nor,
                                       c + 2.25 * tan + 0.9 * nor, c - 2.25 * tan + 0.9 * nor};
-        for (int i = 0; i < 4; ++i) dynamic.push_back({Reflector::Shape::kSegment, MaterialId::kCar, q[i], q[(i + 1) % 4], 0});
+        for (int i = 0; i < 4; ++i)
+          dynamic.push_back(
+              {Reflector::Shape::kSegment, MaterialId::kCar, q[i], q[(i + 1) % 4], 0});
       }
     }
     for (int j = 0; j < model_.rays_per_beam; ++j) {
@@ -136,16 +141,19 @@ PolarScan RadarSimulator::render(std::size_t k) const {
         // Radar equation in log units: spreading loss with range, a rougher surface returns
         // more at oblique incidence than a specular one, speckle from the many scatterers
         // within a resolution cell.
-        const double incidence = (4 + 10 * m.specular) * std::log10(std::max(h.cos_incidence, 0.03));
-        const double units = m.peak_intensity + gain - through_loss + incidence -
-                             model_.range_loss_per_decade * std::log10(std::max(h.range_m, 2.0) / 10.0) +
-                             model_.speckle_sigma * rng.normal();
+        const double incidence =
+            (4 + 10 * m.specular) * std::log10(std::max(h.cos_incidence, 0.03));
+        const double units =
+            m.peak_intensity + gain - through_loss + incidence -
+            model_.range_loss_per_decade * std::log10(std::max(h.range_m, 2.0) / 10.0) +
+            model_.speckle_sigma * rng.normal();
         through_loss += 12.0 * (1.0 - m.penetration);  // what passes through is weakened
         const double bin_f = (h.range_m - sensor_.range_offset_m) / res - 0.5;
         const int b0 = static_cast<int>(std::lround(bin_f));
         // The range response of the FMCW chirp: a main lobe over a few bins, a longer tail
         // behind the target.
-        static const double kSpread[] = {-18, -10, -4, 0, -1, -2, -3.5, -5, -7, -9, -11, -13, -16, -19};
+        static const double kSpread[] = {-18, -10, -4, 0,   -1,  -2,  -3.5,
+                                         -5,  -7,  -9, -11, -13, -16, -19};
         const double p0 = toPower(units) / model_.rays_per_beam;
         for (int d = 0; d < 14; ++d) {
           const int b = b0 - 3 + d;

@@ -42,7 +42,8 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
   const Trajectory& gt = *seq.groundTruth();
   const RadarSimulator& sim = seq.simulator();
   const DatasetKind format = seq.kind();
-  const fs::path scans = format == DatasetKind::kMulran ? root / "sensor_data" / "radar" / "polar" : root / "radar";
+  const fs::path scans =
+      format == DatasetKind::kMulran ? root / "sensor_data" / "radar" / "polar" : root / "radar";
   makeFolder(scans);
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const PolarScan scan = seq.read(i);
@@ -59,7 +60,8 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
         for (std::size_t i = 0; i < seq.size(); ++i) out << seq.entry(i).name << " 1\n";
       });
       makeFolder(root / "gt");
-      writeTextFileAtomically((root / "gt" / "radar_odometry.csv").string(), [&](std::ostream& out) {
+      writeTextFileAtomically((root / "gt" / "radar_odometry.csv").string(), [&](std::ostream&
+                                                                                     out) {
         out << "source_timestamp,destination_timestamp,x,y,z,roll,pitch,yaw,source_radar_timestamp,"
                "destination_radar_timestamp\n";
         for (std::size_t i = 1; i < seq.size(); ++i) {
@@ -73,18 +75,22 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
     }
     case DatasetKind::kBoreas: {
       makeFolder(root / "applanix");
-      writeTextFileAtomically((root / "applanix" / "radar_poses.csv").string(), [&](std::ostream& out) {
-        out << "GPSTime,easting,northing,altitude,vel_east,vel_north,vel_up,roll,pitch,heading,"
-               "angvel_z,angvel_y,angvel_x\n";
-        constexpr double kEasting0 = 620000.0, kNorthing0 = 4840000.0;  // a UTM-like origin
-        for (std::size_t i = 0; i < seq.size(); ++i) {
-          const std::int64_t t = seq.entry(i).name_stamp_us;  // Boreas poses are at the file stamp
-          const Planar p = sim.poseAt(t), q = sim.poseAt(t + 10000);
-          const double vx = (q.x_m - p.x_m) / 0.01, vy = (q.y_m - p.y_m) / 0.01, wz = (q.yaw_rad - p.yaw_rad) / 0.01;
-          out << t << ',' << num(kEasting0 + p.x_m) << ',' << num(kNorthing0 + p.y_m) << ",150," << num(vx) << ','
-              << num(vy) << ",0,0,0," << num(-p.yaw_rad) << ',' << num(wz) << ",0,0\n";
-        }
-      });
+      writeTextFileAtomically(
+          (root / "applanix" / "radar_poses.csv").string(), [&](std::ostream& out) {
+            out << "GPSTime,easting,northing,altitude,vel_east,vel_north,vel_up,roll,pitch,heading,"
+                   "angvel_z,angvel_y,angvel_x\n";
+            constexpr double kEasting0 = 620000.0, kNorthing0 = 4840000.0;  // a UTM-like origin
+            for (std::size_t i = 0; i < seq.size(); ++i) {
+              const std::int64_t t =
+                  seq.entry(i).name_stamp_us;  // Boreas poses are at the file stamp
+              const Planar p = sim.poseAt(t), q = sim.poseAt(t + 10000);
+              const double vx = (q.x_m - p.x_m) / 0.01, vy = (q.y_m - p.y_m) / 0.01,
+                           wz = (q.yaw_rad - p.yaw_rad) / 0.01;
+              out << t << ',' << num(kEasting0 + p.x_m) << ',' << num(kNorthing0 + p.y_m) << ",150,"
+                  << num(vx) << ',' << num(vy) << ",0,0,0," << num(-p.yaw_rad) << ',' << num(wz)
+                  << ",0,0\n";
+            }
+          });
       break;
     }
     case DatasetKind::kMulran: {
@@ -99,7 +105,8 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
       });
       break;
     }
-    case DatasetKind::kAuto: break;
+    case DatasetKind::kAuto:
+      break;
   }
 }
 

@@ -8,19 +8,24 @@
 namespace cfear::sim {
 
 SimulatedSequence::SimulatedSequence(const SimulationParams& params)
-    : ScanSequence(sensorPreset(params.sensor).format, "simulated:" + sceneName(params.scene)), params_(params) {
+    : ScanSequence(sensorPreset(params.sensor).format, "simulated:" + sceneName(params.scene)),
+      params_(params) {
   const SensorPreset& sensor = sensorPreset(params.sensor);
   if (params.trajectory_csv.empty()) {
     if (!(params.length_m > 0) || !std::isfinite(params.length_m))
       throw Error("", "drive length must be a positive number of metres");
-    profile_ = generateDrive({params.length_m, 15.0, params.seed, params.scene == Scene::kCorridor});
+    profile_ =
+        generateDrive({params.length_m, 15.0, params.seed, params.scene == Scene::kCorridor});
   } else {
-    profile_ = profileFromOxfordOdometry(params.trajectory_csv, params.radar.sweep_s, params.max_scans);
+    profile_ =
+        profileFromOxfordOdometry(params.trajectory_csv, params.radar.sweep_s, params.max_scans);
   }
   world_ = buildWorld(params.scene, profile_, params.seed);
-  simulator_ = std::make_unique<RadarSimulator>(world_, profile_, sensor, params.radar, params.seed);
+  simulator_ =
+      std::make_unique<RadarSimulator>(world_, profile_, sensor, params.radar, params.seed);
   // One scan per sweep over the drive (the scan at t = 0 included).
-  std::size_t n = static_cast<std::size_t>(std::floor(profile_.duration_s() / params.radar.sweep_s + 1e-9)) + 1;
+  std::size_t n =
+      static_cast<std::size_t>(std::floor(profile_.duration_s() / params.radar.sweep_s + 1e-9)) + 1;
   if (params.max_scans > 0) n = std::min(n, params.max_scans);
   Trajectory gt;
   for (std::size_t k = 0; k < n; ++k) {
@@ -28,9 +33,12 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     // Named as the dataset would name the file.
     std::int64_t name_us = t;
     if (sensor.format == DatasetKind::kOxford) name_us = simulator_->azimuthTime_us(k, 0);
-    if (sensor.format == DatasetKind::kBoreas) name_us = simulator_->azimuthTime_us(k, params.radar.num_azimuths / 2 - 1);
-    if (sensor.format == DatasetKind::kMulran) name_us = simulator_->azimuthTime_us(k, params.radar.num_azimuths - 1);
-    const std::string name = sensor.format == DatasetKind::kMulran ? std::to_string(name_us) + "000" : std::to_string(name_us);
+    if (sensor.format == DatasetKind::kBoreas)
+      name_us = simulator_->azimuthTime_us(k, params.radar.num_azimuths / 2 - 1);
+    if (sensor.format == DatasetKind::kMulran)
+      name_us = simulator_->azimuthTime_us(k, params.radar.num_azimuths - 1);
+    const std::string name = sensor.format == DatasetKind::kMulran ? std::to_string(name_us) + "000"
+                                                                   : std::to_string(name_us);
     entries_.push_back({"", name, name_us});
     const Planar p = simulator_->poseAt(t);
     gt.push_back({t, planarPose(p.x_m, p.y_m, p.yaw_rad)});

@@ -12,16 +12,16 @@ const Material& material(MaterialId id) {
   // Peak intensities were set so that filtered points of a simulated Oxford scan have the
   // intensity distribution of the real ones (tests/test_simulator.cpp compares them).
   static const Material kMaterials[] = {
-      {110, 0.0, 0.5},   // facade: brick and glass, partly specular
-      {116, 0.0, 0.6},   // car: metal, strong and specular
-      {118, 0.0, 0.0},   // pole: a cylinder always faces the radar
-      {92, 0.3, 0.2},    // fence: open mesh lets some energy through
-      {88, 0.55, 0.0},   // vegetation: hedges and bushes are partly transparent
-      {108, 0.6, 0.7},   // guard rail: metal, but low: the radar sees over most of it
-      {100, 0.0, 0.4},   // tunnel wall: concrete
-      {96, 0.1, 0.0},    // tree trunk
-      {125, 0.0, 0.8},   // sign: flat metal plate
-      {86, 0.85, 0.0},   // clutter: kerbs, bins, bushes, bollards; small and mostly see-through
+      {110, 0.0, 0.5},  // facade: brick and glass, partly specular
+      {116, 0.0, 0.6},  // car: metal, strong and specular
+      {118, 0.0, 0.0},  // pole: a cylinder always faces the radar
+      {92, 0.3, 0.2},   // fence: open mesh lets some energy through
+      {88, 0.55, 0.0},  // vegetation: hedges and bushes are partly transparent
+      {108, 0.6, 0.7},  // guard rail: metal, but low: the radar sees over most of it
+      {100, 0.0, 0.4},  // tunnel wall: concrete
+      {96, 0.1, 0.0},   // tree trunk
+      {125, 0.0, 0.8},  // sign: flat metal plate
+      {86, 0.85, 0.0},  // clutter: kerbs, bins, bushes, bollards; small and mostly see-through
   };
   return kMaterials[static_cast<int>(id)];
 }
@@ -53,8 +53,10 @@ void World::buildIndex(double cell_m) {
   for (std::uint32_t i = 0; i < reflectors_.size(); ++i) {
     Eigen::Vector2d mn, mx;
     extent(reflectors_[i], mn, mx);
-    const int x0 = static_cast<int>((mn.x() - origin_.x()) / cell_m_), x1 = static_cast<int>((mx.x() - origin_.x()) / cell_m_);
-    const int y0 = static_cast<int>((mn.y() - origin_.y()) / cell_m_), y1 = static_cast<int>((mx.y() - origin_.y()) / cell_m_);
+    const int x0 = static_cast<int>((mn.x() - origin_.x()) / cell_m_),
+              x1 = static_cast<int>((mx.x() - origin_.x()) / cell_m_);
+    const int y0 = static_cast<int>((mn.y() - origin_.y()) / cell_m_),
+              y1 = static_cast<int>((mx.y() - origin_.y()) / cell_m_);
     // Long segments span many cells; register only cells the segment's box covers and that
     // the segment passes near (distance from cell centre below the cell's half diagonal).
     for (int cx = x0; cx <= x1; ++cx)
@@ -80,7 +82,8 @@ void World::buildIndex(double cell_m) {
 namespace {
 
 // Distance along the ray to the reflector, or infinity; fills the incidence cosine.
-double intersect(const Reflector& r, const Eigen::Vector2d& o, const Eigen::Vector2d& d, double& cos_inc) {
+double intersect(const Reflector& r, const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                 double& cos_inc) {
   if (r.shape == Reflector::Shape::kCircle) {
     const Eigen::Vector2d m = o - r.a;
     const double b = m.dot(d), c = m.squaredNorm() - r.radius * r.radius;
@@ -145,9 +148,12 @@ void World::castRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, d
       cy += step_y;
     }
   }
-  std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) { return a.range_m < b.range_m; });
+  std::sort(hits.begin(), hits.end(),
+            [](const RayHit& a, const RayHit& b) { return a.range_m < b.range_m; });
   hits.erase(std::unique(hits.begin(), hits.end(),
-                         [](const RayHit& a, const RayHit& b) { return std::abs(a.range_m - b.range_m) < 1e-9; }),
+                         [](const RayHit& a, const RayHit& b) {
+                           return std::abs(a.range_m - b.range_m) < 1e-9;
+                         }),
              hits.end());
   // Occlusion: nothing behind the first opaque surface is seen.
   for (std::size_t i = 0; i < hits.size(); ++i)
@@ -163,16 +169,22 @@ Scene sceneFromName(const std::string& name) {
   if (name == "highway") return Scene::kHighway;
   if (name == "forest") return Scene::kForest;
   if (name == "corridor") return Scene::kCorridor;
-  throw Error("", "unknown scene '" + name + "' (expected urban, suburban, highway, forest or corridor)");
+  throw Error(
+      "", "unknown scene '" + name + "' (expected urban, suburban, highway, forest or corridor)");
 }
 
 std::string sceneName(Scene scene) {
   switch (scene) {
-    case Scene::kUrban: return "urban";
-    case Scene::kSuburban: return "suburban";
-    case Scene::kHighway: return "highway";
-    case Scene::kForest: return "forest";
-    case Scene::kCorridor: return "corridor";
+    case Scene::kUrban:
+      return "urban";
+    case Scene::kSuburban:
+      return "suburban";
+    case Scene::kHighway:
+      return "highway";
+    case Scene::kForest:
+      return "forest";
+    case Scene::kCorridor:
+      return "corridor";
   }
   return "urban";
 }

@@ -13,14 +13,18 @@ namespace {
 
 class Placer {
  public:
-  Placer(World& world, const PathIndex& path, std::uint32_t seed) : world_(world), path_(path), rng_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  Placer(World& world, const PathIndex& path, std::uint32_t seed)
+      : world_(world), path_(path), rng_(seed) {}
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   bool chance(double p) { return uniform(0, 1) < p; }
 
   // A point `lateral` metres to the left (side +1) or right (side -1) of the path at s.
   Eigen::Vector2d beside(double s, int side, double lateral) const {
     const Planar p = path_.at(s);
-    return {p.x_m - side * lateral * std::sin(p.yaw_rad), p.y_m + side * lateral * std::cos(p.yaw_rad)};
+    return {p.x_m - side * lateral * std::sin(p.yaw_rad),
+            p.y_m + side * lateral * std::cos(p.yaw_rad)};
   }
   bool clear(const Eigen::Vector2d& p, double clearance) const {
     return path_.distanceToPath(p, clearance + 1.0) >= clearance;
@@ -36,17 +40,22 @@ class Placer {
     }
   }
   // A rectangle (building, car) with its near edge at `lateral`, `length` along the road.
-  void box(double s, int side, double lateral, double length, double depth, MaterialId m, double clearance) {
+  void box(double s, int side, double lateral, double length, double depth, MaterialId m,
+           double clearance) {
     const Planar p = path_.at(s);
-    const Eigen::Vector2d t(std::cos(p.yaw_rad), std::sin(p.yaw_rad)), n(-std::sin(p.yaw_rad), std::cos(p.yaw_rad));
+    const Eigen::Vector2d t(std::cos(p.yaw_rad), std::sin(p.yaw_rad)),
+        n(-std::sin(p.yaw_rad), std::cos(p.yaw_rad));
     const Eigen::Vector2d c0 = beside(s, side, lateral);
-    const Eigen::Vector2d c[4] = {c0, c0 + length * t, c0 + length * t + side * depth * n, c0 + side * depth * n};
+    const Eigen::Vector2d c[4] = {c0, c0 + length * t, c0 + length * t + side * depth * n,
+                                  c0 + side * depth * n};
     for (const auto& q : c)
       if (!clear(q, clearance)) return;
-    for (int i = 0; i < 4; ++i) world_.add({Reflector::Shape::kSegment, m, c[i], c[(i + 1) % 4], 0});
+    for (int i = 0; i < 4; ++i)
+      world_.add({Reflector::Shape::kSegment, m, c[i], c[(i + 1) % 4], 0});
   }
   void circle(const Eigen::Vector2d& centre, double radius, MaterialId m, double clearance) {
-    if (clear(centre, clearance + radius)) world_.add({Reflector::Shape::kCircle, m, centre, centre, radius});
+    if (clear(centre, clearance + radius))
+      world_.add({Reflector::Shape::kCircle, m, centre, centre, radius});
   }
   void tree(double s, int side, double lateral, double clearance) {
     const Eigen::Vector2d c = beside(s, side, lateral);
@@ -66,20 +75,23 @@ class Placer {
 void clutter(Placer& p, double length, double spacing_m, double max_lateral_m) {
   for (int side : {-1, 1})
     for (double s = -40; s < length + 40; s += p.uniform(0.3, 1.7) * spacing_m)
-      p.circle(p.beside(s, side, 2.8 + (max_lateral_m - 2.8) * std::pow(p.uniform(0, 1), 1.3)), p.uniform(0.2, 0.6),
-               MaterialId::kClutter, 2.6);
+      p.circle(p.beside(s, side, 2.8 + (max_lateral_m - 2.8) * std::pow(p.uniform(0, 1), 1.3)),
+               p.uniform(0.2, 0.6), MaterialId::kClutter, 2.6);
 }
 
 void urban(Placer& p, double length) {
   clutter(p, length, 2.0, 70);
   for (int side : {-1, 1}) {
     for (double s = -40; s < length + 40; s += p.uniform(10, 35))  // second row of buildings
-      if (p.chance(0.6)) p.run(s, s + p.uniform(8, 25), side, p.uniform(22, 45), MaterialId::kFacade, 15.0);
+      if (p.chance(0.6))
+        p.run(s, s + p.uniform(8, 25), side, p.uniform(22, 45), MaterialId::kFacade, 15.0);
     for (double s = -40; s < length + 40;) {  // a street of facades with gaps
       const double w = p.uniform(8, 30);
       const double d = p.uniform(7, 14);
       if (p.chance(0.85)) p.run(s, s + w, side, d, MaterialId::kFacade, 5.0);
-      if (p.chance(0.3)) p.box(s + 2, side, d + 0.5, std::min(6.0, w - 3), 2.0, MaterialId::kFacade, 5.0);  // porch, bay
+      if (p.chance(0.3))
+        p.box(s + 2, side, d + 0.5, std::min(6.0, w - 3), 2.0, MaterialId::kFacade,
+              5.0);  // porch, bay
       s += w + p.uniform(2, 7);
     }
     for (double s = -30; s < length + 30; s += p.uniform(5.5, 14))  // parked cars
@@ -88,7 +100,8 @@ void urban(Placer& p, double length) {
       p.circle(p.beside(s, side, p.uniform(4.5, 6.0)), 0.12, MaterialId::kPole, 3.0);
     for (double s = -30; s < length + 30; s += p.uniform(20, 60)) {
       if (p.chance(0.4)) p.tree(s, side, p.uniform(5, 9), 3.5);
-      if (p.chance(0.15)) p.run(s, s + p.uniform(5, 20), side, p.uniform(5, 6.5), MaterialId::kFence, 4.0);
+      if (p.chance(0.15))
+        p.run(s, s + p.uniform(5, 20), side, p.uniform(5, 6.5), MaterialId::kFence, 4.0);
     }
   }
 }
@@ -97,12 +110,18 @@ void suburban(Placer& p, double length) {
   clutter(p, length, 2.5, 60);
   for (int side : {-1, 1}) {
     for (double s = -40; s < length + 40; s += p.uniform(18, 40))  // detached houses
-      if (p.chance(0.8)) p.box(s, side, p.uniform(12, 22), p.uniform(8, 14), p.uniform(8, 12), MaterialId::kFacade, 8.0);
+      if (p.chance(0.8))
+        p.box(s, side, p.uniform(12, 22), p.uniform(8, 14), p.uniform(8, 12), MaterialId::kFacade,
+              8.0);
     for (double s = -40; s < length + 40; s += p.uniform(10, 30)) {
-      if (p.chance(0.5)) p.run(s, s + p.uniform(6, 18), side, p.uniform(5, 7), MaterialId::kVegetation, 4.0);  // hedges
-      else if (p.chance(0.4)) p.run(s, s + p.uniform(6, 18), side, p.uniform(5, 7), MaterialId::kFence, 4.0);
+      if (p.chance(0.5))
+        p.run(s, s + p.uniform(6, 18), side, p.uniform(5, 7), MaterialId::kVegetation,
+              4.0);  // hedges
+      else if (p.chance(0.4))
+        p.run(s, s + p.uniform(6, 18), side, p.uniform(5, 7), MaterialId::kFence, 4.0);
     }
-    for (double s = -30; s < length + 30; s += p.uniform(8, 25)) p.tree(s, side, p.uniform(6, 12), 4.0);
+    for (double s = -30; s < length + 30; s += p.uniform(8, 25))
+      p.tree(s, side, p.uniform(6, 12), 4.0);
     for (double s = -30; s < length + 30; s += p.uniform(15, 40))
       if (p.chance(0.3)) p.box(s, side, p.uniform(2.8, 3.6), 4.5, 1.8, MaterialId::kCar, 2.4);
     for (double s = -30; s < length + 30; s += p.uniform(30, 50))
@@ -124,7 +143,8 @@ void highway(Placer& p, double length) {
       (void)d;
     }
     for (double s = -60; s < length + 60; s += p.uniform(20, 80))  // vegetation far off
-      if (p.chance(0.5)) p.run(s, s + p.uniform(10, 40), side, p.uniform(25, 60), MaterialId::kVegetation, 15.0);
+      if (p.chance(0.5))
+        p.run(s, s + p.uniform(10, 40), side, p.uniform(25, 60), MaterialId::kVegetation, 15.0);
   }
 }
 
@@ -132,9 +152,11 @@ void forest(Placer& p, double length) {
   clutter(p, length, 2.0, 40);
   for (int side : {-1, 1})
     for (double s = -60; s < length + 60; s += p.uniform(0.8, 2.5)) {
-      const double lateral = 3.5 + 60 * std::pow(p.uniform(0, 1), 1.5);  // denser near the track edge
+      const double lateral =
+          3.5 + 60 * std::pow(p.uniform(0, 1), 1.5);  // denser near the track edge
       p.circle(p.beside(s, side, lateral), p.uniform(0.15, 0.5), MaterialId::kTreeTrunk, 3.0);
-      if (p.chance(0.1)) p.run(s, s + p.uniform(3, 10), side, p.uniform(4, 15), MaterialId::kVegetation, 3.0);
+      if (p.chance(0.1))
+        p.run(s, s + p.uniform(3, 10), side, p.uniform(4, 15), MaterialId::kVegetation, 3.0);
     }
 }
 
@@ -152,11 +174,21 @@ World buildWorld(Scene scene, const MotionProfile& profile, std::uint32_t seed) 
   Placer placer(world, path, seed * 2654435761u + 1u);
   const double length = path.length_m();
   switch (scene) {
-    case Scene::kUrban: urban(placer, length); break;
-    case Scene::kSuburban: suburban(placer, length); break;
-    case Scene::kHighway: highway(placer, length); break;
-    case Scene::kForest: forest(placer, length); break;
-    case Scene::kCorridor: corridor(placer, length); break;
+    case Scene::kUrban:
+      urban(placer, length);
+      break;
+    case Scene::kSuburban:
+      suburban(placer, length);
+      break;
+    case Scene::kHighway:
+      highway(placer, length);
+      break;
+    case Scene::kForest:
+      forest(placer, length);
+      break;
+    case Scene::kCorridor:
+      corridor(placer, length);
+      break;
   }
   world.buildIndex();
   return world;

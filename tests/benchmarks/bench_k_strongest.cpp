@@ -1,14 +1,15 @@
 // Median time of the k-strongest filter on a real Oxford scan (400 x 3768), with PNG
 // decoding timed separately. Single thread. Run:
-//   build/tests/benchmarks/bench_k_strongest --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+//   build/tests/benchmarks/bench_k_strongest --benchmark_repetitions=10
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
-#include <opencv2/imgcodecs.hpp>
 
 #include "cfear/k_strongest.h"
 #include "cfear/pcl/point_types.h"
@@ -20,7 +21,8 @@ namespace {
 
 std::string scanPath() {
   const char* env = std::getenv("CFEAR_DATA_DIR");
-  return std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) + "/oxford_tiny/radar/1547131046353776.png";
+  return std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) +
+         "/oxford_tiny/radar/1547131046353776.png";
 }
 
 void BM_DecodeOxfordPng(benchmark::State& state) {
@@ -58,7 +60,8 @@ BENCHMARK(BM_RadarKStrongestFilterScan)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::filesystem::exists(scanPath())) {
-    std::fprintf(stderr, "bench_k_strongest: error: %s: real Oxford scan not found (set CFEAR_DATA_DIR)\n",
+    std::fprintf(stderr,
+                 "bench_k_strongest: error: %s: real Oxford scan not found (set CFEAR_DATA_DIR)\n",
                  scanPath().c_str());
     return 1;
   }

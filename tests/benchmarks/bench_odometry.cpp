@@ -2,7 +2,8 @@
 // points, registration; PNG decoding excluded), single thread, Oxford-size scans, with the
 // keyframe FIFO full: cfear-3-p2d and cfear-ctf-s10 on a simulated urban drive (the scans
 // are rendered before timing), and on the 11 real Oxford scans.
-//   build/tests/benchmarks/bench_odometry --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/tests/benchmarks/bench_odometry --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -20,7 +21,8 @@ const std::vector<cfear::PolarScan>& simulatedScans() {
     p.length_m = 400;
     const cfear::sim::SimulatedSequence sim(p);
     std::vector<cfear::PolarScan> s;
-    for (std::size_t i = 0; i < std::min<std::size_t>(sim.size(), 120); ++i) s.push_back(sim.read(i));
+    for (std::size_t i = 0; i < std::min<std::size_t>(sim.size(), 120); ++i)
+      s.push_back(sim.read(i));
     return s;
   }();
   return scans;
@@ -45,5 +47,6 @@ void BM_OdometryPerScan(benchmark::State& state, const char* preset) {
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_OdometryPerScan, cfear_3_p2d, "cfear-3-p2d")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdometryPerScan, cfear_ctf_s10, "cfear-ctf-s10")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdometryPerScan, cfear_ctf_s10, "cfear-ctf-s10")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,7 +1,8 @@
 // Median times of CFEAR's core on the real Oxford scans, single thread:
 //   feature extraction of one scan, one registration against 4 and 10 keyframes (the
 //   CFEAR-3 P2D and CFEAR-CTF-S10 settings), with the hash grid and with FLANN.
-//   build/tests/benchmarks/bench_registration --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/tests/benchmarks/bench_registration --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -15,7 +16,8 @@
 namespace {
 
 using Surface = pcl::PointCloud<cfear::PointSurface>;
-using Registration = cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
+using Registration =
+    cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
 
 struct Data {
   std::vector<pcl::PointCloud<cfear::PointRadar>::Ptr> points;
@@ -28,7 +30,8 @@ const Data& data() {
   static Data d = [] {
     Data d;
     const char* env = std::getenv("CFEAR_DATA_DIR");
-    const std::string folder = std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) + "/oxford_tiny";
+    const std::string folder =
+        std::string(env && *env ? env : CFEAR_SHARED_DATA_DIR) + "/oxford_tiny";
     if (!std::filesystem::exists(folder)) return d;
     const auto seq = cfear::openScanSequence(folder);
     cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
@@ -70,11 +73,14 @@ void BM_RegisterToKeyframes(benchmark::State& state) {
   cfear::RegistrationParams p;
   p.coarse_to_fine = ctf;
   reg.setRegistrationParams(p);
-  reg.setNeighbourSearch(kdtree ? Registration::NeighbourSearch::kKdTree : Registration::NeighbourSearch::kHashGrid);
-  for (int k = 10 - n; k < 10; ++k) reg.addKeyframe(data().features[k], data().gt[k].pose.cast<float>());
+  reg.setNeighbourSearch(kdtree ? Registration::NeighbourSearch::kKdTree
+                                : Registration::NeighbourSearch::kHashGrid);
+  for (int k = 10 - n; k < 10; ++k)
+    reg.addKeyframe(data().features[k], data().gt[k].pose.cast<float>());
   reg.setInputSource(data().features[10]);
   const auto& gt = data().gt;
-  const Eigen::Matrix4f guess = (gt[9].pose * cfear::rigidInverse(gt[8].pose) * gt[9].pose).cast<float>();
+  const Eigen::Matrix4f guess =
+      (gt[9].pose * cfear::rigidInverse(gt[8].pose) * gt[9].pose).cast<float>();
   Surface aligned;
   for (auto _ : state) {
     reg.align(aligned, guess);

@@ -1,6 +1,7 @@
 // Median time to simulate one Oxford-preset scan (400 azimuths x 3768 bins) in memory,
 // for each scene, and along the real 9 km Oxford motion profile. Single thread. Run:
-//   build/tests/benchmarks/bench_simulator --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/tests/benchmarks/bench_simulator --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -43,9 +44,13 @@ void BM_SimulateScanAlongRealOxfordDrive(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_SimulateScan, urban, cfear::sim::Scene::kUrban)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SimulateScan, suburban, cfear::sim::Scene::kSuburban)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SimulateScan, highway, cfear::sim::Scene::kHighway)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SimulateScan, forest, cfear::sim::Scene::kForest)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SimulateScan, corridor, cfear::sim::Scene::kCorridor)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateScan, suburban, cfear::sim::Scene::kSuburban)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateScan, highway, cfear::sim::Scene::kHighway)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateScan, forest, cfear::sim::Scene::kForest)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateScan, corridor, cfear::sim::Scene::kCorridor)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimulateScanAlongRealOxfordDrive)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

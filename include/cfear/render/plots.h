@@ -16,22 +16,26 @@ constexpr unsigned char kEstimateRgb[3] = {31, 100, 200};
 
 // The estimated trajectory over the ground truth (if any), equal axes, start and end marked,
 // a legend and `title` (e.g. the drift).
-void renderTrajectoryPlot(const Trajectory& estimate, const Trajectory* ground_truth, const std::string& title,
-                          const std::string& path, int width = 1000, int height = 1000);
+void renderTrajectoryPlot(const Trajectory& estimate, const Trajectory* ground_truth,
+                          const std::string& title, const std::string& path, int width = 1000,
+                          int height = 1000);
 
 // Translation (%) and rotation (deg/100 m) drift against segment length.
-void renderDriftPlot(const DriftResult& drift, const std::string& path, int width = 1000, int height = 600);
+void renderDriftPlot(const DriftResult& drift, const std::string& path, int width = 1000,
+                     int height = 600);
 
 struct StageTimes {
   std::vector<double> filter_ms, compensation_ms, features_ms, registration_ms;
 };
 // Time per scan along the sequence, stage by stage.
-void renderTimingPlot(const StageTimes& times, const std::string& path, int width = 1200, int height = 600);
+void renderTimingPlot(const StageTimes& times, const std::string& path, int width = 1200,
+                      int height = 600);
 
 // The keyframe map seen from above: surface points (world frame) with their normals, and
 // the trajectory.
-void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world, const Trajectory& trajectory,
-                       const std::string& path, int width = 1000, int height = 1000);
+void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world,
+                       const Trajectory& trajectory, const std::string& path, int width = 1000,
+                       int height = 1000);
 
 // Accuracy against time per scan, one marker per method (cfear_compare): both axes are
 // logarithmic, CFEAR's presets are drawn as circles and the other methods as squares, each in
@@ -44,6 +48,7 @@ struct MethodPoint {
   bool ours = false;
 };
 void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::string& error_label,
-                          const std::string& title, const std::string& path, int width = 1100, int height = 700);
+                          const std::string& title, const std::string& path, int width = 1100,
+                          int height = 700);
 
 }  // namespace cfear::render

@@ -3,8 +3,9 @@
 // EnsureXDisplay makes one available: the existing DISPLAY if it answers, else a private Xvfb
 // started for the lifetime of the object. Without either it throws cfear::Error with one
 // line saying what to install, before VTK is touched.
-#include <string>
 #include <sys/types.h>
+
+#include <string>
 
 namespace cfear::render {
 

@@ -12,7 +12,7 @@
 namespace cfear::sim {
 
 struct ProfileSample {
-  double t_s;  // seconds since the start of the drive
+  double t_s;                // seconds since the start of the drive
   double x_m, y_m, yaw_rad;  // yaw unwrapped (continuous), so interpolation never jumps
 };
 
@@ -20,7 +20,7 @@ class MotionProfile {
  public:
   MotionProfile() = default;
   explicit MotionProfile(std::vector<ProfileSample> samples);  // t must increase
-  Planar at(double t_s) const;  // clamped to the profile's span
+  Planar at(double t_s) const;                                 // clamped to the profile's span
   double duration_s() const { return samples_.empty() ? 0.0 : samples_.back().t_s; }
   double length_m() const;
   const std::vector<ProfileSample>& samples() const { return samples_; }

@@ -1,10 +1,9 @@
 #pragma once
 // Arc-length access to a drive's path, and a quick "is this point on the road?" test, for
 // placing the world around the path.
+#include <Eigen/Core>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "cfear/sim/motion_profile.h"
 

@@ -18,17 +18,17 @@ class PathIndex;
 
 struct RadarModel {
   int num_azimuths = 400;
-  double sweep_s = 0.25;             // 4 Hz
-  double beam_width_deg = 1.8;       // two-way -3 dB azimuth beam width of a Navtech
-  int rays_per_beam = 5;             // sub-rays across the beam
-  double speckle_sigma = 4.0;        // intensity units (about 2 dB) per return
-  double noise_zero_fraction = 0.35; // share of bins the sensor reports as 0
-  double noise_mean_near = 15.0;     // mean of the non-zero noise at short range
-  double noise_mean_far = 5.5;       // and beyond 100 m
-  double range_loss_per_decade = 14; // units of return loss per tenfold range
-  double sidelobe_level = 30;        // units below a strong return, in neighbouring azimuths
-  double ghost_probability = 0.15;   // chance a strong return has a double-bounce ghost
-  int moving_vehicles = 0;           // vehicles in the other lane
+  double sweep_s = 0.25;              // 4 Hz
+  double beam_width_deg = 1.8;        // two-way -3 dB azimuth beam width of a Navtech
+  int rays_per_beam = 5;              // sub-rays across the beam
+  double speckle_sigma = 4.0;         // intensity units (about 2 dB) per return
+  double noise_zero_fraction = 0.35;  // share of bins the sensor reports as 0
+  double noise_mean_near = 15.0;      // mean of the non-zero noise at short range
+  double noise_mean_far = 5.5;        // and beyond 100 m
+  double range_loss_per_decade = 14;  // units of return loss per tenfold range
+  double sidelobe_level = 30;         // units below a strong return, in neighbouring azimuths
+  double ghost_probability = 0.15;    // chance a strong return has a double-bounce ghost
+  int moving_vehicles = 0;            // vehicles in the other lane
 };
 
 class RadarSimulator {

@@ -10,12 +10,12 @@
 namespace cfear::sim {
 
 struct SensorPreset {
-  std::string name;            // --sensor value
-  std::string model;           // PolarScan::sensor
+  std::string name;   // --sensor value
+  std::string model;  // PolarScan::sensor
   int num_bins;
   double resolution_m;
-  int first_encoder;           // encoder count of azimuth 0 (14 counts per azimuth)
-  DatasetKind format;          // the dataset layout this sensor's data comes in
+  int first_encoder;   // encoder count of azimuth 0 (14 counts per azimuth)
+  DatasetKind format;  // the dataset layout this sensor's data comes in
   SpinDirection spin;
   double range_offset_m;       // what the dataset's reader applies
   std::int64_t start_time_us;  // a date the dataset could have (Boreas' resolution depends on it)

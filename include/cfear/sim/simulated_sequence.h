@@ -14,11 +14,11 @@ namespace cfear::sim {
 
 struct SimulationParams {
   Scene scene = Scene::kUrban;
-  double length_m = 2000.0;      // generated drive length (ignored with a trajectory)
+  double length_m = 2000.0;  // generated drive length (ignored with a trajectory)
   std::uint32_t seed = 7;
   std::string sensor = "oxford";  // sensor preset
-  std::string trajectory_csv;    // Oxford radar_odometry.csv to drive along (optional)
-  std::size_t max_scans = 0;     // > 0 stops after this many scans
+  std::string trajectory_csv;     // Oxford radar_odometry.csv to drive along (optional)
+  std::size_t max_scans = 0;      // > 0 stops after this many scans
   RadarModel radar;
 };
 

@@ -2,11 +2,10 @@
 // The simulated 2-D world: reflectors as line segments (facades, fences, guard rails,
 // tunnel walls, car sides) and circles (poles, tree trunks), each with a material, indexed
 // in a uniform grid so a ray meets only the cells it crosses.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "cfear/sim/motion_profile.h"
 
@@ -20,7 +19,18 @@ struct Material {
   double specular;        // 0 = diffuse (cos-like falloff), 1 = mirror-like (sharp falloff)
 };
 
-enum class MaterialId : std::uint8_t { kFacade, kCar, kPole, kFence, kVegetation, kGuardRail, kTunnelWall, kTreeTrunk, kSign, kClutter };
+enum class MaterialId : std::uint8_t {
+  kFacade,
+  kCar,
+  kPole,
+  kFence,
+  kVegetation,
+  kGuardRail,
+  kTunnelWall,
+  kTreeTrunk,
+  kSign,
+  kClutter
+};
 const Material& material(MaterialId id);
 
 struct Reflector {
@@ -39,7 +49,7 @@ struct RayHit {
 
 // A moving vehicle: a box driving along the profile of its own lane.
 struct MovingVehicle {
-  double lateral_offset_m;  // from the ego path
+  double lateral_offset_m;    // from the ego path
   double start_s, speed_mps;  // arc length along the ego path at t = 0, its speed
 };
 
@@ -59,7 +69,8 @@ class World {
   double cell_m_ = 8.0;
   Eigen::Vector2d origin_{0, 0};
   int nx_ = 0, ny_ = 0;
-  std::vector<std::uint32_t> cell_start_;  // CSR layout: cell c owns items[cell_start_[c], cell_start_[c+1])
+  std::vector<std::uint32_t>
+      cell_start_;  // CSR layout: cell c owns items[cell_start_[c], cell_start_[c+1])
   std::vector<std::uint32_t> items_;
 };
 

@@ -12,7 +12,8 @@ Registration::Ptr makeIcp(const PclMatcherParams& params) {
   // The scan is planar: estimate (x, y, yaw) only, as PCL's 2-D estimator does, instead of
   // an SVD over three axes of which one carries no information.
   icp->setTransformationEstimation(
-      pcl::make_shared<pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
+      pcl::make_shared<
+          pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
   icp->setMaxCorrespondenceDistance(params.max_correspondence_m);
   icp->setMaximumIterations(params.max_iterations);
   icp->setTransformationEpsilon(params.transformation_epsilon);
@@ -21,7 +22,8 @@ Registration::Ptr makeIcp(const PclMatcherParams& params) {
 }
 
 Registration::Ptr makeGicp(const PclMatcherParams& params) {
-  auto gicp = pcl::make_shared<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();
+  auto gicp =
+      pcl::make_shared<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();
   gicp->setMaxCorrespondenceDistance(params.max_correspondence_m);
   gicp->setMaximumIterations(params.max_iterations);
   gicp->setTransformationEpsilon(params.transformation_epsilon);

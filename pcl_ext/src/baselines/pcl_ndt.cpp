@@ -1,7 +1,8 @@
 // 3-D NDT on z = 0 clouds and PCL's 2-D NDT, as a PCL user would set them up for a radar.
 #include <pcl/registration/ndt.h>
-#include <cmath>
 #include <pcl/registration/ndt_2d.h>
+
+#include <cmath>
 
 #include "pcl_registrations.h"
 
@@ -21,7 +22,8 @@ Registration::Ptr makeNdt2d(const PclMatcherParams& params) {
   auto ndt = pcl::make_shared<pcl::NormalDistributionsTransform2D<pcl::PointXYZ, pcl::PointXYZ>>();
   // The default grid is +-20 m around the origin, a tenth of a radar scan: centre it on the
   // target frame's origin and make it cover the whole range.
-  const float half = static_cast<float>(params.grid_half_extent_m), step = static_cast<float>(params.cell_m);
+  const float half = static_cast<float>(params.grid_half_extent_m),
+              step = static_cast<float>(params.cell_m);
   ndt->setGridCentre(Eigen::Vector2f(0, 0));
   ndt->setGridExtent(Eigen::Vector2f(half, half));
   ndt->setGridStep(Eigen::Vector2f(step, step));

@@ -21,7 +21,9 @@ Eigen::Matrix4d toMatrix(const Planar& p) { return planarPose(p.x_m, p.y_m, p.ya
 class PclSubmapMatcher : public ScanMatcher {
  public:
   explicit PclSubmapMatcher(const PclMatcherParams& params)
-      : params_(params), registration_(makeRegistration()), per_scan_(params.method == PclMethod::kNdt2d) {}
+      : params_(params),
+        registration_(makeRegistration()),
+        per_scan_(params.method == PclMethod::kNdt2d) {}
 
   std::string name() const override { return pclMethodName(params_.method); }
   bool usesSurfacePoints() const override { return params_.input == PclInput::kSurfacePoints; }
@@ -49,7 +51,8 @@ class PclSubmapMatcher : public ScanMatcher {
     // Jacobian treats the transformed point as the untransformed one, exact only while the
     // current estimate is the identity, and an identity guess leaves the previous call's
     // result in place as the starting point.
-    const Eigen::Matrix4d anchor = per_scan_ ? toMatrix(guess) : keyframes_.back().pose;  // T_world_target
+    const Eigen::Matrix4d anchor =
+        per_scan_ ? toMatrix(guess) : keyframes_.back().pose;  // T_world_target
     if (per_scan_) {
       registration_ = makeRegistration();
       target_stale_ = true;
@@ -86,7 +89,8 @@ class PclSubmapMatcher : public ScanMatcher {
   // keyframe is converted twice (match, then addKeyframe). The cache holds the scan's clouds
   // themselves, so their addresses cannot be reused by another scan while it compares them.
   Cloud::ConstPtr convert(const MatcherScan& scan) {
-    if (last_cloud_ && scan.points == last_scan_.points && scan.surface == last_scan_.surface) return last_cloud_;
+    if (last_cloud_ && scan.points == last_scan_.points && scan.surface == last_scan_.surface)
+      return last_cloud_;
     Cloud::Ptr cloud(new Cloud);
     if (usesSurfacePoints()) {
       for (const auto& p : *scan.surface) cloud->push_back(pcl::PointXYZ(p.x, p.y, 0.0f));
@@ -110,10 +114,14 @@ class PclSubmapMatcher : public ScanMatcher {
 
   baselines::Registration::Ptr makeRegistration() const {
     switch (params_.method) {
-      case PclMethod::kIcp: return baselines::makeIcp(params_);
-      case PclMethod::kGicp: return baselines::makeGicp(params_);
-      case PclMethod::kNdt: return baselines::makeNdt(params_);
-      case PclMethod::kNdt2d: return baselines::makeNdt2d(params_);
+      case PclMethod::kIcp:
+        return baselines::makeIcp(params_);
+      case PclMethod::kGicp:
+        return baselines::makeGicp(params_);
+      case PclMethod::kNdt:
+        return baselines::makeNdt(params_);
+      case PclMethod::kNdt2d:
+        return baselines::makeNdt2d(params_);
     }
     return nullptr;
   }
@@ -125,7 +133,8 @@ class PclSubmapMatcher : public ScanMatcher {
     const Eigen::Matrix4d anchor_inverse = rigidInverse(anchor);
     for (const Keyframe& k : keyframes_) {
       Cloud moved;
-      pcl::transformPointCloud(*k.cloud, moved, Eigen::Matrix4f((anchor_inverse * k.pose).cast<float>()));
+      pcl::transformPointCloud(*k.cloud, moved,
+                               Eigen::Matrix4f((anchor_inverse * k.pose).cast<float>()));
       *target += moved;
     }
     target_ = target;
@@ -153,10 +162,14 @@ std::string metres(double v) {
 
 std::string pclMethodName(PclMethod method) {
   switch (method) {
-    case PclMethod::kIcp: return "pcl-icp";
-    case PclMethod::kGicp: return "pcl-gicp";
-    case PclMethod::kNdt: return "pcl-ndt";
-    case PclMethod::kNdt2d: return "pcl-ndt2d";
+    case PclMethod::kIcp:
+      return "pcl-icp";
+    case PclMethod::kGicp:
+      return "pcl-gicp";
+    case PclMethod::kNdt:
+      return "pcl-ndt";
+    case PclMethod::kNdt2d:
+      return "pcl-ndt2d";
   }
   return "?";
 }
@@ -167,7 +180,8 @@ std::optional<PclMethod> pclMethodFromName(const std::string& name) {
   return std::nullopt;
 }
 
-PclMatcherParams pclSetting(PclMethod method, PclInput input, double value, double ndt2d_step_size) {
+PclMatcherParams pclSetting(PclMethod method, PclInput input, double value,
+                            double ndt2d_step_size) {
   PclMatcherParams p;
   p.method = method;
   p.input = input;
@@ -180,9 +194,11 @@ PclMatcherParams pclSetting(PclMethod method, PclInput input, double value, doub
 
 std::string pclSettingText(const PclMatcherParams& p) {
   std::string input = p.input == PclInput::kSurfacePoints ? "surface points" : "filtered points";
-  if (p.input == PclInput::kFilteredPoints && p.voxel_leaf_m > 0) input += " (voxel " + metres(p.voxel_leaf_m) + ")";
+  if (p.input == PclInput::kFilteredPoints && p.voxel_leaf_m > 0)
+    input += " (voxel " + metres(p.voxel_leaf_m) + ")";
   const bool icp_like = p.method == PclMethod::kIcp || p.method == PclMethod::kGicp;
-  std::string text = input + (icp_like ? ", d_max " + metres(p.max_correspondence_m) : ", cell " + metres(p.cell_m));
+  std::string text = input + (icp_like ? ", d_max " + metres(p.max_correspondence_m)
+                                       : ", cell " + metres(p.cell_m));
   if (p.method == PclMethod::kNdt2d) {
     char step[32];
     std::snprintf(step, sizeof step, ", step %g", p.ndt2d_step_size);
@@ -193,14 +209,17 @@ std::string pclSettingText(const PclMatcherParams& p) {
 
 std::unique_ptr<ScanMatcher> makePclMatcher(const PclMatcherParams& params) {
   if (!(params.max_correspondence_m > 0) || !(params.cell_m > 0) || params.max_iterations < 1 ||
-      !(params.voxel_leaf_m >= 0) || !(params.ndt2d_step_size > 0) || !(params.grid_half_extent_m > params.cell_m))
+      !(params.voxel_leaf_m >= 0) || !(params.ndt2d_step_size > 0) ||
+      !(params.grid_half_extent_m > params.cell_m))
     throw Error("", "invalid PCL matcher settings: " + pclSettingText(params));
   return std::make_unique<PclSubmapMatcher>(params);
 }
 
 std::vector<PclMatcherParams> pclSweep(PclMethod method) {
   std::vector<PclMatcherParams> sweep;
-  auto add = [&](PclInput input, double value, double step) { sweep.push_back(pclSetting(method, input, value, step)); };
+  auto add = [&](PclInput input, double value, double step) {
+    sweep.push_back(pclSetting(method, input, value, step));
+  };
   switch (method) {
     case PclMethod::kIcp:
     case PclMethod::kGicp:

@@ -16,17 +16,19 @@ class LazyKdTree : public pcl::search::KdTree<PointT> {
   using Ptr = std::shared_ptr<LazyKdTree<PointT>>;
 
   LazyKdTree() : Base(true) {}
-  void setInputCloud(const PointCloudConstPtr& cloud, const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
+  void setInputCloud(const PointCloudConstPtr& cloud,
+                     const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
     pending_cloud_ = cloud;
     pending_indices_ = indices;
     built_ = false;
   }
-  int nearestKSearch(const PointT& point, int k, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const override {
+  int nearestKSearch(const PointT& point, int k, pcl::Indices& k_indices,
+                     std::vector<float>& k_sqr_distances) const override {
     build();
     return Base::nearestKSearch(point, k, k_indices, k_sqr_distances);
   }
-  int radiusSearch(const PointT& point, double radius, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances,
-                   unsigned int max_nn = 0) const override {
+  int radiusSearch(const PointT& point, double radius, pcl::Indices& k_indices,
+                   std::vector<float>& k_sqr_distances, unsigned int max_nn = 0) const override {
     build();
     return Base::radiusSearch(point, radius, k_indices, k_sqr_distances, max_nn);
   }
@@ -35,7 +37,8 @@ class LazyKdTree : public pcl::search::KdTree<PointT> {
  private:
   void build() const {
     if (built_ || !pending_cloud_) return;
-    auto* self = const_cast<LazyKdTree*>(this);  // the index is a cache: building it changes no result
+    auto* self =
+        const_cast<LazyKdTree*>(this);  // the index is a cache: building it changes no result
     self->Base::setInputCloud(pending_cloud_, pending_indices_);
     self->built_ = true;
   }

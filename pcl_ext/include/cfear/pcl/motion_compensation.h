@@ -14,6 +14,7 @@ namespace cfear {
 
 // `motion_per_sweep` is the sensor's motion over one sweep duration `sweep_s` (seconds),
 // expressed in the sensor frame (e.g. the previous scan-to-scan estimate).
-void compensateMotion(pcl::PointCloud<PointRadar>& cloud, const Planar& motion_per_sweep, double sweep_s);
+void compensateMotion(pcl::PointCloud<PointRadar>& cloud, const Planar& motion_per_sweep,
+                      double sweep_s);
 
 }  // namespace cfear

@@ -2,6 +2,7 @@
 // PCD output for the project's point type, written atomically (temporary file + rename) so
 // a failed or interrupted run never leaves a truncated PCD behind.
 #include <pcl/point_cloud.h>
+
 #include <string>
 
 #include "cfear/pcl/point_types.h"

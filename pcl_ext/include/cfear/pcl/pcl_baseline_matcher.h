@@ -39,7 +39,8 @@ std::string pclMethodName(PclMethod method);  // "pcl-icp", "pcl-gicp", "pcl-ndt
 std::optional<PclMethod> pclMethodFromName(const std::string& name);  // empty if unknown
 // One setting as the sweep builds it: `value` is d_max for ICP and GICP, the cell size for
 // NDT and NDT-2D; filtered points go through a 0.5 m voxel grid.
-PclMatcherParams pclSetting(PclMethod method, PclInput input, double value, double ndt2d_step_size = 1);
+PclMatcherParams pclSetting(PclMethod method, PclInput input, double value,
+                            double ndt2d_step_size = 1);
 // The swept settings in a few words, e.g. "surface points, d_max 2 m".
 std::string pclSettingText(const PclMatcherParams& params);
 std::unique_ptr<ScanMatcher> makePclMatcher(const PclMatcherParams& params);

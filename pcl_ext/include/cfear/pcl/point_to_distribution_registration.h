@@ -97,7 +97,8 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   struct Keyframe;
   void rebuildMergedTarget();
   template <typename PointT>
-  bool extractFeatures(const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features) const;
+  bool extractFeatures(const pcl::PointCloud<PointT>& cloud,
+                       std::vector<SurfaceFeature>& features) const;
 
   RegistrationParams params_;
   SurfaceFeatureParams feature_params_;

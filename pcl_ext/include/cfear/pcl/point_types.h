@@ -33,12 +33,14 @@ struct EIGEN_ALIGN16 PointSurface {
 
 }  // namespace cfear
 
-POINT_CLOUD_REGISTER_POINT_STRUCT(cfear::PointSurface,
-                                  (float, x, x)(float, y, y)(float, z, z)(float, normal_x, normal_x)(
-                                      float, normal_y, normal_y)(float, normal_z, normal_z)(float[4], cov, cov)(
-                                      float, num_points, num_points)(float, planarity, planarity)(float, intensity,
-                                                                                                  intensity))
+POINT_CLOUD_REGISTER_POINT_STRUCT(
+    cfear::PointSurface,
+    (float, x, x)(float, y, y)(float, z, z)(float, normal_x, normal_x)(float, normal_y, normal_y)(
+        float, normal_z, normal_z)(float[4], cov, cov)(float, num_points, num_points)(
+        float, planarity, planarity)(float, intensity, intensity))
 
 POINT_CLOUD_REGISTER_POINT_STRUCT(cfear::PointRadar,
-                                  (float, x, x)(float, y, y)(float, z, z)(float, intensity, intensity)(
-                                      float, time_offset_s, time_offset_s))
+                                  (float, x, x)(float, y, y)(float, z, z)(float, intensity,
+                                                                          intensity)(float,
+                                                                                     time_offset_s,
+                                                                                     time_offset_s))

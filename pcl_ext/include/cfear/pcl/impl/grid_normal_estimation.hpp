@@ -4,8 +4,8 @@
 #include <type_traits>
 
 #include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/pcl/impl/point_fields.hpp"
 #include "cfear/pcl/hash_grid_search.h"
+#include "cfear/pcl/impl/point_fields.hpp"
 
 namespace cfear {
 namespace detail {
@@ -43,12 +43,15 @@ void GridNormalEstimation<PointIn, PointOut>::compute(PointCloudOut& output) {
     const PointIn& p = (*input_)[idx];
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     finite.push_back(idx);
-    const auto cx = static_cast<std::int64_t>(std::floor(p.x / r)), cy = static_cast<std::int64_t>(std::floor(p.y / r));
+    const auto cx = static_cast<std::int64_t>(std::floor(p.x / r)),
+               cy = static_cast<std::int64_t>(std::floor(p.y / r));
     // Cell key: the two 32-bit cell coordinates side by side (unsigned, so no UB on negatives).
-    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) | static_cast<std::uint32_t>(cy);
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
+                              static_cast<std::uint32_t>(cy);
     keyed.push_back({static_cast<std::int64_t>(key), p.x, p.y});
   }
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+  std::sort(keyed.begin(), keyed.end(),
+            [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
 
   // 2. For each centroid, every point within r of it (cells overlap), found in a hash grid
   //    of cell size r; 3. the weighted statistics of those points.
@@ -59,7 +62,8 @@ void GridNormalEstimation<PointIn, PointOut>::compute(PointCloudOut& output) {
   for (std::size_t i = 0; i < keyed.size();) {
     double sx = 0, sy = 0;
     std::size_t j = i;
-    for (; j < keyed.size() && keyed[j].key == keyed[i].key; ++j) sx += keyed[j].x, sy += keyed[j].y;
+    for (; j < keyed.size() && keyed[j].key == keyed[i].key; ++j)
+      sx += keyed[j].x, sy += keyed[j].y;
     const double n = static_cast<double>(j - i);
     const float cx = static_cast<float>(sx / n), cy = static_cast<float>(sy / n);
     i = j;

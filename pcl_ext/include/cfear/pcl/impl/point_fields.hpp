@@ -9,11 +9,13 @@ namespace cfear::detail {
 template <typename PointT, typename = void>
 struct HasTimeOffset : std::false_type {};
 template <typename PointT>
-struct HasTimeOffset<PointT, std::void_t<decltype(std::declval<PointT&>().time_offset_s)>> : std::true_type {};
+struct HasTimeOffset<PointT, std::void_t<decltype(std::declval<PointT&>().time_offset_s)>>
+    : std::true_type {};
 
 template <typename PointT, typename = void>
 struct HasIntensity : std::false_type {};
 template <typename PointT>
-struct HasIntensity<PointT, std::void_t<decltype(std::declval<PointT&>().intensity)>> : std::true_type {};
+struct HasIntensity<PointT, std::void_t<decltype(std::declval<PointT&>().intensity)>>
+    : std::true_type {};
 
 }  // namespace cfear::detail

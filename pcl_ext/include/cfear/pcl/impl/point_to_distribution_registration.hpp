@@ -16,10 +16,12 @@ namespace detail {
 // The keyframe feature lookups behind the solver's FeatureIndex interface.
 class HashGridFeatureIndex : public FeatureIndex {
  public:
-  explicit HashGridFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means, float cell_m) : grid_(cell_m) {
+  explicit HashGridFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means, float cell_m)
+      : grid_(cell_m) {
     grid_.setInputCloud(means);
   }
-  bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const override {
+  bool nearestWithin(float x, float y, float radius, int& index,
+                     float& sqr_distance) const override {
     return grid_.nearestWithin(x, y, radius, index, sqr_distance);
   }
 
@@ -29,8 +31,11 @@ class HashGridFeatureIndex : public FeatureIndex {
 
 class KdTreeFeatureIndex : public FeatureIndex {
  public:
-  explicit KdTreeFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means) { tree_.setInputCloud(means); }
-  bool nearestWithin(float x, float y, float radius, int& index, float& sqr_distance) const override {
+  explicit KdTreeFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means) {
+    tree_.setInputCloud(means);
+  }
+  bool nearestWithin(float x, float y, float radius, int& index,
+                     float& sqr_distance) const override {
     pcl::PointXYZ q(x, y, 0.0f);
     if (tree_.radiusSearch(q, radius, indices_, distances_, 1) == 0) return false;
     index = indices_[0];
@@ -57,7 +62,8 @@ bool allFinite(const pcl::PointCloud<PointT>& cloud) {
 
 // Transforms a cloud; surface points also get their normal and covariance rotated.
 template <typename PointT>
-void transformCloud(const pcl::PointCloud<PointT>& in, pcl::PointCloud<PointT>& out, const Eigen::Matrix4f& T) {
+void transformCloud(const pcl::PointCloud<PointT>& in, pcl::PointCloud<PointT>& out,
+                    const Eigen::Matrix4f& T) {
   if constexpr (std::is_same_v<PointT, PointSurface>) {
     transformSurfaceCloud(in, out, T);
   } else {
@@ -84,10 +90,12 @@ PointToDistributionRegistration<PointSource, PointTarget>::PointToDistributionRe
 }
 
 template <typename PointSource, typename PointTarget>
-PointToDistributionRegistration<PointSource, PointTarget>::~PointToDistributionRegistration() = default;
+PointToDistributionRegistration<PointSource, PointTarget>::~PointToDistributionRegistration() =
+    default;
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::setRegistrationParams(const RegistrationParams& params) {
+void PointToDistributionRegistration<PointSource, PointTarget>::setRegistrationParams(
+    const RegistrationParams& params) {
   params_ = params;
   // The settings PCL users already call are the base class's members; keep them the truth.
   max_iterations_ = params.max_outer;
@@ -97,7 +105,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::setRegistrationP
 }
 
 template <typename PointSource, typename PointTarget>
-RegistrationParams PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams() const {
+RegistrationParams
+PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams() const {
   RegistrationParams p = params_;
   p.max_outer = max_iterations_;
   // setMaxCorrespondenceDistance scales the whole radius schedule (4 / 2 / 1.5 m at 2 m).
@@ -121,7 +130,8 @@ bool PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
     GridNormalEstimation<PointT, PointSurface> estimator;
     estimator.setParams(feature_params_);
     // Non-owning pointer: the estimator only reads the cloud during compute().
-    estimator.setInputCloud(typename pcl::PointCloud<PointT>::ConstPtr(&cloud, [](const pcl::PointCloud<PointT>*) {}));
+    estimator.setInputCloud(
+        typename pcl::PointCloud<PointT>::ConstPtr(&cloud, [](const pcl::PointCloud<PointT>*) {}));
     pcl::PointCloud<PointSurface> surface;
     estimator.compute(surface);
     for (const auto& p : surface) features.push_back(fromPointSurface(p));
@@ -130,7 +140,8 @@ bool PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
 }
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::setInputTarget(const PointCloudTargetConstPtr& cloud) {
+void PointToDistributionRegistration<PointSource, PointTarget>::setInputTarget(
+    const PointCloudTargetConstPtr& cloud) {
   keyframes_.clear();
   single_target_ = true;
   keyframes_from_target_valid_ = false;  // features are computed at align(), with the settings then
@@ -151,8 +162,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::removeOldestKeyf
 }
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(const PointCloudTargetConstPtr& cloud,
-                                                                            const Eigen::Matrix4f& pose) {
+void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(
+    const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose) {
   if (single_target_) clearKeyframes();
   auto kf = std::make_unique<Keyframe>();
   kf->cloud = cloud;
@@ -163,7 +174,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(cons
   if (search_ == NeighbourSearch::kKdTree && !means->empty())
     kf->index = std::make_unique<detail::KdTreeFeatureIndex>(means);
   else
-    kf->index = std::make_unique<detail::HashGridFeatureIndex>(means, static_cast<float>(params_.first_radius_m));
+    kf->index = std::make_unique<detail::HashGridFeatureIndex>(
+        means, static_cast<float>(params_.first_radius_m));
   keyframes_.push_back(std::move(kf));
   rebuildMergedTarget();
 }
@@ -183,7 +195,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::rebuildMergedTar
 }
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::align(PointCloudSource& output, const Matrix4& guess) {
+void PointToDistributionRegistration<PointSource, PointTarget>::align(PointCloudSource& output,
+                                                                      const Matrix4& guess) {
   result_ = RegistrationResult();
   result_.reason = StopReason::kInvalidInput;  // stays so if the base class refuses the input
   result_.pose = detail::planarOf(guess);
@@ -194,17 +207,15 @@ void PointToDistributionRegistration<PointSource, PointTarget>::align(PointCloud
 }
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::computeTransformation(PointCloudSource& output,
-                                                                                      const Matrix4& guess) {
+void PointToDistributionRegistration<PointSource, PointTarget>::computeTransformation(
+    PointCloudSource& output, const Matrix4& guess) {
   converged_ = false;
   final_transformation_ = guess;
   transformation_ = guess;
   nr_iterations_ = 0;
   result_ = RegistrationResult();
   result_.pose = detail::planarOf(guess);
-  auto finish = [&]() {
-    detail::transformCloud(*input_, output, final_transformation_);
-  };
+  auto finish = [&]() { detail::transformCloud(*input_, output, final_transformation_); };
   // Bad input never throws out of align(): it is reported as the stop reason.
   if (!guess.allFinite() || !input_ || input_->empty() || !target_ || target_->empty() ||
       !detail::allFinite(*input_) || !detail::allFinite(*target_)) {
@@ -221,7 +232,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
   extractFeatures(*input_, source_features_);
   std::vector<KeyframeView> views;
   for (const auto& kf : keyframes_)
-    if (!kf->features.empty()) views.push_back({&kf->features, detail::planarOf(kf->pose), kf->index.get()});
+    if (!kf->features.empty())
+      views.push_back({&kf->features, detail::planarOf(kf->pose), kf->index.get()});
 
   IterationCallback callback;
   if (update_visualizer_) {
@@ -231,9 +243,11 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
       detail::transformCloud(*input_, moved, T);
       pcl::Indices src, tgt;
       // Indices name points of the clouds only when the clouds are the features themselves.
-      if constexpr (std::is_same_v<PointSource, PointSurface> && std::is_same_v<PointTarget, PointSurface>) {
+      if constexpr (std::is_same_v<PointSource, PointSurface> &&
+                    std::is_same_v<PointTarget, PointSurface>) {
         std::vector<std::size_t> offset(keyframes_.size(), 0);
-        for (std::size_t k = 1; k < keyframes_.size(); ++k) offset[k] = offset[k - 1] + keyframes_[k - 1]->cloud->size();
+        for (std::size_t k = 1; k < keyframes_.size(); ++k)
+          offset[k] = offset[k - 1] + keyframes_[k - 1]->cloud->size();
         for (const auto& m : matches) {
           src.push_back(m.source);
           tgt.push_back(static_cast<int>(offset[m.keyframe] + m.target));
@@ -247,15 +261,17 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
     finish();
     return;
   }
-  result_ = registerToKeyframes(source_features_, views, detail::planarOf(guess), getRegistrationParams(), callback);
+  result_ = registerToKeyframes(source_features_, views, detail::planarOf(guess),
+                                getRegistrationParams(), callback);
   nr_iterations_ = result_.outer_iterations;
   converged_ = result_.converged;
   if (converged_) {
     // Replace the planar part of the guess; its z, roll and pitch stay.
     const double dyaw = result_.pose.yaw_rad - detail::planarOf(guess).yaw_rad;
     Matrix4 T = guess;
-    T.template topLeftCorner<3, 3>() = Eigen::AngleAxisf(static_cast<float>(dyaw), Eigen::Vector3f::UnitZ()).toRotationMatrix() *
-                              guess.template topLeftCorner<3, 3>();
+    T.template topLeftCorner<3, 3>() =
+        Eigen::AngleAxisf(static_cast<float>(dyaw), Eigen::Vector3f::UnitZ()).toRotationMatrix() *
+        guess.template topLeftCorner<3, 3>();
     T(0, 3) = static_cast<float>(result_.pose.x_m);
     T(1, 3) = static_cast<float>(result_.pose.y_m);
     final_transformation_ = T;

@@ -51,8 +51,9 @@ void RadarKStrongestFilter<PointT>::applyFilter(pcl::Indices& indices) {
   removed_indices_->clear();
   const PointCloud& cloud = *input_;
   if (!cloud.isOrganized()) {
-    PCL_ERROR("[cfear::RadarKStrongestFilter] input must be an organized polar cloud "
-              "(height = azimuths, width = range bins)\n");
+    PCL_ERROR(
+        "[cfear::RadarKStrongestFilter] input must be an organized polar cloud "
+        "(height = azimuths, width = range bins)\n");
     return;
   }
   const int width = static_cast<int>(cloud.width);
@@ -65,14 +66,14 @@ void RadarKStrongestFilter<PointT>::applyFilter(pcl::Indices& indices) {
   std::vector<int> bins;
   for (std::uint32_t row = 0; row < cloud.height; ++row) {
     const std::size_t base = static_cast<std::size_t>(row) * width;
-    kStrongestInRow<float>(
-        [&](int b) { return cloud[base + b].intensity; },
-        [&](int b) {
-          const PointT& p = cloud[base + b];
-          return allowed[base + b] && std::isfinite(p.x) && std::isfinite(p.y) &&
-                 std::isfinite(p.intensity) && p.x * p.x + p.y * p.y >= min_range_sq;
-        },
-        0, width, static_cast<float>(params_.z_min), top);
+    kStrongestInRow<float>([&](int b) { return cloud[base + b].intensity; },
+                           [&](int b) {
+                             const PointT& p = cloud[base + b];
+                             return allowed[base + b] && std::isfinite(p.x) && std::isfinite(p.y) &&
+                                    std::isfinite(p.intensity) &&
+                                    p.x * p.x + p.y * p.y >= min_range_sq;
+                           },
+                           0, width, static_cast<float>(params_.z_min), top);
     top.binsAscending(bins);
     for (int b : bins) keep[base + b] = 1;
   }
