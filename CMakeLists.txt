@@ -48,28 +48,43 @@ include(GNUInstallDirs)
 # One library: the radar core (no PCL templates in its headers) and the PCL extension,
 # whose template bodies are instantiated in a few translation units under pcl_ext/src.
 add_library(cfear
-  src/atomic_file.cpp
-  src/text_fields.cpp
+  src/io/atomic_file.cpp
+  src/io/text_fields.cpp
   src/polar_scan.cpp
   src/pose.cpp
-  src/trajectory_io.cpp
-  src/navtech_png.cpp
-  src/png_file.cpp
-  src/oxford_ground_truth.cpp
-  src/boreas_ground_truth.cpp
-  src/mulran_ground_truth.cpp
-  src/mulran_scan.cpp
-  src/scan_sequence.cpp
-  src/oxford_sequence.cpp
-  src/boreas_sequence.cpp
-  src/mulran_sequence.cpp
-  src/k_strongest.cpp
-  src/cartesian_image.cpp
-  src/surface_feature.cpp
-  src/scan_registration.cpp
-  src/drift_metric.cpp
-  src/radar_odometry.cpp
-  src/odometry_config.cpp
+  src/io/trajectory_io.cpp
+  src/datasets/navtech_png.cpp
+  src/datasets/png_file.cpp
+  src/datasets/oxford_ground_truth.cpp
+  src/datasets/boreas_ground_truth.cpp
+  src/datasets/mulran_ground_truth.cpp
+  src/datasets/mulran_scan.cpp
+  src/datasets/scan_sequence.cpp
+  src/datasets/oxford_sequence.cpp
+  src/datasets/boreas_sequence.cpp
+  src/datasets/mulran_sequence.cpp
+  src/features/k_strongest.cpp
+  src/features/motion_compensation.cpp
+  src/features/hash_grid.cpp
+  src/features/grid_features.cpp
+  src/io/cartesian_image.cpp
+  src/features/surface_feature.cpp
+  src/registration/registration_params.cpp
+  src/registration/correspondence_weight.cpp
+  src/registration/schedule.cpp
+  src/registration/keyframe_view.cpp
+  src/registration/keyframe.cpp
+  src/registration/association.cpp
+  src/registration/linear_system.cpp
+  src/registration/levenberg_marquardt.cpp
+  src/registration/convergence.cpp
+  src/registration/covariance.cpp
+  src/registration/degeneracy.cpp
+  src/registration/scan_to_keyframes.cpp
+  src/eval/drift_metric.cpp
+  src/odometry/radar_odometry.cpp
+  src/odometry/cfear_matcher.cpp
+  src/odometry/odometry_config.cpp
   src/sim/motion_profile.cpp
   src/sim/path_index.cpp
   src/sim/world.cpp
@@ -81,18 +96,18 @@ add_library(cfear
   pcl_ext/src/radar_k_strongest.cpp
   pcl_ext/src/polar_cloud.cpp
   pcl_ext/src/pcd_io.cpp
-  pcl_ext/src/motion_compensation.cpp
-  pcl_ext/src/surface_transform.cpp
+  pcl_ext/src/radar_cloud.cpp
+  pcl_ext/src/surface_cloud.cpp
   pcl_ext/src/grid_normal_estimation.cpp
   pcl_ext/src/hash_grid_search.cpp
   pcl_ext/src/point_to_distribution_registration.cpp
-  pcl_ext/src/cfear_scan_matcher.cpp
 )
 add_library(cfear::cfear ALIAS cfear)
 target_include_directories(cfear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/pcl_ext/include>
   $<INSTALL_INTERFACE:include>)
+target_include_directories(cfear PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(cfear

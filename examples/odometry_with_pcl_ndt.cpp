@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <exception>
 
-#include "cfear/pcl/pcl_baseline_matcher.h"
-#include "cfear/radar_odometry.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/baselines/pcl_baseline_matcher.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/odometry/radar_odometry.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -1,15 +1,27 @@
 #pragma once
-// The 11 real Oxford scans as filtered clouds and surface features, for registration tests.
+// The 11 real Oxford scans as filtered points and surface points, for registration tests:
+// the core's types, and the same as PCL clouds.
 #include <memory>
 #include <vector>
 
-#include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/pcl/motion_compensation.h"
-#include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/features/grid_features.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/features/motion_compensation.h"
+#include "cfear/odometry/scan_matcher.h"
+#include "cfear/pcl/radar_cloud.h"
+#include "cfear/pcl/surface_cloud.h"
 #include "test_data.h"
 
 namespace cfear::test {
+
+// One scan's k-strongest points and surface points, as a matcher is handed them.
+struct ScanData {
+  RadarPoints points;
+  std::vector<SurfaceFeature> features;
+  std::int64_t timestamp_us = 0;
+  MatcherScan view() const { return {points, features, timestamp_us}; }
+};
 
 struct OxfordScans {
   std::unique_ptr<ScanSequence> sequence;
@@ -18,25 +30,30 @@ struct OxfordScans {
   OxfordScans() : sequence(openScanSequence(dataPath("oxford_tiny"))) {
     for (std::size_t i = 0; i < sequence->size(); ++i) scans.push_back(sequence->read(i));
   }
-  // k = 12, z_min = 60 points, motion-compensated with `motion` over one sweep if given.
-  pcl::PointCloud<PointRadar>::Ptr points(std::size_t i, const Planar* motion = nullptr) const {
+  // k = 12, z_min = 60 points and their surface points (r = 3), motion-compensated with
+  // `motion` over one sweep if given.
+  ScanData data(std::size_t i, const Se2* motion = nullptr) const {
+    ScanData d;
+    kStrongestPoints(scans[i], {}, d.points);
+    if (motion) compensateMotion(d.points, *motion, scans[i].sweepDuration_s());
+    d.features = gridSurfaceFeatures(d.points, {});
+    d.timestamp_us = scans[i].timestamp_us;
+    return d;
+  }
+  pcl::PointCloud<PointRadar>::Ptr points(std::size_t i, const Se2* motion = nullptr) const {
     pcl::PointCloud<PointRadar>::Ptr cloud(new pcl::PointCloud<PointRadar>);
-    RadarKStrongestFilter<PointRadar> filter;
-    filter.filterScan(scans[i], *cloud);
-    if (motion) compensateMotion(*cloud, *motion, scans[i].sweepDuration_s());
+    toPointCloud(data(i, motion).points, *cloud);
     return cloud;
   }
-  pcl::PointCloud<PointSurface>::Ptr features(std::size_t i, const Planar* motion = nullptr) const {
-    GridNormalEstimation<PointRadar> estimator;
-    estimator.setInputCloud(points(i, motion));
-    pcl::PointCloud<PointSurface>::Ptr out(new pcl::PointCloud<PointSurface>);
-    estimator.compute(*out);
-    return out;
+  pcl::PointCloud<PointSurface>::Ptr features(std::size_t i, const Se2* motion = nullptr) const {
+    pcl::PointCloud<PointSurface>::Ptr cloud(new pcl::PointCloud<PointSurface>);
+    toPointCloud(data(i, motion).features, *cloud);
+    return cloud;
   }
   // Ground-truth motion from scan i-1 to scan i, T_{i-1}^-1 T_i.
-  Planar groundTruthMotion(std::size_t i) const {
+  Se2 groundTruthMotion(std::size_t i) const {
     const auto& gt = *sequence->groundTruth();
-    return toPlanar(rigidInverse(gt[i - 1].pose) * gt[i].pose);
+    return Se2::fromMatrix(rigidInverse(gt[i - 1].pose) * gt[i].pose);
   }
 };
 

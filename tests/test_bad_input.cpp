@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cfear/datasets/scan_files.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
-#include "cfear/scan_files.h"
-#include "cfear/scan_sequence.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-#include "cfear/trajectory_io.h"
+#include "cfear/io/trajectory_io.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

@@ -5,10 +5,10 @@
 
 #include <filesystem>
 
-#include "cfear/k_strongest.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/pcd_io.h"
-#include "cfear/scan_sequence.h"
-#include "cfear/trajectory_io.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

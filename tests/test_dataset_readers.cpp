@@ -8,10 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <unordered_map>
 
+#include "cfear/datasets/scan_files.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
-#include "cfear/k_strongest.h"
-#include "cfear/scan_files.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/features/k_strongest.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;
@@ -85,10 +85,10 @@ TEST(OxfordSequence, GroundTruthSignConventionFitsTheScans) {
   for (std::size_t i = 1; i < seq->size(); ++i) {
     const auto cur = filteredPoints(seq->read(i));
     const Eigen::Matrix4d rel = cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose;
-    const auto p = cfear::toPlanar(rel);
+    const auto p = cfear::Se2::fromMatrix(rel);
     fit += meanNearestDistance(prev, cur, rel);
     inverse += meanNearestDistance(prev, cur, cfear::rigidInverse(rel));
-    mirrored += meanNearestDistance(prev, cur, cfear::planarPose(p.x_m, -p.y_m, -p.yaw_rad));
+    mirrored += meanNearestDistance(prev, cur, cfear::Se2{p.x_m, -p.y_m, -p.yaw_rad}.matrix());
     EXPECT_GT(p.x_m, 1.5) << "x is forward at 7-10 m/s";
     prev = cur;
   }

@@ -2,9 +2,9 @@
 // their published trajectories, and its edge cases.
 #include <gtest/gtest.h>
 
-#include "cfear/drift_metric.h"
 #include "cfear/error.h"
-#include "cfear/trajectory_io.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/io/trajectory_io.h"
 #include "test_data.h"
 
 namespace {
@@ -49,8 +49,8 @@ TEST(DriftMetric, KnownAnswers) {
   // KITTI's devkit: hence the 0.1 % tolerance.)
   cfear::Trajectory gt, est;
   for (int i = 0; i <= 10000; ++i) {
-    gt.push_back({i, cfear::planarPose(0.1 * i, 0, 0)});
-    est.push_back({i, cfear::planarPose(0.101 * i, 0, 0)});
+    gt.push_back({i, cfear::Se2{0.1 * i, 0, 0}.matrix()});
+    est.push_back({i, cfear::Se2{0.101 * i, 0, 0}.matrix()});
   }
   const auto d = cfear::kittiDrift(gt, est);
   ASSERT_FALSE(d.segments.empty());

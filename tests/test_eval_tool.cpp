@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cfear/trajectory_io.h"
+#include "cfear/io/trajectory_io.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

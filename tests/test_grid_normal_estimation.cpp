@@ -7,9 +7,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
 #include "test_data.h"
 
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
-#include "cfear/ground_truth.h"
 #include "cfear/pose.h"
 
 namespace fs = std::filesystem;
@@ -112,7 +112,7 @@ TEST(OxfordGroundTruth, TinySequenceMatchesTheCsvRows) {
   // Row "1547131046732448,1547131046480034,2.402550,-0.022744,...,-0.011546,
   // 1547131046606586,1547131046353776" of the csv.
   ASSERT_EQ(scans[1], 1547131046606586);
-  const auto first = cfear::toPlanar(relative(poses, 1));
+  const auto first = cfear::Se2::fromMatrix(relative(poses, 1));
   EXPECT_NEAR(first.x_m, 2.402550, 1e-9);
   EXPECT_NEAR(first.y_m, -0.022744, 1e-9);
   EXPECT_NEAR(first.yaw_rad, -0.011546, 1e-9);
@@ -126,7 +126,7 @@ TEST(OxfordGroundTruth, TinySequenceMatchesTheCsvRows) {
     ASSERT_NE(row, rows.end());
     EXPECT_EQ(poses[i].timestamp_us, row->source_timestamp_us) << "pose " << i;
     // Each step is exactly its row's motion (roll, pitch are 0 here) ...
-    const auto step = cfear::toPlanar(relative(poses, i));
+    const auto step = cfear::Se2::fromMatrix(relative(poses, i));
     EXPECT_NEAR(step.x_m, row->x, 1e-9) << "step " << i;
     EXPECT_NEAR(step.y_m, row->y, 1e-9) << "step " << i;
     EXPECT_NEAR(step.yaw_rad, row->yaw, 1e-9) << "step " << i;
@@ -188,7 +188,7 @@ TEST(BoreasGroundTruth, PlanarTrajectoryOfTheRealSequence) {
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const Eigen::Matrix4d& T = poses[k].pose;
     EXPECT_EQ(poses[k].timestamp_us, rows[k].gps_time_us);
-    // Planar: z = 0 and a rotation about z only.
+    // Se2: z = 0 and a rotation about z only.
     ASSERT_EQ(Eigen::RowVector4d(T.row(2)), Eigen::RowVector4d(0, 0, 1, 0)) << k;
     ASSERT_TRUE(T(0, 2) == 0.0 && T(1, 2) == 0.0) << k;
     if (k == 0) continue;
@@ -250,7 +250,7 @@ constexpr double kRadius = 20.0, kStepRad = 0.2;
 constexpr std::int64_t kT0 = 1564718976000000000, kDtNs = 100000000;  // 10 Hz INS
 constexpr int kRows = 40;                                             // 8 rad: crosses +-pi
 // Vehicle heading theta at (R sin theta, R (1 - cos theta)): starts at the origin facing +x.
-cfear::Planar circle(double theta) {
+cfear::Se2 circle(double theta) {
   return {kRadius * std::sin(theta), kRadius * (1 - std::cos(theta)), theta};
 }
 
@@ -259,7 +259,7 @@ std::string writeCircle(const fs::path& folder) {
   std::ofstream out(path);
   for (int k = 0; k < kRows; ++k) {
     const auto p = circle(k * kStepRad);
-    const Eigen::Matrix4d T = cfear::planarPose(p.x_m, p.y_m, p.yaw_rad);
+    const Eigen::Matrix4d T = cfear::Se2{p.x_m, p.y_m, p.yaw_rad}.matrix();
     out << kT0 + k * kDtNs;
     char buf[32];
     for (int i = 0; i < 12; ++i) {
@@ -294,7 +294,7 @@ TEST(MulranGroundTruth, InterpolatesLinearlyBetweenRows) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const auto [k, s] = where[i];
     const auto a = circle(k * kStepRad), b = circle((k + 1) * kStepRad);
-    const auto got = cfear::toPlanar(poses[i].pose);
+    const auto got = cfear::Se2::fromMatrix(poses[i].pose);
     EXPECT_EQ(poses[i].timestamp_us, times[i] / 1000);
     // Linear in x, y (a chord, not the arc) and in yaw, also across the +-pi wrap (k = 15, 16).
     EXPECT_NEAR(got.x_m, a.x_m + s * (b.x_m - a.x_m), 1e-9) << "row " << k << " s " << s;
@@ -313,8 +313,9 @@ TEST(MulranGroundTruth, PosesAreRelativeToTheFirstScan) {
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_TRUE(poses[0].pose.isApprox(Eigen::Matrix4d::Identity(), 1e-12));
   const auto a = circle(10 * kStepRad), b = circle(20 * kStepRad);
-  const Eigen::Matrix4d expected = cfear::rigidInverse(cfear::planarPose(a.x_m, a.y_m, a.yaw_rad)) *
-                                   cfear::planarPose(b.x_m, b.y_m, b.yaw_rad);
+  const Eigen::Matrix4d expected =
+      cfear::rigidInverse(cfear::Se2{a.x_m, a.y_m, a.yaw_rad}.matrix()) *
+      cfear::Se2{b.x_m, b.y_m, b.yaw_rad}.matrix();
   EXPECT_TRUE(poses[1].pose.isApprox(expected, 1e-9)) << poses[1].pose << "\n" << expected;
 }
 

@@ -17,10 +17,10 @@
 #include <pcl/segmentation/impl/extract_clusters.hpp>
 // clang-format on
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/pcl/hash_grid_search.h"
 #include "cfear/pcl/point_types.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
 #include "test_data.h"
 
 namespace {

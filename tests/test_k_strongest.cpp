@@ -7,10 +7,10 @@
 #include <numeric>
 #include <set>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/pcl/point_types.h"
 #include "cfear/pcl/polar_cloud.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
 #include "test_data.h"
 
 namespace {

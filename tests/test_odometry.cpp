@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cfear/drift_metric.h"
 #include "cfear/error.h"
-#include "cfear/radar_odometry.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/odometry/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "oxford_fixture.h"
 
@@ -26,8 +26,8 @@ PairErrors runOnOxford(const cfear::test::OxfordScans& data, const std::string& 
   PairErrors e;
   if (print) std::printf("%s: pair error (m, deg):", preset.c_str());
   for (std::size_t i = 1; i < est.size(); ++i) {
-    const cfear::Planar m = cfear::toPlanar(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
-    const cfear::Planar g = data.groundTruthMotion(i);
+    const cfear::Se2 m = cfear::Se2::fromMatrix(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
+    const cfear::Se2 g = data.groundTruthMotion(i);
     const double et = std::hypot(m.x_m - g.x_m, m.y_m - g.y_m),
                  er = std::abs(m.yaw_rad - g.yaw_rad) * 180 / M_PI;
     if (print) std::printf(" %.3f/%.3f", et, er);
@@ -86,7 +86,7 @@ TEST(Odometry, CorridorStaysBoundedAndIsReportedDegenerate) {
   // that error is reported, not bounded; across it and in heading the estimate must hold.
   double worst_lateral = 0, worst_heading = 0, along = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
-    const auto e = cfear::toPlanar(est[i].pose), g = cfear::toPlanar(gt[i].pose);
+    const auto e = cfear::Se2::fromMatrix(est[i].pose), g = cfear::Se2::fromMatrix(gt[i].pose);
     worst_lateral = std::max(worst_lateral, std::abs(e.y_m - g.y_m));
     worst_heading = std::max(worst_heading, std::abs(e.yaw_rad - g.yaw_rad) * 180 / M_PI);
     along = e.x_m - g.x_m;

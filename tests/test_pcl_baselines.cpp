@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/baselines/pcl_baseline_matcher.h"
 #include "cfear/error.h"
-#include "cfear/pcl/pcl_baseline_matcher.h"
+#include "cfear/odometry/radar_odometry.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
-#include "cfear/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "oxford_fixture.h"
 
@@ -34,10 +34,11 @@ PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherPa
   PairError e;
   for (std::size_t i = 1; i < data.scans.size(); ++i) {
     const auto matcher = cfear::makePclMatcher(params);
-    const cfear::Planar gt = data.groundTruthMotion(i);
-    matcher->addKeyframe({data.points(i - 1), data.features(i - 1)}, {0, 0, 0});
-    const cfear::MatchResult r = matcher->match(
-        {data.points(i), data.features(i)}, {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
+    const cfear::Se2 gt = data.groundTruthMotion(i);
+    const cfear::test::ScanData previous = data.data(i - 1), current = data.data(i);
+    matcher->addKeyframe(previous.view(), {0, 0, 0});
+    const cfear::MatchResult r =
+        matcher->match(current.view(), {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
     e.failures += !r.converged;
     e.source_points += r.correspondences / 10.0;  // the PCL matchers report the source size here
     e.mean_m += std::hypot(r.pose.x_m - gt.x_m, r.pose.y_m - gt.y_m) / 10;
@@ -66,7 +67,8 @@ TEST(PclBaselines, IcpGicpAndNdtRecoverTheRealOxfordPairMotions) {
 TEST(PclBaselines, Ndt2dDivergesAtPclsDefaultStepOnAScanRegisteredToItself) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
-  const cfear::MatcherScan scan{data.points(0), data.features(0)};
+  const cfear::test::ScanData first = data.data(0);
+  const cfear::MatcherScan scan = first.view();
   auto offsetAfter = [&](double step) {
     const auto matcher = cfear::makePclMatcher(
         cfear::pclSetting(PclMethod::kNdt2d, PclInput::kFilteredPoints, 2, step));
@@ -89,19 +91,19 @@ TEST(PclBaselines, KeyframeFifoAndBadInput) {
       cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
   EXPECT_EQ(matcher->name(), "pcl-icp");
   EXPECT_FALSE(matcher->usesSurfacePoints());
-  const cfear::MatcherScan scan{data.points(0), data.features(0)};
+  const cfear::test::ScanData first = data.data(0), second = data.data(1);
+  const cfear::MatcherScan scan = first.view();
   const cfear::MatchResult none = matcher->match(scan, {1, 2, 0.1});
   EXPECT_FALSE(none.converged);
   EXPECT_EQ(none.reason, cfear::StopReason::kInvalidInput);
   EXPECT_DOUBLE_EQ(none.pose.x_m, 1);
   matcher->addKeyframe(scan, {0, 0, 0});
-  matcher->addKeyframe({data.points(1), data.features(1)}, {2, 0, 0});
+  matcher->addKeyframe(second.view(), {2, 0, 0});
   EXPECT_EQ(matcher->keyframeCount(), 2u);
   matcher->removeOldestKeyframe();
   EXPECT_EQ(matcher->keyframeCount(), 1u);
-  const cfear::MatcherScan empty{
-      pcl::PointCloud<cfear::PointRadar>::ConstPtr(new pcl::PointCloud<cfear::PointRadar>),
-      pcl::PointCloud<cfear::PointSurface>::ConstPtr(new pcl::PointCloud<cfear::PointSurface>)};
+  const cfear::test::ScanData none_at_all;
+  const cfear::MatcherScan empty = none_at_all.view();
   EXPECT_EQ(matcher->match(empty, {0, 0, 0}).reason, cfear::StopReason::kTooFewCorrespondences);
   PclMatcherParams bad = cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 2);
   bad.cell_m = -1;
@@ -121,8 +123,8 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
   ASSERT_EQ(est.size(), data.scans.size());
   double mean_m = 0;
   for (std::size_t i = 1; i < est.size(); ++i) {
-    const cfear::Planar m = cfear::toPlanar(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
-    const cfear::Planar g = data.groundTruthMotion(i);
+    const cfear::Se2 m = cfear::Se2::fromMatrix(cfear::rigidInverse(est[i - 1].pose) * est[i].pose);
+    const cfear::Se2 g = data.groundTruthMotion(i);
     mean_m += std::hypot(m.x_m - g.x_m, m.y_m - g.y_m) / 10;
   }
   std::printf("odometry with pcl-ndt (cell 4 m): %.3f m per pair, %d fallbacks\n", mean_m,
@@ -143,21 +145,19 @@ TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
   const cfear::sim::SimulatedSequence sim(params);
   const cfear::OdometryConfig config = cfear::presetConfig("cfear-ctf-s10");
   auto scanAt = [&](std::size_t i) {
-    pcl::PointCloud<cfear::PointRadar>::Ptr points(new pcl::PointCloud<cfear::PointRadar>);
-    cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
-    filter.setParams(config.filter);
-    filter.filterScan(sim.read(i), *points);
-    cfear::GridNormalEstimation<cfear::PointRadar> estimator;
-    estimator.setParams(config.features);
-    estimator.setInputCloud(points);
-    pcl::PointCloud<cfear::PointSurface>::Ptr surface(new pcl::PointCloud<cfear::PointSurface>);
-    estimator.compute(*surface);
-    return cfear::MatcherScan{points, surface};
+    cfear::test::ScanData d;
+    const cfear::PolarScan scan = sim.read(i);
+    cfear::kStrongestPoints(scan, config.filter, d.points);
+    d.features = cfear::gridSurfaceFeatures(d.points, config.features);
+    d.timestamp_us = scan.timestamp_us;
+    return d;
   };
   const auto& gt = *sim.groundTruth();
   for (const std::size_t i : {21u, 401u}) {  // 2.11 m and 3.36 m per scan
-    const cfear::Planar motion = cfear::toPlanar(cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose);
-    const cfear::MatcherScan previous = scanAt(i - 1), current = scanAt(i);
+    const cfear::Se2 motion =
+        cfear::Se2::fromMatrix(cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose);
+    const cfear::test::ScanData previous_scan = scanAt(i - 1), current_scan = scanAt(i);
+    const cfear::MatcherScan previous = previous_scan.view(), current = current_scan.view();
     const auto cfear_matcher = cfear::makeCfearMatcher(config.registration);
     cfear_matcher->addKeyframe(previous, {0, 0, 0});
     const cfear::MatchResult ours = cfear_matcher->match(current, motion);

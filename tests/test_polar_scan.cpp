@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
-#include "cfear/scan_files.h"
 #include "test_data.h"
 
 namespace {

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
-#include "cfear/pcl/surface_transform.h"
+#include "cfear/pcl/radar_k_strongest.h"
+#include "cfear/pcl/surface_cloud.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "oxford_fixture.h"
 
@@ -18,7 +20,7 @@ using Registration =
     cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
 
 Eigen::Matrix4f planar(double x, double y, double yaw_deg) {
-  return cfear::planarPose(x, y, yaw_deg * M_PI / 180.0).cast<float>();
+  return cfear::Se2{x, y, yaw_deg * M_PI / 180.0}.matrix().cast<float>();
 }
 
 Surface::Ptr moved(const Surface& in, const Eigen::Matrix4f& T) {
@@ -103,7 +105,7 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
 // P2D, Huber 0.1, intensity weights, lambda 0.1), motion-compensated with the previous
 // estimate and started from it (constant velocity), against the real ground truth.
 TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
-  cfear::Planar motion{0, 0, 0};  // the first pair starts from standstill
+  cfear::Se2 motion{0, 0, 0};  // the first pair starts from standstill
   double sum_t = 0, sum_r = 0;
   std::printf("pair | est x y yaw(deg) | gt x y yaw(deg) | error m deg\n");
   for (std::size_t i = 1; i < scans_->scans.size(); ++i) {
@@ -113,11 +115,11 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
     reg.setInputSource(source);
     reg.setInputTarget(target);
     Surface aligned;
-    reg.align(aligned, cfear::planarPose(motion.x_m, motion.y_m, motion.yaw_rad).cast<float>());
+    reg.align(aligned, cfear::Se2{motion.x_m, motion.y_m, motion.yaw_rad}.matrix().cast<float>());
     ASSERT_TRUE(reg.hasConverged())
         << "pair " << i << ": " << cfear::stopReasonName(reg.getStopReason());
-    const cfear::Planar est = cfear::toPlanar(reg.getFinalTransformation().cast<double>());
-    const cfear::Planar gt = scans_->groundTruthMotion(i);
+    const cfear::Se2 est = cfear::Se2::fromMatrix(reg.getFinalTransformation().cast<double>());
+    const cfear::Se2 gt = scans_->groundTruthMotion(i);
     const double et = std::hypot(est.x_m - gt.x_m, est.y_m - gt.y_m);
     const double er = std::abs(est.yaw_rad - gt.yaw_rad) * 180 / M_PI;
     std::printf("%4zu | %.3f %.3f %.3f | %.3f %.3f %.3f | %.3f %.3f | spread %.2f\n", i, est.x_m,
@@ -199,8 +201,8 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   Surface aligned;
   reg.align(aligned, guess);
   ASSERT_TRUE(reg.hasConverged()) << cfear::stopReasonName(reg.getStopReason());
-  const cfear::Planar est = cfear::toPlanar(reg.getFinalTransformation().cast<double>());
-  const cfear::Planar want = cfear::toPlanar(gt[3].pose);
+  const cfear::Se2 est = cfear::Se2::fromMatrix(reg.getFinalTransformation().cast<double>());
+  const cfear::Se2 want = cfear::Se2::fromMatrix(gt[3].pose);
   EXPECT_LT(std::hypot(est.x_m - want.x_m, est.y_m - want.y_m), 0.15);
   EXPECT_LT(std::abs(est.yaw_rad - want.yaw_rad) * 180 / M_PI, 0.3);
   // Matched in several keyframes: more correspondences than source features.

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cfear/scan_sequence.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <fstream>
 
+#include "cfear/datasets/ground_truth.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
-#include "cfear/ground_truth.h"
-#include "cfear/k_strongest.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/features/k_strongest.h"
 #include "cfear/sim/sensor_preset.h"
 #include "cfear/sim/sequence_writer.h"
 #include "cfear/sim/simulated_sequence.h"
@@ -35,7 +35,7 @@ SimulationParams shortDrive(const std::string& sensor, std::size_t scans) {
 double yawChange(const cfear::Trajectory& t) {
   double sum = 0;
   for (std::size_t i = 1; i < t.size(); ++i)
-    sum += std::abs(cfear::toPlanar(cfear::rigidInverse(t[i - 1].pose) * t[i].pose).yaw_rad);
+    sum += std::abs(cfear::Se2::fromMatrix(cfear::rigidInverse(t[i - 1].pose) * t[i].pose).yaw_rad);
   return sum;
 }
 
@@ -84,7 +84,7 @@ TEST_P(RoundTrip, ReadersReturnWhatWasSimulated) {
                                ? seq->entry(i).name_stamp_us
                                : sim.read(i).timestamp_us;
     const auto p = sim.simulator().poseAt(t);
-    expected.push_back({t, cfear::planarPose(p.x_m, p.y_m, p.yaw_rad)});
+    expected.push_back({t, cfear::Se2{p.x_m, p.y_m, p.yaw_rad}.matrix()});
   }
   expected = cfear::relativeToFirst(expected);
   for (std::size_t i = 0; i < gt.size(); ++i) {
@@ -195,7 +195,7 @@ TEST(Simulator, SensorMovesDuringTheSweep) {
   const auto mid = sim.simulator().poseAt(scan.timestamp_us);
   EXPECT_GT(std::hypot(last.x_m - first.x_m, last.y_m - first.y_m), 0.5);  // about 2.5 m at 10 m/s
   // The per-scan ground truth is the pose at the scan timestamp (mid-sweep).
-  const auto gt = cfear::toPlanar((*sim.groundTruth())[150].pose);
+  const auto gt = cfear::Se2::fromMatrix((*sim.groundTruth())[150].pose);
   const auto origin = sim.simulator().poseAt(sim.read(0).timestamp_us);
   EXPECT_NEAR(std::hypot(gt.x_m, gt.y_m), std::hypot(mid.x_m - origin.x_m, mid.y_m - origin.y_m),
               1e-9);

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "cfear/error.h"
+#include "cfear/io/trajectory_io.h"
 #include "cfear/pose.h"
-#include "cfear/trajectory_io.h"
 
 namespace fs = std::filesystem;
 using cfear::TrajectoryFormat;
@@ -279,7 +279,7 @@ TEST_F(TrajectoryIo, SuccessfulWritesLeaveNoTemporaryFiles) {
 // ---- pose.h: the conventions the formats and ground-truth readers rely on. ----
 
 TEST(Pose, PlanarPoseAndToPlanarAreInverse) {
-  const auto q = cfear::toPlanar(cfear::planarPose(3.5, -2.25, 2.9));
+  const auto q = cfear::Se2::fromMatrix(cfear::Se2{3.5, -2.25, 2.9}.matrix());
   EXPECT_DOUBLE_EQ(q.x_m, 3.5);
   EXPECT_DOUBLE_EQ(q.y_m, -2.25);
   EXPECT_NEAR(q.yaw_rad, 2.9, 1e-15);
@@ -306,7 +306,7 @@ TEST(Pose, RigidInversePathLengthAndRelativeToFirst) {
     EXPECT_TRUE(
         (cfear::rigidInverse(p.pose) * p.pose).isApprox(Eigen::Matrix4d::Identity(), 1e-12));
   cfear::Trajectory line(4);
-  for (int i = 0; i < 4; ++i) line[i].pose = cfear::planarPose(3.0 * i, 4.0 * i, 0.2 * i);
+  for (int i = 0; i < 4; ++i) line[i].pose = cfear::Se2{3.0 * i, 4.0 * i, 0.2 * i}.matrix();
   EXPECT_DOUBLE_EQ(cfear::pathLength_m(line), 15.0);  // three steps of a 3-4-5 triangle
   EXPECT_EQ(cfear::pathLength_m({}), 0.0);
   const auto rel = cfear::relativeToFirst(t);

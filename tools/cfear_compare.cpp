@@ -15,12 +15,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "cfear/atomic_file.h"
 #include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
+#include "cfear/io/trajectory_io.h"
 #include "cfear/render/plots.h"
 #include "cfear/render/x_display.h"
 #include "cfear/sim/simulated_sequence.h"
-#include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "comparison.h"
 #include "median.h"

@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
+#include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/pcd_io.h"
 #include "cfear/pcl/polar_cloud.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
 #include "cfear/sim/simulated_sequence.h"
-#include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "progress.h"
 #include "staged_output.h"

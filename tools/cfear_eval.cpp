@@ -11,10 +11,10 @@
 #include <map>
 #include <sstream>
 
-#include "cfear/atomic_file.h"
-#include "cfear/drift_metric.h"
 #include "cfear/error.h"
-#include "cfear/trajectory_io.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/io/atomic_file.h"
+#include "cfear/io/trajectory_io.h"
 #include "cli_args.h"
 
 namespace fs = std::filesystem;

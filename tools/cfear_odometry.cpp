@@ -13,15 +13,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "cfear/atomic_file.h"
-#include "cfear/drift_metric.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
-#include "cfear/odometry_config.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/io/atomic_file.h"
+#include "cfear/io/trajectory_io.h"
+#include "cfear/odometry/odometry_config.h"
+#include "cfear/odometry/radar_odometry.h"
 #include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/radar_odometry.h"
-#include "cfear/scan_sequence.h"
 #include "cfear/sim/simulated_sequence.h"
-#include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "figures.h"
 #include "median.h"

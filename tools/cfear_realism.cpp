@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cfear/cartesian_image.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
-#include "cfear/k_strongest.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/io/cartesian_image.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "cli_args.h"
 

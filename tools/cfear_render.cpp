@@ -10,11 +10,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
+#include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
-#include "cfear/trajectory_io.h"
 #include "cli_args.h"
 #include "figures.h"
 #include "text_table.h"

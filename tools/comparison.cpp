@@ -6,7 +6,7 @@
 #include <exception>
 #include <future>
 
-#include "cfear/drift_metric.h"
+#include "cfear/eval/drift_metric.h"
 #include "progress.h"
 
 namespace cfear::cli {
@@ -55,7 +55,7 @@ Accuracy accuracyOf(const Contender& c, const Trajectory& ground_truth) {
   for (std::size_t i = 1; i < est.size(); ++i) {
     const Eigen::Matrix4d e = rigidInverse(rigidInverse(gt[i - 1].pose) * gt[i].pose) *
                               (rigidInverse(est[i - 1].pose) * est[i].pose);
-    const Planar p = toPlanar(e);
+    const Se2 p = Se2::fromMatrix(e);
     a.gross_pairs += std::hypot(p.x_m, p.y_m) > kGrossPairError_m ||
                      std::abs(p.yaw_rad) * 180 / M_PI > kGrossPairError_deg;
   }

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "cfear/odometry_config.h"
-#include "cfear/pcl/pcl_baseline_matcher.h"
+#include "cfear/baselines/pcl_baseline_matcher.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/odometry/odometry_config.h"
+#include "cfear/odometry/radar_odometry.h"
 #include "cfear/pose.h"
-#include "cfear/radar_odometry.h"
-#include "cfear/scan_sequence.h"
 
 namespace cfear::cli {
 

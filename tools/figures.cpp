@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "cfear/cartesian_image.h"
-#include "cfear/drift_metric.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/io/cartesian_image.h"
 #include "cfear/render/x_display.h"
 
 namespace cfear::cli {

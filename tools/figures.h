@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "cfear/features/surface_feature.h"
 #include "cfear/polar_scan.h"
 #include "cfear/pose.h"
 #include "cfear/render/plots.h"
-#include "cfear/surface_feature.h"
 
 namespace cfear::cli {
 

@@ -2,8 +2,8 @@
 
 #include <pcl/io/pcd_io.h>
 
-#include "cfear/atomic_file.h"
 #include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
 
 namespace cfear {
 

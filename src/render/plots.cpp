@@ -31,8 +31,8 @@
 #include <cmath>
 #include <map>
 
-#include "cfear/atomic_file.h"
 #include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
 
 namespace cfear::render {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
-#include "cfear/ground_truth.h"
 
 namespace cfear::sim {
 
@@ -15,7 +15,7 @@ MotionProfile::MotionProfile(std::vector<ProfileSample> samples) : samples_(std:
       throw Error("", "motion profile times must increase");
 }
 
-Planar MotionProfile::at(double t_s) const {
+Se2 MotionProfile::at(double t_s) const {
   if (samples_.empty()) return {};
   if (t_s <= samples_.front().t_s) {
     const auto& s = samples_.front();
@@ -114,7 +114,7 @@ MotionProfile profileFromOxfordOdometry(const std::string& csv_path, double scan
   std::vector<ProfileSample> samples;
   double unwrapped = 0, previous = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    const Planar p = toPlanar(poses[k].pose);
+    const Se2 p = Se2::fromMatrix(poses[k].pose);
     unwrapped += k == 0 ? p.yaw_rad : std::remainder(p.yaw_rad - previous, 2 * M_PI);
     previous = p.yaw_rad;
     samples.push_back({k * scan_period_s, p.x_m, p.y_m, unwrapped});

@@ -28,24 +28,24 @@ PathIndex::PathIndex(const MotionProfile& profile) {
     poses_.push_back({samples[i].x_m, samples[i].y_m, samples[i].yaw_rad});
   }
   for (double t = 0; t <= length_m(); t += 1.0) {
-    const Planar p = at(t);
+    const Se2 p = at(t);
     grid_[cellKey(p.x_m, p.y_m)].emplace_back(p.x_m, p.y_m);
   }
 }
 
-Planar PathIndex::at(double s_m) const {
+Se2 PathIndex::at(double s_m) const {
   if (s_.empty()) return {};
   // Beyond the ends the path goes on straight, so the world extends past start and finish.
-  auto extend = [](const Planar& p, double ds) {
-    return Planar{p.x_m + ds * std::cos(p.yaw_rad), p.y_m + ds * std::sin(p.yaw_rad), p.yaw_rad};
+  auto extend = [](const Se2& p, double ds) {
+    return Se2{p.x_m + ds * std::cos(p.yaw_rad), p.y_m + ds * std::sin(p.yaw_rad), p.yaw_rad};
   };
   if (s_m <= 0) return extend(poses_.front(), s_m);
   if (s_m >= s_.back()) return extend(poses_.back(), s_m - s_.back());
   const auto hi = std::upper_bound(s_.begin(), s_.end(), s_m);
   const std::size_t j = hi - s_.begin();
   const double u = (s_m - s_[j - 1]) / (s_[j] - s_[j - 1]);
-  const Planar& a = poses_[j - 1];
-  const Planar& b = poses_[j];
+  const Se2& a = poses_[j - 1];
+  const Se2& b = poses_[j];
   return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m),
           a.yaw_rad + u * (b.yaw_rad - a.yaw_rad)};
 }

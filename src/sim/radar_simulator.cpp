@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "cfear/navtech_png.h"
+#include "cfear/datasets/navtech_png.h"
 #include "cfear/sim/path_index.h"
 
 namespace cfear::sim {
@@ -68,7 +68,7 @@ std::int64_t RadarSimulator::azimuthTime_us(std::size_t k, int azimuth) const {
   return first + std::llround(azimuth * period_us);
 }
 
-Planar RadarSimulator::poseAt(std::int64_t t_us) const {
+Se2 RadarSimulator::poseAt(std::int64_t t_us) const {
   return profile_.at(1e-6 * static_cast<double>(t_us - sensor_.start_time_us));
 }
 
@@ -112,7 +112,7 @@ PolarScan RadarSimulator::render(std::size_t k) const {
                              ? 2.0 * M_PI * (a + 1) / n_az  // what the MulRan reader assumes
                              : 2.0 * M_PI * encoder / kNavtechEncoderCountsPerTurn;
     scan.azimuth_rad.push_back(theta);
-    const Planar pose = poseAt(t_us);  // the sensor moves during the sweep
+    const Se2 pose = poseAt(t_us);  // the sensor moves during the sweep
     const Eigen::Vector2d origin(pose.x_m, pose.y_m);
     dynamic.clear();
     if (path) {
@@ -120,7 +120,7 @@ PolarScan RadarSimulator::render(std::size_t k) const {
       for (const auto& v : vehicles_) {
         double s = std::fmod(v.start_s + v.speed_mps * t_s, path_length_m_);
         if (s < 0) s += path_length_m_;
-        const Planar p = path->at(s);
+        const Se2 p = path->at(s);
         const Eigen::Vector2d tan(std::cos(p.yaw_rad), std::sin(p.yaw_rad)), nor(-tan.y(), tan.x());
         const Eigen::Vector2d c = Eigen::Vector2d(p.x_m, p.y_m) + v.lateral_offset_m * nor;
         const Eigen::Vector2d q[4] = {c - 2.25 * tan - 0.9 * nor, c + 2.25 * tan - 0.9 * nor,

@@ -1,6 +1,6 @@
 #include "cfear/sim/sensor_preset.h"
 
-#include "cfear/dataset_constants.h"
+#include "cfear/datasets/dataset_constants.h"
 #include "cfear/error.h"
 
 namespace cfear::sim {

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "cfear/atomic_file.h"
+#include "cfear/datasets/navtech_png.h"
 #include "cfear/error.h"
-#include "cfear/navtech_png.h"
+#include "cfear/io/atomic_file.h"
 
 namespace cfear::sim {
 
@@ -65,7 +65,7 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
         out << "source_timestamp,destination_timestamp,x,y,z,roll,pitch,yaw,source_radar_timestamp,"
                "destination_radar_timestamp\n";
         for (std::size_t i = 1; i < seq.size(); ++i) {
-          const Planar rel = toPlanar(rigidInverse(gt[i - 1].pose) * gt[i].pose);
+          const Se2 rel = Se2::fromMatrix(rigidInverse(gt[i - 1].pose) * gt[i].pose);
           out << gt[i].timestamp_us << ',' << gt[i - 1].timestamp_us << ',' << num(rel.x_m) << ','
               << num(rel.y_m) << ",0,0,0," << num(rel.yaw_rad) << ',' << seq.entry(i).name << ','
               << seq.entry(i - 1).name << '\n';
@@ -83,7 +83,7 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
             for (std::size_t i = 0; i < seq.size(); ++i) {
               const std::int64_t t =
                   seq.entry(i).name_stamp_us;  // Boreas poses are at the file stamp
-              const Planar p = sim.poseAt(t), q = sim.poseAt(t + 10000);
+              const Se2 p = sim.poseAt(t), q = sim.poseAt(t + 10000);
               const double vx = (q.x_m - p.x_m) / 0.01, vy = (q.y_m - p.y_m) / 0.01,
                            wz = (q.yaw_rad - p.yaw_rad) / 0.01;
               out << t << ',' << num(kEasting0 + p.x_m) << ',' << num(kNorthing0 + p.y_m) << ",150,"

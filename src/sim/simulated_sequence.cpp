@@ -40,8 +40,8 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     const std::string name = sensor.format == DatasetKind::kMulran ? std::to_string(name_us) + "000"
                                                                    : std::to_string(name_us);
     entries_.push_back({"", name, name_us});
-    const Planar p = simulator_->poseAt(t);
-    gt.push_back({t, planarPose(p.x_m, p.y_m, p.yaw_rad)});
+    const Se2 p = simulator_->poseAt(t);
+    gt.push_back({t, Se2{p.x_m, p.y_m, p.yaw_rad}.matrix()});
   }
   ground_truth_ = relativeToFirst(gt);
   ground_truth_path_ = "simulator";

@@ -22,7 +22,7 @@ class Placer {
 
   // A point `lateral` metres to the left (side +1) or right (side -1) of the path at s.
   Eigen::Vector2d beside(double s, int side, double lateral) const {
-    const Planar p = path_.at(s);
+    const Se2 p = path_.at(s);
     return {p.x_m - side * lateral * std::sin(p.yaw_rad),
             p.y_m + side * lateral * std::cos(p.yaw_rad)};
   }
@@ -42,7 +42,7 @@ class Placer {
   // A rectangle (building, car) with its near edge at `lateral`, `length` along the road.
   void box(double s, int side, double lateral, double length, double depth, MaterialId m,
            double clearance) {
-    const Planar p = path_.at(s);
+    const Se2 p = path_.at(s);
     const Eigen::Vector2d t(std::cos(p.yaw_rad), std::sin(p.yaw_rad)),
         n(-std::sin(p.yaw_rad), std::cos(p.yaw_rad));
     const Eigen::Vector2d c0 = beside(s, side, lateral);

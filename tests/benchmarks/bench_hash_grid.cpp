@@ -18,10 +18,10 @@
 #include <map>
 #include <string>
 
+#include "cfear/datasets/scan_files.h"
 #include "cfear/pcl/hash_grid_search.h"
 #include "cfear/pcl/point_types.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_files.h"
 
 namespace {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "cfear/k_strongest.h"
+#include "cfear/datasets/scan_files.h"
+#include "cfear/features/k_strongest.h"
 #include "cfear/pcl/point_types.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_files.h"
 #include "cli_args.h"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "cfear/radar_odometry.h"
-#include "cfear/scan_sequence.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/odometry/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
 
 namespace {

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/scan_sequence.h"
 
 namespace {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "cfear/drift_metric.h"
+#include "cfear/eval/drift_metric.h"
+#include "cfear/features/surface_feature.h"
 #include "cfear/pose.h"
-#include "cfear/surface_feature.h"
 
 namespace cfear::render {
 

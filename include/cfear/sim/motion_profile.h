@@ -20,7 +20,7 @@ class MotionProfile {
  public:
   MotionProfile() = default;
   explicit MotionProfile(std::vector<ProfileSample> samples);  // t must increase
-  Planar at(double t_s) const;                                 // clamped to the profile's span
+  Se2 at(double t_s) const;                                    // clamped to the profile's span
   double duration_s() const { return samples_.empty() ? 0.0 : samples_.back().t_s; }
   double length_m() const;
   const std::vector<ProfileSample>& samples() const { return samples_; }

@@ -42,7 +42,7 @@ class RadarSimulator {
   std::int64_t scanTimestamp_us(std::size_t k) const;
   std::int64_t azimuthTime_us(std::size_t k, int azimuth) const;
   // Exact sensor pose at a time (the profile's pose at the time since scan 0's mid-sweep).
-  Planar poseAt(std::int64_t t_us) const;
+  Se2 poseAt(std::int64_t t_us) const;
   const SensorPreset& sensor() const { return sensor_; }
   const RadarModel& model() const { return model_; }
 

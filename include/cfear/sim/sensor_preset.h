@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cfear/scan_sequence.h"
+#include "cfear/datasets/scan_sequence.h"
 
 namespace cfear::sim {
 

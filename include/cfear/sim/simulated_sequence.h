@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "cfear/scan_sequence.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/sim/motion_profile.h"
 #include "cfear/sim/radar_simulator.h"
 #include "cfear/sim/world.h"

@@ -4,7 +4,7 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/registration.h>
 
-#include "cfear/pcl/pcl_baseline_matcher.h"
+#include "cfear/baselines/pcl_baseline_matcher.h"
 
 namespace cfear::baselines {
 

@@ -16,8 +16,6 @@ namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-Eigen::Matrix4d toMatrix(const Planar& p) { return planarPose(p.x_m, p.y_m, p.yaw_rad); }
-
 class PclSubmapMatcher : public ScanMatcher {
  public:
   explicit PclSubmapMatcher(const PclMatcherParams& params)
@@ -28,8 +26,8 @@ class PclSubmapMatcher : public ScanMatcher {
   std::string name() const override { return pclMethodName(params_.method); }
   bool usesSurfacePoints() const override { return params_.input == PclInput::kSurfacePoints; }
 
-  void addKeyframe(const MatcherScan& scan, const Planar& pose) override {
-    keyframes_.push_back({convert(scan), toMatrix(pose)});
+  void addKeyframe(const MatcherScan& scan, const Se2& pose) override {
+    keyframes_.push_back({convert(scan), pose.matrix()});
     target_stale_ = true;
   }
   void removeOldestKeyframe() override {
@@ -39,7 +37,7 @@ class PclSubmapMatcher : public ScanMatcher {
   }
   std::size_t keyframeCount() const override { return keyframes_.size(); }
 
-  MatchResult match(const MatcherScan& scan, const Planar& guess) override {
+  MatchResult match(const MatcherScan& scan, const Se2& guess) override {
     MatchResult out;
     out.pose = guess;
     if (keyframes_.empty()) {
@@ -52,7 +50,7 @@ class PclSubmapMatcher : public ScanMatcher {
     // current estimate is the identity, and an identity guess leaves the previous call's
     // result in place as the starting point.
     const Eigen::Matrix4d anchor =
-        per_scan_ ? toMatrix(guess) : keyframes_.back().pose;  // T_world_target
+        per_scan_ ? guess.matrix() : keyframes_.back().pose;  // T_world_target
     if (per_scan_) {
       registration_ = makeRegistration();
       target_stale_ = true;
@@ -64,7 +62,7 @@ class PclSubmapMatcher : public ScanMatcher {
       out.reason = StopReason::kTooFewCorrespondences;
       return out;
     }
-    const Eigen::Matrix4f guess_in_anchor = (rigidInverse(anchor) * toMatrix(guess)).cast<float>();
+    const Eigen::Matrix4f guess_in_anchor = (rigidInverse(anchor) * guess.matrix()).cast<float>();
     registration_->setInputSource(source);
     Cloud aligned;
     registration_->align(aligned, guess_in_anchor);
@@ -75,7 +73,7 @@ class PclSubmapMatcher : public ScanMatcher {
     }
     out.converged = true;
     out.reason = StopReason::kConverged;
-    out.pose = toPlanar(anchor * result.cast<double>());
+    out.pose = Se2::fromMatrix(anchor * result.cast<double>());
     return out;
   }
 
@@ -86,17 +84,17 @@ class PclSubmapMatcher : public ScanMatcher {
   };
 
   // The scan as PCL points; the last conversion is kept, since a scan that becomes a
-  // keyframe is converted twice (match, then addKeyframe). The cache holds the scan's clouds
-  // themselves, so their addresses cannot be reused by another scan while it compares them.
+  // keyframe is converted twice (match, then addKeyframe). Scans are told apart by timestamp.
   Cloud::ConstPtr convert(const MatcherScan& scan) {
-    if (last_cloud_ && scan.points == last_scan_.points && scan.surface == last_scan_.surface)
-      return last_cloud_;
+    if (last_cloud_ && scan.timestamp_us == last_timestamp_us_) return last_cloud_;
     Cloud::Ptr cloud(new Cloud);
     if (usesSurfacePoints()) {
-      for (const auto& p : *scan.surface) cloud->push_back(pcl::PointXYZ(p.x, p.y, 0.0f));
+      for (const auto& f : scan.features)
+        cloud->push_back(
+            pcl::PointXYZ(static_cast<float>(f.mean.x()), static_cast<float>(f.mean.y()), 0.0f));
     } else {
-      cloud->reserve(scan.points->size());
-      for (const auto& p : *scan.points) cloud->push_back(pcl::PointXYZ(p.x, p.y, 0.0f));
+      cloud->reserve(scan.points.size());
+      for (const auto& p : scan.points) cloud->push_back(pcl::PointXYZ(p.x_m, p.y_m, 0.0f));
       if (params_.voxel_leaf_m > 0) {
         pcl::VoxelGrid<pcl::PointXYZ> grid;
         const float leaf = static_cast<float>(params_.voxel_leaf_m);
@@ -107,7 +105,7 @@ class PclSubmapMatcher : public ScanMatcher {
         cloud = reduced;
       }
     }
-    last_scan_ = scan;
+    last_timestamp_us_ = scan.timestamp_us;
     last_cloud_ = cloud;
     return cloud;
   }
@@ -148,7 +146,7 @@ class PclSubmapMatcher : public ScanMatcher {
   std::deque<Keyframe> keyframes_;
   Cloud::ConstPtr target_;
   bool target_stale_ = true;
-  MatcherScan last_scan_;
+  std::int64_t last_timestamp_us_ = 0;
   Cloud::ConstPtr last_cloud_;
 };
 

@@ -1,16 +1,19 @@
 #pragma once
-// GridNormalEstimation: CFEAR's oriented surface points (cfear_method.md, step 3) as a PCL
-// class. Like pcl::VoxelGridCovariance it outputs one point per grid cell, so it follows the
-// PCLBase input/indices conventions with its own compute(output) rather than pcl::Feature.
+// GridNormalEstimation: CFEAR's oriented surface points (docs/method.md, step 3) as a PCL
+// class, a thin adapter over cfear::GridFeatureExtractor (the odometry's own code). Like
+// pcl::VoxelGridCovariance it outputs one point per grid cell, so it follows the PCLBase
+// input/indices conventions with its own compute(output) rather than pcl::Feature.
 //
 // The authors' behaviour is the default: voxel-grid centroids with leaf r, then for each
 // centroid all input points within radius r (cells overlap), at least 6 points, intensity
-// weights w = max(I - 60, 0), the eigenvalue tests, normals towards the sensor.
+// weights w = max(I - 60, 0), the eigenvalue tests, normals towards the sensor. Points with a
+// non-finite coordinate are ignored; point types without an intensity field get unit weights.
 #include <pcl/pcl_base.h>
 #include <pcl/point_cloud.h>
 
+#include "cfear/features/grid_features.h"
 #include "cfear/pcl/point_types.h"
-#include "cfear/surface_feature.h"
+#include "cfear/pcl/surface_cloud.h"
 
 namespace cfear {
 
@@ -35,6 +38,8 @@ class GridNormalEstimation : public pcl::PCLBase<PointIn> {
 
   // One surface point per valid cell. An empty or all-NaN input gives an empty output.
   void compute(PointCloudOut& output);
+  // The same as the core's features.
+  void compute(std::vector<SurfaceFeature>& features);
 
  protected:
   using pcl::PCLBase<PointIn>::input_;
@@ -45,13 +50,10 @@ class GridNormalEstimation : public pcl::PCLBase<PointIn> {
  private:
   SurfaceFeatureParams params_;
   Eigen::Vector2d sensor_ = Eigen::Vector2d::Zero();
-  SurfaceFeatureAccumulator accumulator_;
+  GridFeatureExtractor extractor_;
+  RadarPoints points_;
+  std::vector<SurfaceFeature> features_;
 };
-
-// Writes a SurfaceFeature into a PointSurface.
-void toPointSurface(const SurfaceFeature& f, PointSurface& p);
-// Reads one back (the covariance as stored, the normal normalised).
-SurfaceFeature fromPointSurface(const PointSurface& p);
 
 }  // namespace cfear
 

@@ -3,8 +3,12 @@
 // setInputCloud(). pcl::Registration::align() hands every new target to its search tree;
 // PointToDistributionRegistration searches with its own hash grid, so the FLANN tree would
 // be built for nothing on each align. With this one the cost is paid only if a user calls
-// getFitnessScore(), which queries the tree.
+// getFitnessScore(), which queries the tree. A cloud provider, when set, supplies the cloud
+// to index at that moment instead of the one given to setInputCloud() (the union of the
+// keyframes, which is then assembled only on demand too).
 #include <pcl/search/kdtree.h>
+
+#include <functional>
 
 namespace cfear {
 
@@ -14,12 +18,18 @@ class LazyKdTree : public pcl::search::KdTree<PointT> {
   using Base = pcl::search::KdTree<PointT>;
   using PointCloudConstPtr = typename Base::PointCloudConstPtr;
   using Ptr = std::shared_ptr<LazyKdTree<PointT>>;
+  using CloudProvider = std::function<PointCloudConstPtr()>;
 
   LazyKdTree() : Base(true) {}
   void setInputCloud(const PointCloudConstPtr& cloud,
                      const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
     pending_cloud_ = cloud;
     pending_indices_ = indices;
+    built_ = false;
+  }
+  // Empty: index the cloud of setInputCloud().
+  void setCloudProvider(CloudProvider provider) {
+    provider_ = std::move(provider);
     built_ = false;
   }
   int nearestKSearch(const PointT& point, int k, pcl::Indices& k_indices,
@@ -36,14 +46,17 @@ class LazyKdTree : public pcl::search::KdTree<PointT> {
 
  private:
   void build() const {
-    if (built_ || !pending_cloud_) return;
+    if (built_) return;
+    const PointCloudConstPtr cloud = provider_ ? provider_() : pending_cloud_;
+    if (!cloud) return;
     auto* self =
         const_cast<LazyKdTree*>(this);  // the index is a cache: building it changes no result
-    self->Base::setInputCloud(pending_cloud_, pending_indices_);
+    self->Base::setInputCloud(cloud, provider_ ? pcl::IndicesConstPtr() : pending_indices_);
     self->built_ = true;
   }
   PointCloudConstPtr pending_cloud_;
   pcl::IndicesConstPtr pending_indices_;
+  CloudProvider provider_;
   bool built_ = false;
 };
 

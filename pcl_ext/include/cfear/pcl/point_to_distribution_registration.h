@@ -1,5 +1,6 @@
 #pragma once
-// PointToDistributionRegistration: CFEAR's registration as a drop-in pcl::Registration.
+// PointToDistributionRegistration: CFEAR's registration as a drop-in pcl::Registration, a thin
+// adapter over the core's cfear::registerToKeyframes (the odometry's own solver).
 //
 //   cfear::PointToDistributionRegistration<pcl::PointXYZI, pcl::PointXYZI> reg;  // was ICP
 //   reg.setInputSource(scan);
@@ -7,26 +8,30 @@
 //   reg.align(aligned, guess);
 //   if (reg.hasConverged()) use(reg.getFinalTransformation());
 //
-// Plain clouds (PointXYZI, PointRadar, ...) get their surface features computed with
-// GridNormalEstimation; PointSurface clouds are used as they are; addKeyframe() registers
-// against several targets at fixed poses (the scan-to-multi-keyframe problem). The math is in
-// cfear/scan_registration.h. Base settings map as follows:
+// Plain clouds (PointXYZI, PointRadar, ...) get their surface points computed as
+// GridNormalEstimation computes them; PointSurface clouds are used as they are; addKeyframe()
+// registers against several targets at fixed poses (the scan-to-multi-keyframe problem of the
+// seed paper's eq. (1), docs/method.md step 4). Base settings map as follows:
 //   setMaximumIterations        outer (re-association) iterations, default 8
-//   setMaxCorrespondenceDistance association radius after the first iteration (first: 2x)
+//   setMaxCorrespondenceDistance association radius after the first iteration; the whole
+//                               radius schedule scales with it (first 2x, fine 0.75x)
 //   setTransformationEpsilon    squared translation change that ends the outer loop
 //   setEuclideanFitnessEpsilon  relative cost decrease that ends the loops
 //   getFitnessScore             as in PCL (mean squared nearest distance), with a k-d tree
-//                               that is built only when it is called
+//                               over all keyframes that is built only when it is called
+//   registerVisualizationCallback  called after each outer iteration with all keyframes
+// With keyframes, the union of their clouds in the world frame (what getFitnessScore and the
+// visualisation need) is assembled only when one of them asks for it.
 // Work is in the x-y plane: z, roll and pitch of the guess are returned unchanged.
 #include <pcl/registration/registration.h>
 
 #include <memory>
 #include <vector>
 
+#include "cfear/features/surface_feature.h"
 #include "cfear/pcl/lazy_kdtree.h"
 #include "cfear/pcl/point_types.h"
-#include "cfear/scan_registration.h"
-#include "cfear/surface_feature.h"
+#include "cfear/registration/scan_to_keyframes.h"
 
 namespace cfear {
 
@@ -48,10 +53,11 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
 
   void setRegistrationParams(const RegistrationParams& params);
   RegistrationParams getRegistrationParams() const;
-  // Surface features of plain (non-PointSurface) clouds.
+  // Surface points of plain (non-PointSurface) clouds.
   void setFeatureParams(const SurfaceFeatureParams& params) { feature_params_ = params; }
   const SurfaceFeatureParams& getFeatureParams() const { return feature_params_; }
-  // The hash grid (default) or FLANN's k-d tree for the feature lookups.
+  // The hash grid (default) or FLANN's k-d tree for the keyframe lookups; applies to
+  // keyframes added afterwards.
   void setNeighbourSearch(NeighbourSearch search) { search_ = search; }
 
   // A single target, at identity (as PCL users expect); clears the keyframes.
@@ -74,7 +80,10 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   Eigen::Matrix3d getCovariance() const { return result_.covariance; }
   // Whether the k-d tree behind getFitnessScore() has been built (only on demand).
   bool isFitnessTreeBuilt() const { return lazy_tree_->isBuilt(); }
-  // The surface features the last align() used for the source.
+  // Whether the union of the keyframes has been assembled (only for getFitnessScore() or a
+  // visualisation callback).
+  bool isMergedTargetBuilt() const { return merged_target_ != nullptr; }
+  // The surface points the last align() used for the source.
   const std::vector<SurfaceFeature>& getSourceFeatures() const { return source_features_; }
 
  protected:
@@ -95,9 +104,14 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
 
  private:
   struct Keyframe;
-  void rebuildMergedTarget();
+  // pcl::Registration needs a target; with keyframes it holds the newest keyframe's cloud,
+  // and the lazy k-d tree asks mergedTarget() for the union when it is first queried.
+  std::unique_ptr<Keyframe> makeKeyframe(const PointCloudTargetConstPtr& cloud,
+                                         const Eigen::Matrix4f& pose) const;
+  void keyframesChanged();
+  typename PointCloudTarget::ConstPtr mergedTarget();
   template <typename PointT>
-  bool extractFeatures(const pcl::PointCloud<PointT>& cloud,
+  void extractFeatures(const pcl::PointCloud<PointT>& cloud,
                        std::vector<SurfaceFeature>& features) const;
 
   RegistrationParams params_;
@@ -106,6 +120,7 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   std::vector<std::unique_ptr<Keyframe>> keyframes_;
   bool single_target_ = false;
   bool keyframes_from_target_valid_ = false;
+  typename PointCloudTarget::ConstPtr merged_target_;
   std::vector<SurfaceFeature> source_features_;
   RegistrationResult result_;
   typename LazyKdTree<PointTarget>::Ptr lazy_tree_;

@@ -5,10 +5,10 @@
 // from cfear::polarScanToCloud) and use it like any PCL filter (filter(indices) or
 // filter(cloud), setNegative, setKeepOrganized, removed indices). The odometry calls
 // filterScan(), which reads the PolarScan's 8-bit rows directly; both run the kernel in
-// cfear/k_strongest.h, so they keep identical bins.
+// cfear/features/k_strongest.h, so they keep identical bins.
 #include <pcl/filters/filter_indices.h>
 
-#include "cfear/k_strongest.h"
+#include "cfear/features/k_strongest.h"
 #include "cfear/polar_scan.h"
 
 namespace cfear {

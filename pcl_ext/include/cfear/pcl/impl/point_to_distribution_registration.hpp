@@ -6,32 +6,19 @@
 #include <type_traits>
 
 #include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/pcl/hash_grid_search.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
-#include "cfear/pcl/surface_transform.h"
+#include "cfear/pcl/surface_cloud.h"
+#include "cfear/registration/keyframe.h"
 
 namespace cfear {
 namespace detail {
 
-// The keyframe feature lookups behind the solver's FeatureIndex interface.
-class HashGridFeatureIndex : public FeatureIndex {
- public:
-  explicit HashGridFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means, float cell_m)
-      : grid_(cell_m) {
-    grid_.setInputCloud(means);
-  }
-  bool nearestWithin(float x, float y, float radius, int& index,
-                     float& sqr_distance) const override {
-    return grid_.nearestWithin(x, y, radius, index, sqr_distance);
-  }
-
- private:
-  HashGridSearch<pcl::PointXYZ> grid_;
-};
-
+// The keyframe lookups with FLANN's k-d tree, the alternative to the core's hash grid.
 class KdTreeFeatureIndex : public FeatureIndex {
  public:
-  explicit KdTreeFeatureIndex(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& means) {
+  explicit KdTreeFeatureIndex(const std::vector<SurfaceFeature>& features) {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr means(new pcl::PointCloud<pcl::PointXYZ>);
+    for (const auto& f : features) means->push_back(pcl::PointXYZ(f.mean.x(), f.mean.y(), 0.0f));
     tree_.setInputCloud(means);
   }
   bool nearestWithin(float x, float y, float radius, int& index,
@@ -49,7 +36,7 @@ class KdTreeFeatureIndex : public FeatureIndex {
   mutable std::vector<float> distances_;
 };
 
-inline Planar planarOf(const Eigen::Matrix4f& T) {
+inline Se2 planarOf(const Eigen::Matrix4f& T) {
   return {T(0, 3), T(1, 3), std::atan2(T(1, 0), T(0, 0))};
 }
 
@@ -121,30 +108,28 @@ PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams
 
 template <typename PointSource, typename PointTarget>
 template <typename PointT>
-bool PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
+void PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
     const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features) const {
-  features.clear();
   if constexpr (std::is_same_v<PointT, PointSurface>) {
-    for (const auto& p : cloud) features.push_back(fromPointSurface(p));
+    features = toSurfaceFeatures(cloud);
   } else {
     GridNormalEstimation<PointT, PointSurface> estimator;
     estimator.setParams(feature_params_);
     // Non-owning pointer: the estimator only reads the cloud during compute().
     estimator.setInputCloud(
         typename pcl::PointCloud<PointT>::ConstPtr(&cloud, [](const pcl::PointCloud<PointT>*) {}));
-    pcl::PointCloud<PointSurface> surface;
-    estimator.compute(surface);
-    for (const auto& p : surface) features.push_back(fromPointSurface(p));
+    estimator.compute(features);
   }
-  return !features.empty();
 }
 
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::setInputTarget(
     const PointCloudTargetConstPtr& cloud) {
   keyframes_.clear();
+  merged_target_.reset();
   single_target_ = true;
   keyframes_from_target_valid_ = false;  // features are computed at align(), with the settings then
+  lazy_tree_->setCloudProvider({});
   Base::setInputTarget(cloud);
 }
 
@@ -152,46 +137,68 @@ template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::clearKeyframes() {
   keyframes_.clear();
   single_target_ = false;
+  keyframesChanged();
 }
 
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::removeOldestKeyframe() {
   if (keyframes_.empty()) return;
   keyframes_.erase(keyframes_.begin());
-  rebuildMergedTarget();
+  keyframesChanged();
 }
 
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::addKeyframe(
     const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose) {
-  if (single_target_) clearKeyframes();
+  if (single_target_) {
+    keyframes_.clear();
+    single_target_ = false;
+  }
+  keyframes_.push_back(makeKeyframe(cloud, pose));
+  keyframesChanged();
+}
+
+template <typename PointSource, typename PointTarget>
+auto PointToDistributionRegistration<PointSource, PointTarget>::makeKeyframe(
+    const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose) const
+    -> std::unique_ptr<Keyframe> {
   auto kf = std::make_unique<Keyframe>();
   kf->cloud = cloud;
   kf->pose = pose;
   if (cloud && detail::allFinite(*cloud)) extractFeatures(*cloud, kf->features);
-  pcl::PointCloud<pcl::PointXYZ>::Ptr means(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& f : kf->features) means->push_back(pcl::PointXYZ(f.mean.x(), f.mean.y(), 0.0f));
-  if (search_ == NeighbourSearch::kKdTree && !means->empty())
-    kf->index = std::make_unique<detail::KdTreeFeatureIndex>(means);
+  if (search_ == NeighbourSearch::kKdTree && !kf->features.empty())
+    kf->index = std::make_unique<detail::KdTreeFeatureIndex>(kf->features);
   else
-    kf->index = std::make_unique<detail::HashGridFeatureIndex>(
-        means, static_cast<float>(params_.first_radius_m));
-  keyframes_.push_back(std::move(kf));
-  rebuildMergedTarget();
+    kf->index = std::make_unique<HashGridFeatureIndex>(kf->features,
+                                                       static_cast<float>(params_.first_radius_m));
+  return kf;
 }
 
 template <typename PointSource, typename PointTarget>
-void PointToDistributionRegistration<PointSource, PointTarget>::rebuildMergedTarget() {
-  // pcl::Registration needs one target cloud (for getFitnessScore and the callback): all
-  // keyframes in the world frame.
-  typename PointCloudTarget::Ptr merged(new PointCloudTarget);
-  PointCloudTarget moved;
-  for (const auto& kf : keyframes_) {
-    if (!kf->cloud) continue;
-    detail::transformCloud(*kf->cloud, moved, kf->pose);
-    *merged += moved;
+void PointToDistributionRegistration<PointSource, PointTarget>::keyframesChanged() {
+  merged_target_.reset();
+  static const PointCloudTargetConstPtr kEmpty(new PointCloudTarget);
+  const PointCloudTargetConstPtr newest =
+      keyframes_.empty() || !keyframes_.back()->cloud ? kEmpty : keyframes_.back()->cloud;
+  Base::setInputTarget(newest);
+  lazy_tree_->setCloudProvider([this] { return mergedTarget(); });
+}
+
+template <typename PointSource, typename PointTarget>
+typename PointToDistributionRegistration<PointSource, PointTarget>::PointCloudTarget::ConstPtr
+PointToDistributionRegistration<PointSource, PointTarget>::mergedTarget() {
+  if (single_target_) return target_;
+  if (!merged_target_) {
+    typename PointCloudTarget::Ptr merged(new PointCloudTarget);
+    PointCloudTarget moved;
+    for (const auto& kf : keyframes_) {
+      if (!kf->cloud) continue;
+      detail::transformCloud(*kf->cloud, moved, kf->pose);
+      *merged += moved;
+    }
+    merged_target_ = merged;
   }
-  Base::setInputTarget(merged);
+  return merged_target_;
 }
 
 template <typename PointSource, typename PointTarget>
@@ -216,17 +223,30 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
   result_ = RegistrationResult();
   result_.pose = detail::planarOf(guess);
   auto finish = [&]() { detail::transformCloud(*input_, output, final_transformation_); };
+  // An empty target or one with a non-finite point: the single target, or any keyframe.
+  bool target_valid = false;
+  if (single_target_) {
+    target_valid = target_ && !target_->empty() && detail::allFinite(*target_);
+  } else {
+    std::size_t points = 0;
+    target_valid = true;
+    for (const auto& kf : keyframes_)
+      if (kf->cloud) {
+        points += kf->cloud->size();
+        target_valid = target_valid && detail::allFinite(*kf->cloud);
+      }
+    target_valid = target_valid && points > 0;
+  }
   // Bad input never throws out of align(): it is reported as the stop reason.
-  if (!guess.allFinite() || !input_ || input_->empty() || !target_ || target_->empty() ||
-      !detail::allFinite(*input_) || !detail::allFinite(*target_)) {
+  if (!guess.allFinite() || !input_ || input_->empty() || !detail::allFinite(*input_) ||
+      !target_valid) {
     result_.reason = StopReason::kInvalidInput;
     if (guess.allFinite() && input_) finish();
     return;
   }
   if (single_target_ && !keyframes_from_target_valid_) {
-    const PointCloudTargetConstPtr target = target_;
-    addKeyframe(target, Eigen::Matrix4f::Identity());
-    single_target_ = true;  // addKeyframe switched to keyframe mode; this is still one target
+    keyframes_.clear();
+    keyframes_.push_back(makeKeyframe(target_, Eigen::Matrix4f::Identity()));
     keyframes_from_target_valid_ = true;
   }
   extractFeatures(*input_, source_features_);
@@ -237,10 +257,9 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
 
   IterationCallback callback;
   if (update_visualizer_) {
-    callback = [&](const Planar& x, const std::vector<Correspondence>& matches) {
-      const Eigen::Matrix4f T = (planarPose(x.x_m, x.y_m, x.yaw_rad)).cast<float>();
+    callback = [&](const Se2& x, const std::vector<Correspondence>& matches) {
       PointCloudSource moved;
-      detail::transformCloud(*input_, moved, T);
+      detail::transformCloud(*input_, moved, x.matrix().cast<float>());
       pcl::Indices src, tgt;
       // Indices name points of the clouds only when the clouds are the features themselves.
       if constexpr (std::is_same_v<PointSource, PointSurface> &&
@@ -253,7 +272,7 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
           tgt.push_back(static_cast<int>(offset[m.keyframe] + m.target));
         }
       }
-      update_visualizer_(moved, src, *target_, tgt);
+      update_visualizer_(moved, src, *mergedTarget(), tgt);
     };
   }
   if (source_features_.empty() || views.empty()) {

@@ -23,22 +23,13 @@ void setRadarPoint(PointT& p, float x, float y, float intensity, float time_offs
 
 template <typename PointT>
 void RadarKStrongestFilter<PointT>::filterScan(const PolarScan& scan, PointCloud& output) const {
-  const std::vector<PolarBin> kept = kStrongestBins(scan, params_);
+  RadarPoints points;
+  kStrongestPoints(scan, params_, points);
   output.clear();
-  output.resize(kept.size());
-  int cached_azimuth = -1;
-  float c = 0, s = 0, dt = 0;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const PolarBin& k = kept[i];
-    if (k.azimuth != cached_azimuth) {  // one sin/cos per azimuth, not per point
-      cached_azimuth = k.azimuth;
-      c = static_cast<float>(std::cos(scan.azimuth_rad[k.azimuth]));
-      s = static_cast<float>(std::sin(scan.azimuth_rad[k.azimuth]));
-      dt = static_cast<float>(scan.azimuthTimeOffset_s(k.azimuth));
-    }
-    const float range = static_cast<float>(scan.binRange_m(k.bin));
-    detail::setRadarPoint(output[i], range * c, range * s, scan.row(k.azimuth)[k.bin], dt);
-  }
+  output.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    detail::setRadarPoint(output[i], points[i].x_m, points[i].y_m, points[i].intensity,
+                          points[i].time_offset_s);
   output.width = static_cast<std::uint32_t>(output.size());
   output.height = 1;
   output.is_dense = true;

@@ -1,0 +1,41 @@
+#pragma once
+// CFEAR's oriented surface points of a scan (docs/method.md, step 3), as the authors'
+// release computes them: the unweighted centroid of the points in each cell of a grid of
+// size r, then for each centroid every point within r of it (so neighbouring cells share
+// points), and the weighted statistics of those points (surface_feature.h). A cell becomes
+// a feature only if its points pass the validity tests.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "cfear/features/hash_grid.h"
+#include "cfear/features/radar_point.h"
+#include "cfear/features/surface_feature.h"
+
+namespace cfear {
+
+// Keeps its buffers between scans, so the per-scan loop allocates nothing once warm.
+class GridFeatureExtractor {
+ public:
+  // Overwrites `features` with one surface point per valid cell, in the points' frame,
+  // ordered by cell. Normals face `sensor`. Non-finite points are ignored.
+  void extract(const RadarPoints& points, const SurfaceFeatureParams& params,
+               std::vector<SurfaceFeature>& features,
+               const Eigen::Vector2d& sensor = Eigen::Vector2d::Zero());
+
+ private:
+  struct Keyed {
+    std::int64_t key;
+    float x_m, y_m;
+  };
+  std::vector<Keyed> keyed_;
+  std::vector<HashGrid::Point> finite_;
+  HashGrid grid_;
+  SurfaceFeatureAccumulator accumulator_;
+};
+
+// The same, for a single call.
+std::vector<SurfaceFeature> gridSurfaceFeatures(const RadarPoints& points,
+                                                const SurfaceFeatureParams& params);
+
+}  // namespace cfear

@@ -1,0 +1,94 @@
+#pragma once
+// The k-strongest filter of CFEAR (docs/method.md, step 1): per azimuth, keep the k bins of
+// highest intensity among the bins with intensity >= z_min whose range is at least
+// min_distance. Ties keep the nearer bin, so the kept set equals a stable sort by intensity
+// (descending) then bin (ascending), cut at k.
+//
+// One kernel serves both entry points: the uint8 polar-scan path (with a SIMD pre-scan that
+// skips runs of bins that cannot enter the top k) and the PCL FilterIndices path over an
+// organized cloud (any intensity type, through an accessor).
+#include <cstdint>
+#include <vector>
+
+#include "cfear/features/radar_point.h"
+#include "cfear/polar_scan.h"
+
+namespace cfear {
+
+struct KStrongestParams {
+  int k = 12;                   // bins kept per azimuth
+  double z_min = 60.0;          // minimum intensity (raw 0..255 units)
+  double min_distance_m = 2.5;  // bins closer than this are ignored (near-range artefacts)
+};
+
+// Running top-k of (intensity, bin), kept sorted by intensity descending, bin ascending.
+template <typename Intensity>
+class TopKBins {
+ public:
+  explicit TopKBins(int k) : k_(k) { entries_.reserve(k > 0 ? k : 0); }
+  void clear() { entries_.clear(); }
+  bool full() const { return static_cast<int>(entries_.size()) >= k_; }
+  // Smallest intensity currently kept (valid when full()).
+  Intensity weakest() const { return entries_.back().value; }
+  // Bins are offered in increasing order, so a candidate equal to the weakest kept value
+  // loses the tie: it must be strictly stronger to enter a full set.
+  void offer(Intensity value, int bin) {
+    if (k_ <= 0) return;
+    if (full()) {
+      if (!(value > entries_.back().value)) return;
+      entries_.pop_back();
+    }
+    auto pos = entries_.end();
+    while (pos != entries_.begin() && (pos - 1)->value < value) --pos;
+    entries_.insert(pos, {value, bin});
+  }
+  // The kept bins in increasing bin order.
+  void binsAscending(std::vector<int>& bins) const;
+
+ private:
+  struct Entry {
+    Intensity value;
+    int bin;
+  };
+  int k_;
+  std::vector<Entry> entries_;
+};
+
+template <typename Intensity>
+void TopKBins<Intensity>::binsAscending(std::vector<int>& bins) const {
+  bins.clear();
+  for (const auto& e : entries_) bins.push_back(e.bin);
+  for (std::size_t i = 1; i < bins.size(); ++i)  // insertion sort: k is small
+    for (std::size_t j = i; j > 0 && bins[j - 1] > bins[j]; --j) std::swap(bins[j - 1], bins[j]);
+}
+
+// Generic kernel: offers every bin in [begin, end) of one azimuth whose intensity passes
+// z_min; `intensity_at(bin)` returns the bin's intensity, `usable(bin)` may veto a bin
+// (PCL path: non-finite point or closer than min_distance).
+template <typename Intensity, typename IntensityAt, typename Usable>
+void kStrongestInRow(IntensityAt intensity_at, Usable usable, int begin, int end, Intensity z_min,
+                     TopKBins<Intensity>& top) {
+  top.clear();
+  for (int b = begin; b < end; ++b) {
+    const Intensity v = intensity_at(b);
+    if (v >= z_min && usable(b)) top.offer(v, b);
+  }
+}
+
+// Fast kernel for 8-bit rows: same result as kStrongestInRow, with a SIMD pre-scan.
+void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
+                       TopKBins<std::uint8_t>& top);
+
+struct PolarBin {
+  int azimuth;
+  int bin;
+};
+// Applies the filter to a whole scan; bins come out azimuth by azimuth, nearest first.
+std::vector<PolarBin> kStrongestBins(const PolarScan& scan, const KStrongestParams& params);
+
+// The kept bins as points (x = r cos(theta), y = r sin(theta) at the bin centre's range, the
+// raw intensity and the azimuth's time offset), in the same order. `points` is overwritten;
+// its capacity is reused.
+void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points);
+
+}  // namespace cfear

@@ -1,0 +1,40 @@
+#pragma once
+// One plain configuration for the whole odometry pipeline, and the published presets
+// (cfear_method.md, "Published configurations").
+#include <string>
+#include <vector>
+
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/features/surface_feature.h"
+#include "cfear/registration/registration_params.h"
+
+namespace cfear {
+
+struct OdometryConfig {
+  std::string preset = "cfear-ctf-s10";
+  KStrongestParams filter;  // k, z_min, min_distance
+  bool motion_compensation = true;
+  SurfaceFeatureParams features;     // grid r, min points, intensity weights
+  RegistrationParams registration;   // cost, loss, schedule, regularization
+  int keyframes = 10;                // FIFO size s ("submap size")
+  double keyframe_distance_m = 1.5;  // a scan farther than this from the last keyframe ...
+  double keyframe_angle_deg = 5.0;   // ... or turned more than this becomes a keyframe
+  double max_speed_mps = 200.0;      // implausible results fall back to the guess
+  double max_acceleration_mps2 = 200.0;
+};
+
+// "cfear-1", "cfear-2", "cfear-3", "cfear-3-p2d", "cfear-ctf", "cfear-ctf-s10". Dataset
+// specifics: z_min 70 for CFEAR-1/2 on MulRan, regularization 1.0 on Boreas for the P2D
+// presets. Throws cfear::Error for an unknown name.
+OdometryConfig presetConfig(const std::string& name, DatasetKind dataset = DatasetKind::kOxford);
+std::vector<std::string> presetNames();
+
+// "key = value" lines, the format the tool records next to its results and reads back with
+// --config (unknown keys and bad values throw cfear::Error naming the line).
+std::string configToText(const OdometryConfig& config);
+void applyConfigText(const std::string& text, const std::string& source, OdometryConfig& config);
+// Sets one parameter by key (as in the text format); throws for unknown keys or bad values.
+void setConfigValue(OdometryConfig& config, const std::string& key, const std::string& value);
+
+}  // namespace cfear

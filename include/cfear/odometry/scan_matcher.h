@@ -1,0 +1,59 @@
+#pragma once
+// The registration step of the odometry (docs/method.md, step 4) behind one interface, so
+// that CFEAR's registration and the ones a PCL user would try instead (ICP, GICP, NDT, in the
+// library cfear::baselines) run in the very same pipeline: same filter, motion compensation,
+// keyframe rule, constant-velocity guess and plausibility check. A matcher keeps its own
+// keyframes (the FIFO the odometry fills and trims) and registers a scan to them from a guess.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfear/features/radar_point.h"
+#include "cfear/features/surface_feature.h"
+#include "cfear/pose.h"
+#include "cfear/registration/registration_params.h"
+
+namespace cfear {
+
+// One scan as the matcher sees it, in its own (motion-compensated) frame. The data belongs to
+// the caller and is valid only during the call: a matcher copies what it keeps.
+struct MatcherScan {
+  const RadarPoints& points;                    // k-strongest points
+  const std::vector<SurfaceFeature>& features;  // their surface points (empty when the
+                                                // matcher does not use them)
+  std::int64_t timestamp_us = 0;                // names the scan: a matcher may cache by it
+};
+
+struct MatchResult {
+  bool converged = false;
+  Se2 pose;  // T_world_scan when converged
+  StopReason reason = StopReason::kNotRun;
+  // Degenerate geometry (a tunnel): the estimate in the directions the scene constrains,
+  // the guess along the other one. Only matchers that detect degeneracy set it.
+  std::optional<Se2> constrained_pose;
+  int outer_iterations = 0, inner_iterations = 0;
+  // The pairs used; the PCL matchers give the number of source points registered instead,
+  // since pcl::Registration does not expose its correspondences.
+  int correspondences = 0;
+};
+
+class ScanMatcher {
+ public:
+  virtual ~ScanMatcher() = default;
+  virtual std::string name() const = 0;
+  // Whether match() and addKeyframe() read MatcherScan::features (the odometry skips the
+  // surface-point step otherwise).
+  virtual bool usesSurfacePoints() const = 0;
+  // `pose` is T_world_keyframe, fixed from then on.
+  virtual void addKeyframe(const MatcherScan& scan, const Se2& pose) = 0;
+  virtual void removeOldestKeyframe() = 0;
+  virtual std::size_t keyframeCount() const = 0;
+  virtual MatchResult match(const MatcherScan& scan, const Se2& guess) = 0;
+};
+
+// CFEAR's scan-to-multi-keyframe registration (cfear_matcher.h).
+std::unique_ptr<ScanMatcher> makeCfearMatcher(const RegistrationParams& params);
+
+}  // namespace cfear

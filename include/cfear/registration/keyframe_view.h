@@ -1,0 +1,38 @@
+#pragma once
+// A keyframe as the registration sees it (docs/method.md, step 4): its surface points in its
+// own frame, its fixed pose in the world, and an index over the surface points' means. The
+// keyframe's owner keeps all three; the registration only reads them.
+#include <vector>
+
+#include "cfear/features/surface_feature.h"
+#include "cfear/pose.h"
+#include "cfear/registration/registration_params.h"
+
+namespace cfear {
+
+// The nearest surface point within a radius, in the keyframe's own frame: the hash grid
+// (cfear::HashGrid) in the odometry, FLANN's k-d tree as an option of the PCL class.
+class FeatureIndex {
+ public:
+  virtual ~FeatureIndex() = default;
+  virtual bool nearestWithin(float x, float y, float radius, int& index,
+                             float& sqr_distance) const = 0;
+};
+
+struct KeyframeView {
+  const std::vector<SurfaceFeature>* features;  // in the keyframe's frame
+  Se2 pose;                                     // T_world_keyframe, fixed
+  const FeatureIndex* index;                    // over the features' means
+};
+
+// A keyframe surface point moved into the world frame, with what the cost needs of it: the
+// mean and normal rotated by the keyframe pose, and the information matrix of P2D,
+// (lambda I + R_k C R_k^T)^-1 (docs/method.md, eq. M6); the identity for P2P and P2L.
+struct TargetFeature {
+  Eigen::Vector2d mean, normal;
+  Eigen::Matrix2d information;
+};
+void targetFeaturesInWorld(const KeyframeView& keyframe, const RegistrationParams& params,
+                           std::vector<TargetFeature>& out);
+
+}  // namespace cfear

@@ -1,0 +1,99 @@
+#include "cfear/datasets/navtech_png.h"
+
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
+#include "datasets/png_file.h"
+
+namespace cfear {
+
+namespace {
+
+std::int64_t readInt64LE(const std::uint8_t* p) {
+  std::uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+  return static_cast<std::int64_t>(v);
+}
+
+void writeInt64LE(std::uint8_t* p, std::int64_t value) {
+  auto v = static_cast<std::uint64_t>(value);
+  for (int i = 0; i < 8; ++i, v >>= 8) p[i] = static_cast<std::uint8_t>(v & 0xff);
+}
+
+std::string listOf(const std::vector<int>& values) {
+  std::string s;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    s += (i ? (i + 1 == values.size() ? " or " : ", ") : "") + std::to_string(values[i]);
+  return s;
+}
+
+}  // namespace
+
+PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allowed_bins,
+                           bool flag_is_valid) {
+  const cv::Mat image = detail::readPngChecked(path);
+  if (image.type() != CV_8UC1)
+    throw Error(path, "expected an 8-bit single-channel image, found " +
+                          std::to_string(image.channels()) + " channel(s) of depth " +
+                          std::to_string(image.depth()));
+  const int bins = image.cols - kNavtechMetadataColumns;
+  bool width_ok = false;
+  for (int b : allowed_bins) width_ok = width_ok || b == bins;
+  if (!width_ok)
+    throw Error(path, "image is " + std::to_string(image.cols) + " pixels wide (" +
+                          std::to_string(bins) + " range bins); expected " + listOf(allowed_bins) +
+                          " bins + 11 metadata columns");
+  if (image.rows < 2) throw Error(path, "image has fewer than 2 azimuth rows");
+
+  PolarScan scan;
+  scan.num_azimuths = image.rows;
+  scan.num_bins = bins;
+  scan.intensity.resize(static_cast<std::size_t>(image.rows) * bins);
+  scan.azimuth_rad.resize(image.rows);
+  scan.azimuth_time_us.resize(image.rows);
+  scan.valid.resize(image.rows);
+  for (int a = 0; a < image.rows; ++a) {
+    const std::uint8_t* px = image.ptr<std::uint8_t>(a);
+    scan.azimuth_time_us[a] = readInt64LE(px);
+    const int encoder = px[8] | (px[9] << 8);
+    if (encoder >= kNavtechEncoderCountsPerTurn)
+      throw Error(path, "row " + std::to_string(a) + " has encoder count " +
+                            std::to_string(encoder) + " (must be below 5600)");
+    scan.azimuth_rad[a] = 2.0 * M_PI * encoder / kNavtechEncoderCountsPerTurn;
+    scan.valid[a] = flag_is_valid ? (px[10] == 255) : 1;
+    std::memcpy(scan.row(a), px + kNavtechMetadataColumns, bins);
+  }
+  scan.timestamp_us = midSweepTimestamp(scan.azimuth_time_us);
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  scan.name = path.substr(slash == std::string::npos ? 0 : slash + 1,
+                          dot == std::string::npos ? std::string::npos : dot - slash - 1);
+  scan.range_resolution_m = 1.0;  // placeholder until the reader sets the dataset's value
+  validatePolarScan(scan, path);
+  return scan;
+}
+
+void encodeNavtechPng(const PolarScan& scan, const std::string& path) {
+  validatePolarScan(scan, path);
+  cv::Mat image(scan.num_azimuths, scan.num_bins + kNavtechMetadataColumns, CV_8UC1);
+  for (int a = 0; a < scan.num_azimuths; ++a) {
+    std::uint8_t* px = image.ptr<std::uint8_t>(a);
+    writeInt64LE(px, scan.azimuth_time_us[a]);
+    double turns = scan.azimuth_rad[a] / (2.0 * M_PI);
+    turns -= std::floor(turns);
+    const int encoder = static_cast<int>(std::lround(turns * kNavtechEncoderCountsPerTurn)) %
+                        kNavtechEncoderCountsPerTurn;
+    px[8] = static_cast<std::uint8_t>(encoder & 0xff);
+    px[9] = static_cast<std::uint8_t>(encoder >> 8);
+    px[10] = scan.valid[a] ? 255 : 0;
+    std::memcpy(px + kNavtechMetadataColumns, scan.row(a), scan.num_bins);
+  }
+  AtomicFile file(path);
+  if (!cv::imwrite(file.tempPath(), image)) throw Error(path, "cannot write PNG");
+  file.commit();
+}
+
+}  // namespace cfear

@@ -1,0 +1,110 @@
+#include "cfear/datasets/scan_sequence.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "cfear/error.h"
+#include "datasets/sequence_detail.h"
+#include "io/text_fields.h"
+
+namespace fs = std::filesystem;
+
+namespace cfear {
+
+DatasetKind datasetKindFromName(const std::string& name) {
+  if (name == "auto") return DatasetKind::kAuto;
+  if (name == "oxford") return DatasetKind::kOxford;
+  if (name == "boreas") return DatasetKind::kBoreas;
+  if (name == "mulran") return DatasetKind::kMulran;
+  throw Error("", "unknown dataset '" + name + "' (expected auto, oxford, boreas or mulran)");
+}
+
+std::string datasetKindName(DatasetKind kind) {
+  switch (kind) {
+    case DatasetKind::kAuto:
+      return "auto";
+    case DatasetKind::kOxford:
+      return "oxford";
+    case DatasetKind::kBoreas:
+      return "boreas";
+    case DatasetKind::kMulran:
+      return "mulran";
+  }
+  return "auto";
+}
+
+namespace detail {
+
+bool isDirectory(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec);
+}
+
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::string& extension,
+                                        std::int64_t stamp_units_per_us) {
+  std::error_code ec;
+  fs::directory_iterator it(folder, ec);
+  if (ec) throw Error(folder, "cannot read folder (" + ec.message() + ")");
+  std::vector<std::pair<std::int64_t, ScanEntry>> found;
+  for (const auto& item : it) {
+    if (item.path().extension() != extension) continue;
+    const std::string stem = item.path().stem().string();
+    std::int64_t stamp = 0;
+    if (stem.empty() || !std::all_of(stem.begin(), stem.end(), ::isdigit) ||
+        !parseInt64(stem, stamp))
+      continue;
+    found.push_back({stamp, {item.path().string(), stem, stamp / stamp_units_per_us}});
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ScanEntry> entries;
+  for (auto& f : found) entries.push_back(std::move(f.second));
+  return entries;
+}
+
+}  // namespace detail
+
+DatasetKind detectDatasetKind(const std::string& folder) {
+  using detail::isDirectory;
+  using detail::isFile;
+  if (!isDirectory(folder)) throw Error(folder, "not a folder (or it does not exist)");
+  if (isDirectory(folder + "/radar") && isFile(folder + "/radar.timestamps"))
+    return DatasetKind::kOxford;
+  if (isDirectory(folder + "/radar") && isDirectory(folder + "/applanix"))
+    return DatasetKind::kBoreas;
+  if (isDirectory(folder + "/sensor_data/radar/polar")) return DatasetKind::kMulran;
+  if (!detail::listStampedFiles(folder, ".csv", 1000).empty()) return DatasetKind::kMulran;
+  if (isDirectory(folder + "/radar")) return DatasetKind::kBoreas;  // Boreas without ground truth
+  throw Error(folder,
+              "not a radar dataset folder (expected Oxford radar/ + radar.timestamps, Boreas "
+              "radar/ + applanix/, or MulRan sensor_data/radar/polar/)");
+}
+
+std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, DatasetKind kind,
+                                               const SequenceOptions& options) {
+  if (kind == DatasetKind::kAuto) kind = detectDatasetKind(folder);
+  std::unique_ptr<ScanSequence> sequence;
+  switch (kind) {
+    case DatasetKind::kOxford:
+      sequence = openOxfordSequence(folder, options);
+      break;
+    case DatasetKind::kBoreas:
+      sequence = openBoreasSequence(folder, options);
+      break;
+    case DatasetKind::kMulran:
+      sequence = openMulranSequence(folder, options);
+      break;
+    case DatasetKind::kAuto:
+      break;
+  }
+  if (!sequence || sequence->size() == 0)
+    throw Error(folder, "no radar scans found in the " + datasetKindName(kind) + " layout");
+  return sequence;
+}
+
+}  // namespace cfear

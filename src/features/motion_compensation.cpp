@@ -1,0 +1,19 @@
+#include "cfear/features/motion_compensation.h"
+
+#include <cmath>
+
+namespace cfear {
+
+void compensateMotion(RadarPoints& points, const Se2& motion, double sweep_s) {
+  if (!(sweep_s > 0)) return;
+  for (auto& p : points) {
+    const double s = p.time_offset_s / sweep_s;
+    const double yaw = s * motion.yaw_rad, c = std::cos(yaw), sn = std::sin(yaw);
+    const double x = c * p.x_m - sn * p.y_m + s * motion.x_m;
+    const double y = sn * p.x_m + c * p.y_m + s * motion.y_m;
+    p.x_m = static_cast<float>(x);
+    p.y_m = static_cast<float>(y);
+  }
+}
+
+}  // namespace cfear

@@ -1,0 +1,65 @@
+#include "io/text_fields.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "cfear/error.h"
+
+namespace cfear::detail {
+
+std::vector<std::string> splitFields(const std::string& line, char delimiter) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(delimiter, start);
+    std::string field =
+        line.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const auto first = field.find_first_not_of(" \t");
+    const auto last = field.find_last_not_of(" \t\r");
+    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+bool parseInt64(const std::string& token, std::int64_t& value) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(token.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE) return false;
+  value = v;
+  return true;
+}
+
+bool parseFiniteDouble(const std::string& token, double& value) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(token.c_str(), &end);
+  if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
+  value = v;
+  return true;
+}
+
+std::vector<std::string> readLines(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open " + what);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  if (in.bad()) throw Error(path, "read error in " + what);
+  return lines;
+}
+
+void failAt(const std::string& path, std::size_t line_index, const std::string& what) {
+  throw Error(path + ":" + std::to_string(line_index + 1), what);
+}
+
+}  // namespace cfear::detail

@@ -1,0 +1,180 @@
+#include "cfear/io/trajectory_io.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
+
+namespace cfear {
+
+TrajectoryFormat trajectoryFormatFromName(const std::string& name) {
+  if (name == "kitti") return TrajectoryFormat::kKitti;
+  if (name == "tum") return TrajectoryFormat::kTum;
+  if (name == "boreas") return TrajectoryFormat::kBoreas;
+  throw Error("", "unknown trajectory format '" + name + "' (expected kitti, tum or boreas)");
+}
+
+std::string trajectoryFormatName(TrajectoryFormat format) {
+  switch (format) {
+    case TrajectoryFormat::kKitti:
+      return "kitti";
+    case TrajectoryFormat::kTum:
+      return "tum";
+    case TrajectoryFormat::kBoreas:
+      return "boreas";
+  }
+  return "kitti";
+}
+
+std::string trajectoryFileSuffix(TrajectoryFormat format) {
+  return format == TrajectoryFormat::kTum ? ".tum" : ".txt";
+}
+
+namespace {
+
+// %.17g round-trips every double exactly through strtod.
+void putNumber(std::ostream& out, double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  out << buffer;
+}
+
+void putTopRows(std::ostream& out, const Eigen::Matrix4d& T) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) {
+      if (r + c > 0) out << ' ';
+      putNumber(out, T(r, c));
+    }
+}
+
+// Parses all whitespace-separated numbers of a line; false on any token that is not a
+// finite number.
+bool parseNumbers(const std::string& line, std::vector<double>& values, std::string& bad) {
+  values.clear();
+  std::istringstream tokens(line);
+  std::string token;
+  while (tokens >> token) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+      bad = token;
+      return false;
+    }
+    values.push_back(v);
+  }
+  return true;
+}
+
+Eigen::Matrix4d matrixFromTopRows(const double* v) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) T(r, c) = v[4 * r + c];
+  return T;
+}
+
+std::int64_t parseMicroseconds(const std::string& token) {
+  char* end = nullptr;
+  errno = 0;
+  const long long us = std::strtoll(token.c_str(), &end, 10);
+  if (end == token.c_str() || *end != '\0' || errno == ERANGE) return -1;
+  return us;
+}
+
+}  // namespace
+
+void writeTrajectory(const std::string& path, const Trajectory& trajectory,
+                     TrajectoryFormat format) {
+  writeTextFileAtomically(path, [&](std::ostream& out) {
+    for (const auto& p : trajectory) {
+      switch (format) {
+        case TrajectoryFormat::kKitti:
+          putTopRows(out, p.pose);
+          break;
+        case TrajectoryFormat::kBoreas:
+          out << p.timestamp_us << ' ';
+          putTopRows(out,
+                     Eigen::Matrix4d(
+                         p.pose.inverse()));  // general inverse: exact for rounded rotations too
+          break;
+        case TrajectoryFormat::kTum: {
+          // Seconds with 6 decimals keep the microseconds exactly.
+          char stamp[40];
+          const long long us =
+              p.timestamp_us < 0 ? -static_cast<long long>(p.timestamp_us) : p.timestamp_us;
+          std::snprintf(stamp, sizeof stamp, "%s%lld.%06lld", p.timestamp_us < 0 ? "-" : "",
+                        us / 1000000, us % 1000000);
+          out << stamp;
+          const Eigen::Quaterniond q(Eigen::Matrix3d(p.pose.topLeftCorner<3, 3>()));
+          for (double v : {p.pose(0, 3), p.pose(1, 3), p.pose(2, 3), q.x(), q.y(), q.z(), q.w()}) {
+            out << ' ';
+            putNumber(out, v);
+          }
+          break;
+        }
+      }
+      out << '\n';
+    }
+  });
+}
+
+Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open trajectory file");
+  Trajectory trajectory;
+  std::string line;
+  std::vector<double> values;
+  std::string bad;
+  int line_no = 0;
+  const std::size_t expected = format == TrajectoryFormat::kKitti ? 12
+                               : format == TrajectoryFormat::kTum ? 8
+                                                                  : 13;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (format == TrajectoryFormat::kTum && line[line.find_first_not_of(" \t")] == '#') continue;
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (!parseNumbers(line, values, bad))
+      throw Error(where, "'" + bad + "' is not a finite number");
+    if (values.size() != expected)
+      throw Error(where, "expected " + std::to_string(expected) + " numbers, found " +
+                             std::to_string(values.size()));
+    StampedPose p;
+    switch (format) {
+      case TrajectoryFormat::kKitti:
+        p.pose = matrixFromTopRows(values.data());
+        break;
+      case TrajectoryFormat::kBoreas: {
+        std::istringstream tokens(line);
+        std::string first;
+        tokens >> first;
+        p.timestamp_us = parseMicroseconds(first);
+        if (p.timestamp_us < 0) throw Error(where, "timestamp '" + first + "' is not an integer");
+        p.pose = matrixFromTopRows(values.data() + 1).inverse();
+        break;
+      }
+      case TrajectoryFormat::kTum: {
+        p.timestamp_us = std::llround(values[0] * 1e6);
+        Eigen::Quaterniond q(values[7], values[4], values[5], values[6]);
+        if (std::abs(q.norm() - 1.0) > 1e-3) throw Error(where, "quaternion is not unit length");
+        p.pose.topLeftCorner<3, 3>() = q.normalized().toRotationMatrix();
+        p.pose.topRightCorner<3, 1>() << values[1], values[2], values[3];
+        break;
+      }
+    }
+    if (format != TrajectoryFormat::kKitti && !trajectory.empty() &&
+        p.timestamp_us <= trajectory.back().timestamp_us)
+      throw Error(where, "timestamp " + std::to_string(p.timestamp_us) +
+                             " does not increase (previous " +
+                             std::to_string(trajectory.back().timestamp_us) + ")");
+    trajectory.push_back(p);
+  }
+  return trajectory;
+}
+
+}  // namespace cfear

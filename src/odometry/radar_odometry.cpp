@@ -1,0 +1,131 @@
+#include "cfear/odometry/radar_odometry.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "cfear/error.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/features/motion_compensation.h"
+
+namespace cfear {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+RadarOdometry::RadarOdometry(const OdometryConfig& config)
+    : RadarOdometry(config, makeCfearMatcher(config.registration)) {}
+
+RadarOdometry::RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanMatcher> matcher)
+    : config_(config), matcher_(std::move(matcher)) {
+  if (!matcher_) throw Error("", "RadarOdometry needs a scan matcher");
+}
+
+ScanReport RadarOdometry::process(const PolarScan& scan) {
+  ScanReport report;
+  report.timestamp_us = scan.timestamp_us;
+  if (!trajectory_.empty() && scan.timestamp_us <= trajectory_.back().timestamp_us)
+    throw Error(scan.name, "scan timestamp " + std::to_string(scan.timestamp_us) +
+                               " does not increase (previous " +
+                               std::to_string(trajectory_.back().timestamp_us) + ")");
+  const double dt =
+      trajectory_.empty() ? 0.0 : 1e-6 * (scan.timestamp_us - trajectory_.back().timestamp_us);
+
+  // Step 1: the k-strongest bins of every azimuth as points.
+  auto t0 = Clock::now();
+  kStrongestPoints(scan, config_.filter, points_);
+  report.points = static_cast<int>(points_.size());
+  report.filter_ms = msSince(t0);
+
+  // Step 2: the previous motion, scaled to one sweep, undistorts the scan to mid-sweep.
+  t0 = Clock::now();
+  if (config_.motion_compensation)
+    compensateMotion(points_, velocity_.scaled(scan.sweepDuration_s()), scan.sweepDuration_s());
+  report.compensation_ms = msSince(t0);
+
+  // Step 3: surface points, if the registration uses them.
+  t0 = Clock::now();
+  features_.clear();
+  if (matcher_->usesSurfacePoints()) extractor_.extract(points_, config_.features, features_);
+  report.features = static_cast<int>(features_.size());
+  report.features_ms = msSince(t0);
+  const MatcherScan current{points_, features_, scan.timestamp_us};
+
+  if (trajectory_.empty()) {  // the first scan is a keyframe at identity
+    report.pose = Se2::identity();
+    report.keyframe = true;
+    report.reason = StopReason::kConverged;
+    matcher_->addKeyframe(current, report.pose);
+    last_keyframe_ = report.pose;
+    trajectory_.push_back({scan.timestamp_us, Eigen::Matrix4d::Identity()});
+    addToMap(report.pose);
+    return report;
+  }
+
+  // Steps 4-5: registration from the constant-velocity guess, and a plausibility check
+  // that works.
+  const Se2 previous = Se2::fromMatrix(trajectory_.back().pose);
+  const Se2 guess = previous * velocity_.scaled(dt);
+  t0 = Clock::now();
+  const MatchResult r = matcher_->match(current, guess);
+  report.registration_ms = msSince(t0);
+  report.reason = r.reason;
+  report.outer_iterations = r.outer_iterations;
+  report.inner_iterations = r.inner_iterations;
+  report.correspondences = r.correspondences;
+  Se2 pose = guess;
+  if (r.converged) {
+    pose = r.pose;
+    const Se2 step = between(previous, pose);
+    const double speed = std::hypot(step.x_m, step.y_m) / dt;
+    const double accel = std::abs(speed - last_speed_mps_) / dt;
+    if (!(speed <= config_.max_speed_mps) || !(accel <= config_.max_acceleration_mps2)) {
+      pose = guess;
+      report.fallback = true;
+    }
+  } else {
+    report.fallback = true;
+    // A degenerate scene (a tunnel) still fixes yaw and the cross-track position: keep
+    // those and take only the unconstrained direction from the guess.
+    if (r.constrained_pose) pose = *r.constrained_pose;
+  }
+  report.pose = pose;
+  const Se2 step = between(previous, pose);
+  velocity_ = step.scaled(1.0 / dt);
+  last_speed_mps_ = std::hypot(step.x_m, step.y_m) / dt;
+  trajectory_.push_back({scan.timestamp_us, pose.matrix()});
+
+  // Step 6: keyframes far enough from the last one join the FIFO. A degenerate scan (a
+  // tunnel) still joins: its pose is right in every direction the scene constrains, and
+  // without new keyframes the map would be left behind.
+  const Se2 from_keyframe = between(last_keyframe_, pose);
+  const bool usable = !report.fallback || report.reason == StopReason::kDegenerate;
+  if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
+                 std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
+    matcher_->addKeyframe(current, pose);
+    if (static_cast<int>(matcher_->keyframeCount()) > config_.keyframes)
+      matcher_->removeOldestKeyframe();
+    last_keyframe_ = pose;
+    report.keyframe = true;
+    addToMap(pose);
+  }
+  return report;
+}
+
+void RadarOdometry::addToMap(const Se2& pose) {
+  const Eigen::Matrix2d R = pose.rotation();
+  const Eigen::Vector2d t = pose.translation();
+  for (SurfaceFeature f : features_) {
+    f.mean = R * f.mean + t;
+    f.normal = R * f.normal;
+    f.covariance = R * f.covariance * R.transpose();
+    keyframe_map_.push_back(f);
+  }
+}
+
+}  // namespace cfear
