@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs a fixed set of inputs through a build's cfear_odometry and cfear_compare and keeps only
 # what must not change when code is restructured: every trajectory (17 significant digits)
-# and the per-scan counts of scans.csv (timings removed). Two runs compare with diff -r:
+# and the per-scan counts of scans.csv (timings removed), and the ground truth (<label>.gt). Two runs compare with diff -r:
 #   tools/regression_trajectories.sh OLD_BUILD out/old && tools/regression_trajectories.sh build out/new
 #   diff -r out/old out/new && echo identical
 # With --quick only the real scans and 300 m drives run (about 2 minutes); the full set adds
@@ -24,6 +24,7 @@ keep() {  # keep(run folder, label): the trajectories and the timing-free column
   local run=$1 label=$2
   cp "$run/trajectory_kitti.txt" "$out/$label.kitti"
   cp "$run/trajectory.tum" "$out/$label.tum"
+  if [ -f "$run/ground_truth_kitti.txt" ]; then cp "$run/ground_truth_kitti.txt" "$out/$label.gt"; fi
   # timestamp, pose, points, features, iterations, correspondences, stop reason, fallback, keyframe
   awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
     { print $col["timestamp_us"], $col["x_m"], $col["y_m"], $col["yaw_rad"], $col["points"], $col["features"],

@@ -69,7 +69,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
 
   // Steps 4-5: registration from the constant-velocity guess, and a plausibility check
   // that works.
-  const Se2 previous = Se2::fromMatrix(trajectory_.back().pose);
+  const Se2 previous = last_pose_;
   const Se2 guess = previous * velocity_.scaled(dt);
   t0 = Clock::now();
   const MatchResult r = matcher_->match(current, guess);
@@ -99,6 +99,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   velocity_ = step.scaled(1.0 / dt);
   last_speed_mps_ = std::hypot(step.x_m, step.y_m) / dt;
   trajectory_.push_back({scan.timestamp_us, pose.matrix()});
+  last_pose_ = pose;
 
   // Step 6: keyframes far enough from the last one join the FIFO. A degenerate scan (a
   // tunnel) still joins: its pose is right in every direction the scene constrains, and

@@ -60,7 +60,7 @@ class RadarOdometry {
   std::vector<SurfaceFeature> features_;
   Trajectory trajectory_;
   std::vector<SurfaceFeature> keyframe_map_;
-  Se2 last_keyframe_;
+  Se2 last_pose_, last_keyframe_;
   Se2 velocity_;  // motion per second in the sensor frame, from the last two poses
   double last_speed_mps_ = 0;
 };
