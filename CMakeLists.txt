@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 # C is enabled because VTK's (and PCL's) MPI target asks for it.
-project(cfear VERSION 0.1.0 LANGUAGES C CXX)
+project(cfear VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -10,11 +10,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries (OFF: static)" ON)
+option(CFEAR_BUILD_PCL "Build the PCL extension (cfear::pcl) and the PCL baselines (cfear::baselines)" ON)
+option(CFEAR_BUILD_RENDER "Build the offscreen VTK figures (cfear::vtk)" ON)
+option(CFEAR_BUILD_TOOLS "Build the command-line tools (needs CFEAR_BUILD_PCL)" ON)
 option(CFEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(CFEAR_BUILD_TOOLS "Build the command-line tools" ON)
 option(CFEAR_BUILD_EXAMPLES "Build the PCL usage examples" ON)
 option(CFEAR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CFEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CFEAR_BUILD_TOOLS AND NOT CFEAR_BUILD_PCL)
+  message(FATAL_ERROR "CFEAR_BUILD_TOOLS needs CFEAR_BUILD_PCL (the tools read and write PCD files)")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -32,108 +38,33 @@ if(CFEAR_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(ZLIB REQUIRED)
-# FLANN's headers (compiled into our k-d tree instantiations) call LZ4 directly.
-find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io filters search kdtree features registration)
-# PCL's config adds -march=native style flags and definitions for its own build; take only
-# what a consumer needs.
-list(REMOVE_ITEM PCL_DEFINITIONS "-march=native")
-
-set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)
+set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
+# Installed programs find the libraries beside them, wherever the prefix is copied to.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# One library: the radar core (no PCL templates in its headers) and the PCL extension,
-# whose template bodies are instantiated in a few translation units under pcl_ext/src.
-add_library(cfear
-  src/io/atomic_file.cpp
-  src/io/text_fields.cpp
-  src/polar_scan.cpp
-  src/pose.cpp
-  src/io/trajectory_io.cpp
-  src/datasets/navtech_png.cpp
-  src/datasets/png_file.cpp
-  src/datasets/oxford_ground_truth.cpp
-  src/datasets/boreas_ground_truth.cpp
-  src/datasets/mulran_ground_truth.cpp
-  src/datasets/mulran_scan.cpp
-  src/datasets/scan_sequence.cpp
-  src/datasets/oxford_sequence.cpp
-  src/datasets/boreas_sequence.cpp
-  src/datasets/mulran_sequence.cpp
-  src/features/k_strongest.cpp
-  src/features/motion_compensation.cpp
-  src/features/hash_grid.cpp
-  src/features/grid_features.cpp
-  src/io/cartesian_image.cpp
-  src/features/surface_feature.cpp
-  src/registration/registration_params.cpp
-  src/registration/correspondence_weight.cpp
-  src/registration/schedule.cpp
-  src/registration/keyframe_view.cpp
-  src/registration/keyframe.cpp
-  src/registration/association.cpp
-  src/registration/linear_system.cpp
-  src/registration/levenberg_marquardt.cpp
-  src/registration/convergence.cpp
-  src/registration/covariance.cpp
-  src/registration/degeneracy.cpp
-  src/registration/scan_to_keyframes.cpp
-  src/eval/drift_metric.cpp
-  src/odometry/radar_odometry.cpp
-  src/odometry/cfear_matcher.cpp
-  src/odometry/odometry_config.cpp
-  src/sim/motion_profile.cpp
-  src/sim/path_index.cpp
-  src/sim/world.cpp
-  src/sim/world_builder.cpp
-  src/sim/sensor_preset.cpp
-  src/sim/radar_simulator.cpp
-  src/sim/simulated_sequence.cpp
-  src/sim/sequence_writer.cpp
-  pcl_ext/src/radar_k_strongest.cpp
-  pcl_ext/src/polar_cloud.cpp
-  pcl_ext/src/pcd_io.cpp
-  pcl_ext/src/radar_cloud.cpp
-  pcl_ext/src/surface_cloud.cpp
-  pcl_ext/src/grid_normal_estimation.cpp
-  pcl_ext/src/hash_grid_search.cpp
-  pcl_ext/src/point_to_distribution_registration.cpp
-)
-add_library(cfear::cfear ALIAS cfear)
-target_include_directories(cfear PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/pcl_ext/include>
-  $<INSTALL_INTERFACE:include>)
-target_include_directories(cfear PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(cfear SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_compile_definitions(cfear PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(cfear
-  PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_IO_LIBRARIES}
-         ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES} ${LZ4_LIBRARY}
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
-target_compile_options(cfear PRIVATE ${CFEAR_WARNINGS})
-set_target_properties(cfear PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The generated version header (the project version and the commit it was configured at).
+find_package(Git QUIET)
+set(CFEAR_GIT_REVISION "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --exclude=*
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE CFEAR_GIT_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/include/cfear/version.h @ONLY)
 
-# The PCL registrations a user would try instead (ICP, GICP, NDT, NDT-2D) as matchers for
-# the same odometry pipeline; cfear_compare runs them side by side with CFEAR.
-add_library(cfear_baselines
-  pcl_ext/src/baselines/pcl_submap_matcher.cpp
-  pcl_ext/src/baselines/pcl_icp.cpp
-  pcl_ext/src/baselines/pcl_ndt.cpp)
-add_library(cfear::cfear_baselines ALIAS cfear_baselines)
-target_link_libraries(cfear_baselines PUBLIC cfear)
-# GCC 12 reports Eigen's aligned loads inside PCL's ICP/NDT templates as out of bounds (a
-# known false positive of -Warray-bounds with Eigen); the warning is off for these files only.
-target_compile_options(cfear_baselines PRIVATE ${CFEAR_WARNINGS} -Wno-array-bounds)
-set_target_properties(cfear_baselines PROPERTIES POSITION_INDEPENDENT_CODE ON)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# The layers, each a library of its own: cfear::core (no PCL), cfear::vtk, cfear::pcl and
+# cfear::baselines.
+add_subdirectory(src)
+if(CFEAR_BUILD_PCL)
+  add_subdirectory(pcl_ext)
+endif()
 if(CFEAR_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
-if(CFEAR_BUILD_EXAMPLES)
+if(CFEAR_BUILD_EXAMPLES AND CFEAR_BUILD_PCL)
   add_subdirectory(examples)
 endif()
 if(CFEAR_BUILD_TESTS)
@@ -145,14 +76,22 @@ if(CFEAR_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
 endif()
 
-# Install and export as a CMake package: find_package(cfear) -> cfear::cfear.
-
+# Install and export as a CMake package: find_package(cfear [COMPONENTS core pcl baselines vtk])
+# -> cfear::core, cfear::pcl, cfear::baselines, cfear::vtk. Only names travel in the exported
+# targets (Eigen3::Eigen, PCL's pcl_* targets), which the package's config file finds again on
+# the consumer's machine, so the installed prefix can be copied elsewhere.
 include(CMakePackageConfigHelpers)
-install(TARGETS cfear cfear_baselines EXPORT cfearTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/cfear pcl_ext/include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN render EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/cfear/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
 install(EXPORT cfearTargets NAMESPACE cfear:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
+set(CFEAR_COMPONENTS core)
+if(CFEAR_BUILD_RENDER)
+  list(APPEND CFEAR_COMPONENTS vtk)
+endif()
+if(CFEAR_BUILD_PCL)
+  list(APPEND CFEAR_COMPONENTS pcl baselines)
+endif()
 configure_package_config_file(cmake/cfearConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
@@ -161,13 +100,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cfearConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
-
-# Offscreen rendering of result figures with VTK (a separate library: the core does not need
-# VTK). Debian's VTK 9.1 renders through X only; cfear::render::EnsureXDisplay provides one.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingCore
-  RenderingOpenGL2 RenderingContextOpenGL2 RenderingFreeType RenderingAnnotation IOImage InteractionStyle)
-find_package(X11 REQUIRED)
-add_library(cfear_vtk src/render/x_display.cpp src/render/plots.cpp)
-target_link_libraries(cfear_vtk PUBLIC cfear PRIVATE ${VTK_LIBRARIES} X11::X11)
-target_compile_options(cfear_vtk PRIVATE ${CFEAR_WARNINGS})
-vtk_module_autoinit(TARGETS cfear_vtk MODULES ${VTK_LIBRARIES})

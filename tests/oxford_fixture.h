@@ -1,6 +1,6 @@
 #pragma once
-// The 11 real Oxford scans as filtered points and surface points, for registration tests:
-// the core's types, and the same as PCL clouds.
+// The 11 real Oxford scans as filtered points and surface points, for registration tests
+// (tests/pcl/oxford_clouds.h gives the same as PCL clouds).
 #include <memory>
 #include <vector>
 
@@ -9,8 +9,6 @@
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
 #include "cfear/odometry/scan_matcher.h"
-#include "cfear/pcl/radar_cloud.h"
-#include "cfear/pcl/surface_cloud.h"
 #include "test_data.h"
 
 namespace cfear::test {
@@ -39,16 +37,6 @@ struct OxfordScans {
     d.features = gridSurfaceFeatures(d.points, {});
     d.timestamp_us = scans[i].timestamp_us;
     return d;
-  }
-  pcl::PointCloud<PointRadar>::Ptr points(std::size_t i, const Se2* motion = nullptr) const {
-    pcl::PointCloud<PointRadar>::Ptr cloud(new pcl::PointCloud<PointRadar>);
-    toPointCloud(data(i, motion).points, *cloud);
-    return cloud;
-  }
-  pcl::PointCloud<PointSurface>::Ptr features(std::size_t i, const Se2* motion = nullptr) const {
-    pcl::PointCloud<PointSurface>::Ptr cloud(new pcl::PointCloud<PointSurface>);
-    toPointCloud(data(i, motion).features, *cloud);
-    return cloud;
   }
   // Ground-truth motion from scan i-1 to scan i, T_{i-1}^-1 T_i.
   Se2 groundTruthMotion(std::size_t i) const {

@@ -1,26 +1,15 @@
 // cfear_convert: a radar dataset folder (Oxford, Boreas, MulRan) to one PCD file per scan,
 // plus the ground truth as a trajectory file. Output is staged in a hidden folder and moved
 // into place only when every scan converted, so a failure leaves no partial output.
-#include <unistd.h>
-
-#include <algorithm>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
 
-#include "cfear/datasets/scan_sequence.h"
+#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
-#include "cfear/io/trajectory_io.h"
+#include "cfear/io/staged_folder.h"
 #include "cfear/pcl/pcd_io.h"
-#include "cfear/pcl/polar_cloud.h"
-#include "cfear/pcl/radar_k_strongest.h"
-#include "cfear/sim/simulated_sequence.h"
 #include "cli_args.h"
 #include "progress.h"
-#include "staged_output.h"
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -50,97 +39,79 @@ options:
   --no-gt              do not read or write ground truth
   --force              write into an output folder that already has files
   --quiet              no progress output
-  --help               this text
+  --help, -h           this text
+  --version            the library version
 )";
 
-int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv,
-                              {"--dataset", "--k", "--z-min", "--min-distance", "--resolution",
-                               "--limit", "--simulate", "--length-m", "--seed"},
-                              {"--dense", "--ascii", "--no-gt", "--force", "--quiet", "--help"});
-  if (args.has("--help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  const bool simulated = args.has("--simulate");
+cfear::InputSpec inputOf(const cfear::cli::Args& args) {
   const auto& pos = args.positional();
-  if (pos.size() != (simulated ? 1u : 2u))
-    throw cfear::Error("", simulated
-                               ? "--simulate takes exactly one output folder (see --help)"
-                               : "expected a dataset folder and an output folder (see --help)");
-  cfear::KStrongestParams filter_params;
-  filter_params.k = args.integer("--k", 12);
-  filter_params.z_min = args.number("--z-min", 60.0);
-  filter_params.min_distance_m = args.number("--min-distance", 2.5);
-  if (filter_params.k < 1) throw cfear::Error("", "--k must be at least 1");
-  if (filter_params.z_min < 0 || filter_params.z_min > 255)
-    throw cfear::Error("", "--z-min must be within 0..255");
-  if (filter_params.min_distance_m < 0)
-    throw cfear::Error("", "--min-distance must not be negative");
+  if (args.has("--simulate")) {
+    if (pos.size() != 1)
+      throw cfear::Error("", "--simulate takes exactly one output folder (see --help)");
+    cfear::sim::SimulationParams sim;
+    sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
+    sim.length_m = args.number("--length-m", 200.0);
+    sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+    return cfear::simulatedInput(sim);
+  }
+  if (pos.size() != 2)
+    throw cfear::Error("", "expected a dataset folder and an output folder (see --help)");
   cfear::SequenceOptions options;
   options.load_ground_truth = !args.has("--no-gt");
   options.range_resolution_m = args.number("--resolution", 0.0);
   if (args.has("--resolution") && options.range_resolution_m <= 0)
     throw cfear::Error("", "--resolution must be positive");
-  const bool quiet = args.has("--quiet");
+  return cfear::folderInput(pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")),
+                            options);
+}
 
-  cfear::cli::StagedOutput output(pos.back(), args.has("--force"));
-
-  std::unique_ptr<cfear::ScanSequence> sequence;
-  if (simulated) {
-    cfear::sim::SimulationParams sim;
-    sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
-    sim.length_m = args.number("--length-m", 200.0);
-    sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
-    sequence = std::make_unique<cfear::sim::SimulatedSequence>(sim);
-  } else {
-    sequence = cfear::openScanSequence(
-        pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")), options);
-  }
+int run(int argc, char** argv) {
+  const cfear::cli::Args args(argc, argv, kUsage,
+                              {"--dataset", "--k", "--z-min", "--min-distance", "--resolution",
+                               "--limit", "--simulate", "--length-m", "--seed"},
+                              {"--dense", "--ascii", "--no-gt", "--force", "--quiet"});
+  if (args.helpShown()) return 0;
+  cfear::PcdConversion conversion;
+  conversion.filter.k = args.integer("--k", 12);
+  conversion.filter.z_min = args.number("--z-min", 60.0);
+  conversion.filter.min_distance_m = args.number("--min-distance", 2.5);
+  if (conversion.filter.k < 1) throw cfear::Error("", "--k must be at least 1");
+  if (conversion.filter.z_min < 0 || conversion.filter.z_min > 255)
+    throw cfear::Error("", "--z-min must be within 0..255");
+  if (conversion.filter.min_distance_m < 0)
+    throw cfear::Error("", "--min-distance must not be negative");
+  conversion.dense = args.has("--dense");
+  conversion.encoding =
+      args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
+  const cfear::InputSpec spec = inputOf(args);
+  cfear::StagedFolder output(args.positional().back(), args.has("--force"));
+  const cfear::OpenedInput input = cfear::openInput(spec);
   const int limit = args.integer("--limit", 0);
   if (args.has("--limit") && limit < 1) throw cfear::Error("", "--limit must be at least 1");
-  const std::size_t num_scans =
-      limit > 0 ? std::min<std::size_t>(limit, sequence->size()) : sequence->size();
+  const std::size_t n =
+      limit > 0 ? std::min<std::size_t>(limit, input.sequence->size()) : input.sequence->size();
 
-  const fs::path stage = output.begin();
-
+  const auto stage = output.begin();
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
-  filter.setParams(filter_params);
-  const auto encoding =
-      args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
-  pcl::PointCloud<cfear::PointRadar> cloud;
-  cfear::cli::Progress progress(num_scans, "converting", quiet);
-  std::size_t total_points = 0;
-  for (std::size_t i = 0; i < num_scans; ++i) {
-    if (g_interrupted) throw cfear::Error("", "interrupted; no output written");
-    const cfear::PolarScan scan = sequence->read(i);
-    if (args.has("--dense"))
-      cfear::polarScanToCloud(scan, cloud);
-    else
-      filter.filterScan(scan, cloud);
-    total_points += cloud.size();
-    cfear::savePcdAtomically((stage / (scan.name + ".pcd")).string(), cloud, encoding);
-    progress.update(i + 1);
-  }
+  cfear::cli::Progress progress(n, "converting", args.has("--quiet"));
+  const std::size_t points =
+      cfear::writeScansAsPcd(*input.sequence, n, stage, conversion, [&](std::size_t i) {
+        if (g_interrupted) throw cfear::Error("", "interrupted; no output written");
+        progress.update(i + 1);
+      });
   progress.finish();
-  std::string gt_note = "no ground truth";
-  if (sequence->groundTruth()) {
-    const cfear::Trajectory gt(sequence->groundTruth()->begin(),
-                               sequence->groundTruth()->begin() + num_scans);
-    cfear::writeTrajectory((stage / "ground_truth.tum").string(), gt,
-                           cfear::TrajectoryFormat::kTum);
-    cfear::writeTrajectory((stage / "ground_truth_kitti.txt").string(), gt,
-                           cfear::TrajectoryFormat::kKitti);
-    gt_note = std::string("ground truth from ") +
-              (simulated ? "the simulator" : sequence->groundTruthPath()) + " -> ground_truth.tum";
-  }
   output.commit();
-  std::printf("cfear_convert: %zu %s scans -> %s (%s, mean %.0f points/scan) in %.1f s; %s\n",
-              num_scans, cfear::datasetKindName(sequence->kind()).c_str(),
-              output.destination().string().c_str(), args.has("--dense") ? "dense" : "k-strongest",
-              static_cast<double>(total_points) / num_scans, progress.elapsed_s(), gt_note.c_str());
+  const std::string gt_note = !input.sequence->groundTruth()
+                                  ? "no ground truth"
+                                  : "ground truth from " +
+                                        (spec.simulation ? std::string("the simulator")
+                                                         : input.sequence->groundTruthPath()) +
+                                        " -> ground_truth.tum";
+  std::printf("cfear_convert: %zu %s scans -> %s (%s, mean %.0f points/scan) in %.1f s; %s\n", n,
+              cfear::datasetKindName(input.sequence->kind()).c_str(),
+              output.destination().string().c_str(), conversion.dense ? "dense" : "k-strongest",
+              static_cast<double>(points) / n, progress.elapsed_s(), gt_note.c_str());
   return 0;
 }
 

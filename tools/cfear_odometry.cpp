@@ -2,32 +2,24 @@
 // simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
 // the configuration used and, with ground truth, the drift. The next scan is decoded while
 // the current one is registered; Ctrl-C stops cleanly and keeps every pose computed so far.
-#include <pcl/io/pcd_io.h>
-
-#include <algorithm>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <future>
 #include <iostream>
-#include <sstream>
 
-#include "cfear/datasets/scan_sequence.h"
+#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
-#include "cfear/eval/drift_metric.h"
-#include "cfear/io/atomic_file.h"
-#include "cfear/io/trajectory_io.h"
-#include "cfear/odometry/odometry_config.h"
-#include "cfear/odometry/radar_odometry.h"
-#include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/sim/simulated_sequence.h"
+#include "cfear/eval/statistics.h"
+#include "cfear/io/scan_report_csv.h"
+#include "cfear/io/staged_folder.h"
+#include "cfear/odometry/config_text.h"
+#include "cfear/odometry/lockstep.h"
+#include "cfear/odometry/run_results.h"
+#include "cfear/pcl/pcd_io.h"
 #include "cli_args.h"
-#include "figures.h"
-#include "median.h"
 #include "progress.h"
-
-namespace fs = std::filesystem;
+#ifdef CFEAR_WITH_RENDER
+#include "cfear/render/figures.h"
+#endif
 
 namespace {
 
@@ -41,7 +33,7 @@ options:
   --out FOLDER        results folder (default results/<sequence>)
   --preset NAME       cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf, cfear-ctf-s10 (default)
   --config FILE       'key = value' lines (as written to config.txt) applied over the preset
-  --set K=V[,K=V]     parameters applied last, e.g. --set keyframes=4,z_min=70
+  --set K=V[,K=V]     parameters applied last, e.g. --set max_keyframes=4,z_min=70
   --dataset NAME      auto (default), oxford, boreas, mulran
   --simulate SCENE    urban, suburban, highway, forest, corridor (an Oxford CTS350-X drive)
   --length-m M        simulated drive length (default 2000)
@@ -52,207 +44,146 @@ options:
                       scan) offscreen with VTK; a private Xvfb is started if there is no display
   --force             overwrite results in a non-empty folder
   --quiet             no progress output
-  --help              this text
+  --help, -h          this text
+  --version           the library version
 
-Writes to the results folder: trajectory_kitti.txt, trajectory.tum, <sequence>.txt (Boreas
-benchmark format), scans.csv (one row per scan), config.txt and, with ground truth,
-ground_truth_kitti.txt and drift.txt; keyframe_map.pcd holds every keyframe's surface
-points in the world frame (cfear::PointSurface).
+Writes to the results folder (all at once when the run ends, also after Ctrl-C):
+trajectory_kitti.txt, trajectory.tum, <sequence>.txt (Boreas benchmark format), scans.csv
+(one row per scan), config.txt and, with ground truth, ground_truth_kitti.txt and drift.txt;
+keyframe_map.pcd holds every keyframe's surface points in the world frame (cfear::PointSurface).
 )";
 
+cfear::InputSpec inputOf(const cfear::cli::Args& args) {
+  if (!args.has("--simulate")) {
+    if (args.positional().size() != 1)
+      throw cfear::Error("", "expected one dataset folder (see --help)");
+    return cfear::folderInput(args.positional()[0],
+                              cfear::datasetKindFromName(args.text("--dataset", "auto")));
+  }
+  if (!args.positional().empty()) throw cfear::Error("", "--simulate takes no dataset folder");
+  cfear::sim::SimulationParams sim;
+  sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
+  sim.length_m = args.number("--length-m", 2000.0);
+  if (!(sim.length_m > 0)) throw cfear::Error("", "--length-m must be positive");
+  sim.trajectory_csv = args.text("--trajectory", "");
+  sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+  return cfear::simulatedInput(sim);
+}
+
+void printSummary(const std::string& name, const cfear::OdometryConfig& config,
+                  const cfear::LockstepRun& run, std::size_t n, double wall_s) {
+  const auto median = [&](double cfear::ScanReport::*stage) {
+    std::vector<double> v;
+    for (const auto& r : run.reports) v.push_back(r.*stage);
+    return v.empty() ? 0.0 : cfear::medianOf(v);  // zero, not NaN, before the first scan
+  };
+  std::vector<double> total;
+  std::size_t fallbacks = 0, degenerate = 0, keyframes = 0;
+  for (const auto& r : run.reports) {
+    total.push_back(r.totalMs());
+    fallbacks += r.fallback;
+    degenerate += r.reason == cfear::StopReason::kDegenerate;
+    keyframes += r.keyframe;
+  }
+  const double total_ms = total.empty() ? 0.0 : cfear::medianOf(total);
+  std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(),
+              run.reports.size(), n, g_interrupted ? " (interrupted)" : "");
+  std::printf("| stage | median ms per scan |\n| --- | --- |\n");
+  std::printf(
+      "| k-strongest filter | %.3f |\n| motion compensation | %.3f |\n"
+      "| surface points | %.3f |\n| registration | %.3f |\n",
+      median(&cfear::ScanReport::filter_ms), median(&cfear::ScanReport::compensation_ms),
+      median(&cfear::ScanReport::features_ms), median(&cfear::ScanReport::registration_ms));
+  std::printf("| total (decoding excluded) | %.3f (%.0f Hz) |\n", total_ms,
+              total_ms > 0 ? 1000.0 / total_ms : 0.0);
+  std::printf("keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s\n",
+              keyframes, fallbacks, degenerate, wall_s);
+}
+
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv,
+  const cfear::cli::Args args(argc, argv, kUsage,
                               {"--out", "--preset", "--config", "--set", "--dataset", "--simulate",
                                "--length-m", "--trajectory", "--seed", "--max-scans"},
-                              {"--force", "--quiet", "--render", "--help"});
-  if (args.has("--help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  const bool simulated = args.has("--simulate");
-  if (args.positional().size() != (simulated ? 0u : 1u))
-    throw cfear::Error("", simulated ? "--simulate takes no dataset folder"
-                                     : "expected one dataset folder (see --help)");
-
-  std::unique_ptr<cfear::ScanSequence> sequence;
-  std::string name;
-  if (simulated) {
-    cfear::sim::SimulationParams sim;
-    sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
-    sim.length_m = args.number("--length-m", 2000.0);
-    if (!(sim.length_m > 0)) throw cfear::Error("", "--length-m must be positive");
-    sim.trajectory_csv = args.text("--trajectory", "");
-    sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
-    sequence = std::make_unique<cfear::sim::SimulatedSequence>(sim);
-    name = "sim_" + cfear::sim::sceneName(sim.scene);
-  } else {
-    sequence = cfear::openScanSequence(args.positional()[0],
-                                       cfear::datasetKindFromName(args.text("--dataset", "auto")));
-    name = fs::path(args.positional()[0]).lexically_normal().filename().string();
-    if (name.empty() || name == ".") name = "sequence";
-  }
-  cfear::OdometryConfig config =
-      cfear::presetConfig(args.text("--preset", "cfear-ctf-s10"), sequence->kind());
-  if (args.has("--config")) {
-    const std::string path = args.text("--config", "");
-    std::ifstream in(path);
-    if (!in) throw cfear::Error(path, "cannot open configuration file");
-    std::stringstream text;
-    text << in.rdbuf();
-    cfear::applyConfigText(text.str(), path, config);
-  }
-  if (args.has("--set")) {
-    std::stringstream list(args.text("--set", ""));
-    for (std::string item; std::getline(list, item, ',');) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos)
-        throw cfear::Error("", "--set needs key=value, got '" + item + "'");
-      cfear::setConfigValue(config, item.substr(0, eq), item.substr(eq + 1));
-    }
-  }
+                              {"--force", "--quiet", "--render"});
+  if (args.helpShown()) return 0;
+#ifndef CFEAR_WITH_RENDER
+  if (args.has("--render")) throw cfear::Error("", "--render: this build has no VTK rendering");
+#endif
+  const cfear::OpenedInput input = cfear::openInput(inputOf(args));
+  const cfear::ScanSequence& sequence = *input.sequence;
+  cfear::ConfigSources sources;
+  sources.preset = args.text("--preset", "cfear-ctf-s10");
+  sources.dataset = sequence.kind();
+  sources.config_file = args.text("--config", "");
+  sources.overrides = args.text("--set", "");
+  std::vector<std::string> notices;
+  const cfear::OdometryConfig config = cfear::layeredConfig(sources, &notices);
+  for (const auto& notice : notices) std::fprintf(stderr, "cfear_odometry: %s\n", notice.c_str());
   const int max_scans = args.integer("--max-scans", 0);
   if (args.has("--max-scans") && max_scans < 1)
     throw cfear::Error("", "--max-scans must be at least 1");
   const std::size_t n =
-      max_scans > 0 ? std::min<std::size_t>(max_scans, sequence->size()) : sequence->size();
+      max_scans > 0 ? std::min<std::size_t>(max_scans, sequence.size()) : sequence.size();
 
-  const fs::path out(args.text("--out", "results/" + name));
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !args.has("--force"))
-    throw cfear::Error(out.string(), "results folder is not empty (use --force to overwrite)");
-  fs::create_directories(out, ec);
-  if (ec) throw cfear::Error(out.string(), "cannot create folder (" + ec.message() + ")");
-
-  // Per-scan rows are flushed as they come, into a file renamed when the run ends.
-  const fs::path csv_final = out / "scans.csv";
-  cfear::AtomicFile csv_file(csv_final.string());
-  std::ofstream csv(csv_file.tempPath());
-  if (!csv) throw cfear::Error(csv_final.string(), "cannot create file");
-  csv << "timestamp_us,x_m,y_m,yaw_rad,points,features,filter_ms,compensation_ms,features_ms,"
-         "registration_ms,"
-         "outer_iterations,inner_iterations,correspondences,stop_reason,fallback,keyframe\n";
-
+  cfear::StagedFolder output(args.text("--out", "results/" + input.label), args.has("--force"));
+  const auto stage = output.begin();
+  cfear::ScanReportCsvWriter csv((stage / "scans.csv").string());
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   cfear::RadarOdometry odometry(config);
+  cfear::LockstepRun run;
+  run.odometry = &odometry;
   cfear::cli::Progress progress(n, "odometry", args.has("--quiet"));
-  std::vector<double> t_filter, t_comp, t_feat, t_reg, t_total;
-  std::size_t fallbacks = 0, degenerate = 0, keyframes = 0;
-  // Decode scan i+1 on another thread while scan i is processed.
-  std::future<cfear::PolarScan> next =
-      std::async(std::launch::async, [&] { return sequence->read(0); });
-  std::size_t done = 0;
   cfear::PolarScan shown_scan;  // the scan drawn with --render: the middle one
   std::vector<cfear::SurfaceFeature> shown_features;
-  for (std::size_t i = 0; i < n && !g_interrupted; ++i) {
-    cfear::PolarScan scan = next.get();
-    if (i + 1 < n) next = std::async(std::launch::async, [&, i] { return sequence->read(i + 1); });
-    const cfear::ScanReport r = odometry.process(scan);
+  cfear::LockstepHooks hooks;
+  hooks.should_stop = [] { return g_interrupted != 0; };
+  hooks.after_scan = [&](std::size_t i, const cfear::PolarScan& scan) {
+    if (run.failure) std::rethrow_exception(run.failure);
+    csv.write(run.reports.back());
     if (args.has("--render") && i == n / 2) {
       shown_scan = scan;
       shown_features = odometry.lastScanFeatures();
     }
-    char row[512];
-    std::snprintf(row, sizeof row,
-                  "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n",
-                  static_cast<long long>(r.timestamp_us), r.pose.x_m, r.pose.y_m, r.pose.yaw_rad,
-                  r.points, r.features, r.filter_ms, r.compensation_ms, r.features_ms,
-                  r.registration_ms, r.outer_iterations, r.inner_iterations, r.correspondences,
-                  cfear::stopReasonName(r.reason).c_str(), r.fallback, r.keyframe);
-    csv << row << std::flush;
-    t_filter.push_back(r.filter_ms), t_comp.push_back(r.compensation_ms),
-        t_feat.push_back(r.features_ms);
-    t_reg.push_back(r.registration_ms), t_total.push_back(r.totalMs());
-    fallbacks += r.fallback;
-    degenerate += r.reason == cfear::StopReason::kDegenerate;
-    keyframes += r.keyframe;
-    progress.update(++done);
-  }
-  if (next.valid()) next.wait();
+    progress.update(i + 1);
+  };
+  cfear::runLockstep(sequence, n, {&run}, hooks);
   progress.finish();
-  csv.close();
-  csv_file.commit();
+  csv.commit();
 
-  // Final files, each written atomically, with every pose computed (also after Ctrl-C).
-  const cfear::Trajectory& est = odometry.trajectory();
-  cfear::writeTrajectory((out / "trajectory_kitti.txt").string(), est,
-                         cfear::TrajectoryFormat::kKitti);
-  cfear::writeTrajectory((out / "trajectory.tum").string(), est, cfear::TrajectoryFormat::kTum);
-  cfear::Trajectory boreas = est;  // the Boreas benchmark names scans by their file stamps
-  for (std::size_t i = 0; i < boreas.size(); ++i)
-    boreas[i].timestamp_us = sequence->entry(i).name_stamp_us;
-  cfear::writeTrajectory((out / (name + ".txt")).string(), boreas,
-                         cfear::TrajectoryFormat::kBoreas);
-  cfear::writeTextFileAtomically((out / "config.txt").string(), [&](std::ostream& o) {
-    o << "# cfear_odometry configuration (read back with --config)\n"
-      << cfear::configToText(config);
-  });
-  std::string drift_line = "no ground truth";
-  if (sequence->groundTruth()) {
-    const cfear::Trajectory gt(sequence->groundTruth()->begin(),
-                               sequence->groundTruth()->begin() + est.size());
-    cfear::writeTrajectory((out / "ground_truth_kitti.txt").string(), gt,
-                           cfear::TrajectoryFormat::kKitti);
-    const cfear::DriftResult drift = cfear::kittiDrift(gt, est);
-    char text[256];
-    if (drift.segments.empty())
-      std::snprintf(text, sizeof text,
-                    "no drift: the ground-truth path (%.1f m) is shorter than 100 m",
-                    cfear::pathLength_m(gt));
-    else
-      std::snprintf(
-          text, sizeof text,
-          "drift %.2f %% / %.2f deg/100m over %zu segments (KITTI, 100-800 m, every 10th frame)",
-          drift.translation_percent, drift.rotation_deg_per_100m, drift.segments.size());
-    drift_line = text;
-    cfear::writeTextFileAtomically((out / "drift.txt").string(), [&](std::ostream& o) {
-      o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m "
-        << drift.rotation_deg_per_100m << "\nsegments " << drift.segments.size() << "\n";
-    });
-  }
-  {
-    pcl::PointCloud<cfear::PointSurface> map;
-    for (const auto& f : odometry.keyframeMap()) {
-      cfear::PointSurface p;
-      cfear::toPointSurface(f, p);
-      map.push_back(p);
-    }
-    cfear::AtomicFile file((out / "keyframe_map.pcd").string());
-    if (map.empty() || pcl::io::savePCDFileBinary(file.tempPath(), map) != 0)
-      throw cfear::Error((out / "keyframe_map.pcd").string(), "cannot write PCD file");
-    file.commit();
-  }
+  // Every pose computed so far, also after Ctrl-C.
+  cfear::RunResults results;
+  results.name = input.label;
+  results.estimate = odometry.trajectory();
+  for (std::size_t i = 0; i < results.estimate.size(); ++i)
+    results.file_stamps_us.push_back(sequence.entry(i).name_stamp_us);
+  if (sequence.groundTruth())
+    results.ground_truth = cfear::Trajectory(
+        sequence.groundTruth()->begin(),
+        sequence.groundTruth()->begin() + static_cast<std::ptrdiff_t>(results.estimate.size()));
+  results.config = config;
+  const auto drift = cfear::writeRunResults(stage, results);
+  cfear::saveSurfacePcd((stage / "keyframe_map.pcd").string(), odometry.keyframeMap());
+#ifdef CFEAR_WITH_RENDER
   if (args.has("--render")) {
-    cfear::cli::FigureInputs figures;
-    figures.estimate = est;
-    if (sequence->groundTruth())
-      figures.ground_truth = cfear::Trajectory(sequence->groundTruth()->begin(),
-                                               sequence->groundTruth()->begin() + est.size());
-    figures.times = cfear::render::StageTimes{t_filter, t_comp, t_feat, t_reg};
+    cfear::render::FigureInputs figures;
+    figures.estimate = results.estimate;
+    figures.ground_truth = results.ground_truth;
+    figures.times = cfear::render::stageTimesOf(run.reports);
     figures.keyframe_map = odometry.keyframeMap();
     if (!shown_scan.intensity.empty()) {
       figures.scan = &shown_scan;
       figures.scan_features = shown_features;
     }
-    for (const auto& f : cfear::cli::writeFigures(figures, out))
-      std::printf("cfear_odometry: wrote %s\n", f.c_str());
+    for (const auto& f : cfear::render::writeFigures(figures, stage))
+      std::printf("cfear_odometry: wrote %s\n",
+                  (output.destination() / std::filesystem::path(f).filename()).c_str());
   }
-  // Zero rather than NaN when interrupted before the first scan.
-  auto median = [](const std::vector<double>& v) {
-    return v.empty() ? 0.0 : cfear::cli::medianOf(v);
-  };
-  const double total_median = median(t_total);
-  std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(),
-              done, n, g_interrupted ? " (interrupted)" : "");
-  std::printf("| stage | median ms per scan |\n| --- | --- |\n");
-  std::printf(
-      "| k-strongest filter | %.3f |\n| motion compensation | %.3f |\n| surface points | %.3f |\n",
-      median(t_filter), median(t_comp), median(t_feat));
-  std::printf("| registration | %.3f |\n| total (decoding excluded) | %.3f (%.0f Hz) |\n",
-              median(t_reg), total_median, total_median > 0 ? 1000.0 / total_median : 0.0);
-  std::printf("keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s\n",
-              keyframes, fallbacks, degenerate, progress.elapsed_s());
-  std::printf("%s\nresults in %s\n", drift_line.c_str(), out.string().c_str());
+#endif
+  output.commit();
+  printSummary(input.label, config, run, n, progress.elapsed_s());
+  std::printf("%s\nresults in %s\n", cfear::driftLine(drift, results).c_str(),
+              output.destination().string().c_str());
   return g_interrupted ? 130 : 0;
 }
 

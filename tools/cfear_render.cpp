@@ -2,22 +2,18 @@
 // (no display needed: a private Xvfb is started when there is none): the trajectory over
 // the ground truth, drift against segment length, time per scan by stage, and the keyframe
 // map; with --scan, one scan of a dataset with its filtered and surface points.
-#include <pcl/io/pcd_io.h>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
+#include "cfear/features/grid_features.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
-#include "cfear/pcl/grid_normal_estimation.h"
-#include "cfear/pcl/radar_k_strongest.h"
+#include "cfear/pcl/pcd_io.h"
+#include "cfear/render/figures.h"
 #include "cli_args.h"
-#include "figures.h"
-#include "text_table.h"
 
 namespace fs = std::filesystem;
 
@@ -33,68 +29,47 @@ drift.png, timing.png and keyframe_map.png (into --out, default the results fold
 points (red) and surface points with normals (green).
 )";
 
-cfear::render::StageTimes readTimes(const fs::path& csv) {
-  const auto rows = cfear::cli::readCsv(csv.string());
-  cfear::render::StageTimes t;
-  for (const auto& r : rows.rows) {
-    t.filter_ms.push_back(rows.number(r, "filter_ms"));
-    t.compensation_ms.push_back(rows.number(r, "compensation_ms"));
-    t.features_ms.push_back(rows.number(r, "features_ms"));
-    t.registration_ms.push_back(rows.number(r, "registration_ms"));
-  }
-  return t;
-}
-
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv, {"--out", "--scan", "--index"}, {"--help"});
-  if (args.has("--help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const cfear::cli::Args args(argc, argv, kUsage, {"--out", "--scan", "--index"}, {});
+  if (args.helpShown()) return 0;
   if (args.positional().size() != 1)
     throw cfear::Error("", "expected one results folder (see --help)");
   const fs::path results(args.positional()[0]);
   const fs::path trajectory = results / "trajectory_kitti.txt";
   if (!fs::exists(trajectory))
     throw cfear::Error(trajectory.string(), "not found (is this a cfear_odometry results folder?)");
-  cfear::cli::FigureInputs in;
+  cfear::render::FigureInputs in;
   in.estimate = cfear::readTrajectory(trajectory.string(), cfear::TrajectoryFormat::kKitti);
-  if (fs::exists(results / "ground_truth_kitti.txt")) {
-    in.ground_truth = cfear::readTrajectory((results / "ground_truth_kitti.txt").string(),
-                                            cfear::TrajectoryFormat::kKitti);
+  const fs::path gt = results / "ground_truth_kitti.txt";
+  if (fs::exists(gt)) {
+    in.ground_truth = cfear::readTrajectory(gt.string(), cfear::TrajectoryFormat::kKitti);
     if (in.ground_truth->size() != in.estimate.size())
-      throw cfear::Error((results / "ground_truth_kitti.txt").string(),
-                         "has " + std::to_string(in.ground_truth->size()) +
-                             " poses, the trajectory " + std::to_string(in.estimate.size()));
+      throw cfear::Error(gt.string(), "has " + std::to_string(in.ground_truth->size()) +
+                                          " poses, the trajectory " +
+                                          std::to_string(in.estimate.size()));
   }
-  if (fs::exists(results / "scans.csv")) in.times = readTimes(results / "scans.csv");
-  if (fs::exists(results / "keyframe_map.pcd")) {
-    pcl::PointCloud<cfear::PointSurface> map;
-    if (pcl::io::loadPCDFile((results / "keyframe_map.pcd").string(), map) != 0)
-      throw cfear::Error((results / "keyframe_map.pcd").string(), "cannot read PCD file");
-    for (const auto& p : map) in.keyframe_map.push_back(cfear::fromPointSurface(p));
-  }
+  if (fs::exists(results / "scans.csv"))
+    in.times =
+        cfear::render::stageTimesOf(cfear::readScanReports((results / "scans.csv").string()));
+  if (fs::exists(results / "keyframe_map.pcd"))
+    in.keyframe_map = cfear::loadSurfacePcd((results / "keyframe_map.pcd").string());
   cfear::PolarScan scan;
   if (args.has("--scan")) {
-    const auto seq = cfear::openScanSequence(args.text("--scan", ""));
+    const auto sequence = cfear::openScanSequence(args.text("--scan", ""));
     const int index = args.integer("--index", 0);
-    if (index < 0 || static_cast<std::size_t>(index) >= seq->size())
-      throw cfear::Error(
-          args.text("--scan", ""),
-          "--index " + std::to_string(index) + " is outside 0.." + std::to_string(seq->size() - 1));
-    scan = seq->read(index);
-    pcl::PointCloud<cfear::PointRadar>::Ptr points(new pcl::PointCloud<cfear::PointRadar>);
-    cfear::RadarKStrongestFilter<cfear::PointRadar>().filterScan(scan, *points);
-    cfear::GridNormalEstimation<cfear::PointRadar> est;
-    est.setInputCloud(points);
-    pcl::PointCloud<cfear::PointSurface> features;
-    est.compute(features);
-    for (const auto& p : features) in.scan_features.push_back(cfear::fromPointSurface(p));
+    if (index < 0 || static_cast<std::size_t>(index) >= sequence->size())
+      throw cfear::Error(args.text("--scan", ""), "--index " + std::to_string(index) +
+                                                      " is outside 0.." +
+                                                      std::to_string(sequence->size() - 1));
+    scan = sequence->read(index);
+    cfear::RadarPoints points;
+    cfear::kStrongestPoints(scan, {}, points);
+    in.scan_features = cfear::gridSurfaceFeatures(points, {});
     in.scan = &scan;
   }
   const fs::path out(args.text("--out", results.string()));
   fs::create_directories(out);
-  for (const auto& f : cfear::cli::writeFigures(in, out))
+  for (const auto& f : cfear::render::writeFigures(in, out))
     std::printf("cfear_render: wrote %s\n", f.c_str());
   return 0;
 }

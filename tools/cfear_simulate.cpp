@@ -5,12 +5,12 @@
 #include <iostream>
 
 #include "cfear/error.h"
+#include "cfear/io/staged_folder.h"
 #include "cfear/sim/sensor_preset.h"
 #include "cfear/sim/sequence_writer.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "cli_args.h"
 #include "progress.h"
-#include "staged_output.h"
 
 namespace {
 
@@ -34,18 +34,16 @@ options:
   --moving-vehicles N  vehicles driving in the other lane (default 0)
   --force              write into an output folder that already has files
   --quiet              no progress output
-  --help               this text
+  --help, -h           this text
+  --version            the library version
 )";
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv,
+  const cfear::cli::Args args(argc, argv, kUsage,
                               {"--scene", "--length-m", "--trajectory", "--seed", "--format",
                                "--sensor", "--max-scans", "--moving-vehicles"},
-                              {"--force", "--quiet", "--help"});
-  if (args.has("--help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+                              {"--force", "--quiet"});
+  if (args.helpShown()) return 0;
   if (args.positional().size() != 1)
     throw cfear::Error("", "expected one output folder (see --help)");
   cfear::sim::SimulationParams params;
@@ -74,7 +72,7 @@ int run(int argc, char** argv) {
   if (params.radar.moving_vehicles < 0)
     throw cfear::Error("", "--moving-vehicles must not be negative");
 
-  cfear::cli::StagedOutput output(args.positional()[0], args.has("--force"));
+  cfear::StagedFolder output(args.positional()[0], args.has("--force"));
   const cfear::sim::SimulatedSequence sequence(params);
   const auto stage = output.begin();
   std::signal(SIGINT, onSignal);

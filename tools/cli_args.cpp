@@ -10,11 +10,30 @@
 #include <cstdlib>
 
 #include "cfear/error.h"
+#include "cfear/version.h"
 
 namespace cfear::cli {
 
-Args::Args(int argc, char** argv, const std::vector<std::string>& flags_with_value,
+namespace {
+const char* g_tool = "cfear";  // set by runTool, for --version
+}  // namespace
+
+Args::Args(int argc, char** argv, const char* usage,
+           const std::vector<std::string>& flags_with_value,
            const std::vector<std::string>& switches) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(usage, stdout);
+      help_shown_ = true;
+      return;
+    }
+    if (arg == "--version") {
+      std::printf("%s %s\n", g_tool, versionString());
+      help_shown_ = true;
+      return;
+    }
+  }
   auto known = [](const std::vector<std::string>& list, const std::string& f) {
     return std::find(list.begin(), list.end(), f) != list.end();
   };
@@ -87,6 +106,7 @@ void keepLargeBuffersInTheHeap() {
 }
 
 int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv) {
+  g_tool = tool;
   keepLargeBuffersInTheHeap();
   try {
     return run(argc, argv);

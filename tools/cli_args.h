@@ -1,6 +1,7 @@
 #pragma once
-// Minimal strict command-line parsing shared by the tools: every flag must be declared,
-// an unknown flag or a bad value is an error (cfear::Error), never ignored.
+// Strict command-line parsing shared by the tools: every flag must be declared, an unknown
+// flag or a bad value is an error (cfear::Error), never ignored. Every tool answers --help
+// (also -h) with its usage and --version with the library version.
 #include <map>
 #include <string>
 #include <vector>
@@ -10,8 +11,10 @@ namespace cfear::cli {
 class Args {
  public:
   // `flags_with_value` take one argument ("--k 12" or "--k=12"); `switches` take none.
-  Args(int argc, char** argv, const std::vector<std::string>& flags_with_value,
+  // --help, -h and --version are handled here: helpShown() is then true and the tool stops.
+  Args(int argc, char** argv, const char* usage, const std::vector<std::string>& flags_with_value,
        const std::vector<std::string>& switches);
+  bool helpShown() const { return help_shown_; }
   bool has(const std::string& flag) const { return values_.count(flag) > 0; }
   std::string text(const std::string& flag, const std::string& fallback) const;
   int integer(const std::string& flag, int fallback) const;
@@ -21,6 +24,7 @@ class Args {
  private:
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
+  bool help_shown_ = false;
 };
 
 // Makes glibc keep multi-megabyte blocks in the heap instead of mapping them afresh for

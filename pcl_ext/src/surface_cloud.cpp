@@ -1,10 +1,5 @@
 #include "cfear/pcl/surface_cloud.h"
 
-#include <pcl/io/pcd_io.h>
-
-#include "cfear/error.h"
-#include "cfear/io/atomic_file.h"
-
 namespace cfear {
 
 void toPointSurface(const SurfaceFeature& f, PointSurface& p) {
@@ -65,23 +60,6 @@ void transformSurfaceCloud(const pcl::PointCloud<PointSurface>& in,
     const Eigen::Matrix2f rotated = R2 * C * R2.transpose();
     C = rotated;
   }
-}
-
-void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& features) {
-  pcl::PointCloud<PointSurface> cloud;
-  toPointCloud(features, cloud);
-  AtomicFile file(path);
-  // PCL refuses to write an empty cloud in binary; ASCII keeps a valid header.
-  const int status = cloud.empty() ? pcl::PCDWriter().writeASCII(file.tempPath(), cloud)
-                                   : pcl::io::savePCDFileBinary(file.tempPath(), cloud);
-  if (status != 0) throw Error(path, "cannot write PCD file");
-  file.commit();
-}
-
-std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path) {
-  pcl::PointCloud<PointSurface> cloud;
-  if (pcl::io::loadPCDFile(path, cloud) != 0) throw Error(path, "cannot read PCD file");
-  return toSurfaceFeatures(cloud);
 }
 
 }  // namespace cfear

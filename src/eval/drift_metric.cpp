@@ -4,25 +4,12 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "eval/relative_poses.h"
 
 namespace cfear {
 
-namespace {
-
-std::vector<Eigen::Matrix4d> relativeToFirstGeneral(const Trajectory& t) {
-  std::vector<Eigen::Matrix4d> out;
-  if (t.empty()) return out;
-  const Eigen::Matrix4d first_inv = t.front().pose.inverse();
-  for (const auto& p : t) out.push_back(first_inv * p.pose);
-  return out;
-}
-
-double rotationAngle(const Eigen::Matrix4d& E) {
-  const double d = 0.5 * (E(0, 0) + E(1, 1) + E(2, 2) - 1.0);
-  return std::acos(std::clamp(d, -1.0, 1.0));
-}
-
-}  // namespace
+using detail::relativeToFirstGeneral;
+using detail::rotationAngle;
 
 DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step,
                        const std::vector<double>& lengths_m, bool planar) {
@@ -61,32 +48,25 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
   return result;
 }
 
-TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajectory& estimate) {
-  if (ground_truth.size() != estimate.size())
-    throw Error("", "trajectories differ in length: ground truth " +
-                        std::to_string(ground_truth.size()) + " poses, estimate " +
-                        std::to_string(estimate.size()));
-  TrajectoryErrors e;
-  if (ground_truth.empty()) return e;
-  const auto gt = relativeToFirstGeneral(ground_truth);
-  const auto est = relativeToFirstGeneral(estimate);
-  double se = 0, t1 = 0, t2 = 0, r1 = 0, r2 = 0;
-  for (std::size_t i = 0; i < gt.size(); ++i)
-    se += (gt[i].topRightCorner<3, 1>() - est[i].topRightCorner<3, 1>()).squaredNorm();
-  e.ate_rmse_m = std::sqrt(se / gt.size());
-  const std::size_t n = gt.size() - 1;
-  if (n == 0) return e;
-  for (std::size_t i = 1; i < gt.size(); ++i) {
-    const Eigen::Matrix4d E =
-        (gt[i - 1].inverse() * gt[i]).inverse() * (est[i - 1].inverse() * est[i]);
-    const double t = E.topRightCorner<3, 1>().norm(), r = rotationAngle(E) * 180.0 / M_PI;
-    t1 += t, t2 += t * t, r1 += r, r2 += r * r;
+DriftSummary overallDrift(const std::vector<DriftResult>& sequences, DriftPooling pooling) {
+  DriftSummary summary;
+  double t = 0, r = 0;
+  for (const DriftResult& d : sequences) {
+    summary.segments += d.segments.size();
+    if (pooling == DriftPooling::kSequences) {
+      t += d.translation_percent / sequences.size();
+      r += d.rotation_deg_per_100m / sequences.size();
+    } else {
+      for (const DriftSegment& s : d.segments) t += s.translation_error, r += s.rotation_error;
+    }
   }
-  e.rpe_mean_m = t1 / n;
-  e.rpe_std_m = std::sqrt(std::max(0.0, t2 / n - e.rpe_mean_m * e.rpe_mean_m));
-  e.rpe_mean_deg = r1 / n;
-  e.rpe_std_deg = std::sqrt(std::max(0.0, r2 / n - e.rpe_mean_deg * e.rpe_mean_deg));
-  return e;
+  if (pooling == DriftPooling::kSegments && summary.segments > 0) {
+    t *= 100.0 / summary.segments;
+    r *= 100.0 * 180.0 / M_PI / summary.segments;
+  }
+  summary.translation_percent = t;
+  summary.rotation_deg_per_100m = r;
+  return summary;
 }
 
 }  // namespace cfear

@@ -88,6 +88,24 @@ std::int64_t parseMicroseconds(const std::string& token) {
 
 }  // namespace
 
+TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open trajectory file");
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream tokens(line);
+    int n = 0;
+    for (std::string t; tokens >> t;) ++n;
+    if (n == 12) return TrajectoryFormat::kKitti;
+    if (n == 13) return TrajectoryFormat::kBoreas;
+    if (n == 8) return TrajectoryFormat::kTum;
+    throw Error(path, "not a trajectory: " + std::to_string(n) +
+                          " numbers on a line (KITTI 12, Boreas 13, TUM 8)");
+  }
+  throw Error(path, "empty trajectory file");
+}
+
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format) {
   writeTextFileAtomically(path, [&](std::ostream& out) {

@@ -12,7 +12,8 @@ void Association::clear() {
   normal_scatter.setZero();
 }
 
-void associate(const std::vector<SurfaceFeature>& source, const std::vector<KeyframeView>& keyframes,
+void associate(const std::vector<SurfaceFeature>& source,
+               const std::vector<KeyframeView>& keyframes,
                const std::vector<std::vector<TargetFeature>>& targets, const Eigen::Vector3d& x,
                double radius_m, const RegistrationParams& params, Association& out) {
   out.clear();

@@ -7,7 +7,8 @@ namespace cfear {
 NormalSpread normalSpread(const Eigen::Matrix2d& normal_scatter) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> scatter(normal_scatter);
   const Eigen::Vector2d eigenvalues = scatter.eigenvalues();
-  return {eigenvalues(1) > 0 ? eigenvalues(0) / eigenvalues(1) : 0.0, scatter.eigenvectors().col(0)};
+  return {eigenvalues(1) > 0 ? eigenvalues(0) / eigenvalues(1) : 0.0,
+          scatter.eigenvectors().col(0)};
 }
 
 Se2 constrainedPose(const Se2& estimate, const Se2& guess, const Eigen::Vector2d& weak_direction) {

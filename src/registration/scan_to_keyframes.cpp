@@ -11,8 +11,8 @@
 namespace cfear {
 
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
-                                       const std::vector<KeyframeView>& keyframes,
-                                       const Se2& guess, const RegistrationParams& params,
+                                       const std::vector<KeyframeView>& keyframes, const Se2& guess,
+                                       const RegistrationParams& params,
                                        const IterationCallback& callback) {
   RegistrationResult result;
   result.pose = guess;

@@ -1,5 +1,5 @@
 #pragma once
-// The KITTI odometry drift metric (cfear_method.md, "Evaluation"): for every start frame
+// The KITTI odometry drift metric (docs/method.md, "Evaluation", eq. M15): for every start frame
 // (every `step`-th) and every length L in 100, 200, ..., 800 m of ground-truth path, the
 // first frame whose path distance exceeds start + L ends the segment; the segment error is
 // E = (Est_s^-1 Est_e)^-1 (GT_s^-1 GT_e), translation error |t(E)| / L, rotation error
@@ -33,14 +33,13 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
                                                                800},
                        bool planar = false);
 
-// Absolute and relative trajectory errors as the authors' evaluation prints them: ATE is the
-// RMS position difference with both trajectories relative to their first pose (no further
-// alignment); RPE compares consecutive-frame motions, E = dGT^-1 dEst.
-struct TrajectoryErrors {
-  double ate_rmse_m = 0;
-  double rpe_mean_m = 0, rpe_std_m = 0;
-  double rpe_mean_deg = 0, rpe_std_deg = 0;
+// The overall drift of several sequences: radar_kitti_benchmark pools the segments of all
+// sequences; pyboreas averages the sequences' own figures.
+enum class DriftPooling { kSegments, kSequences };
+struct DriftSummary {
+  double translation_percent = 0, rotation_deg_per_100m = 0;
+  std::size_t segments = 0;
 };
-TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajectory& estimate);
+DriftSummary overallDrift(const std::vector<DriftResult>& sequences, DriftPooling pooling);
 
 }  // namespace cfear

@@ -177,8 +177,8 @@ class HashGrid {
   std::size_t slot_mask_ = 0;
   int slot_shift_ = 63;
   std::vector<float> xs_, ys_;
-  std::vector<int> ids_;          // the caller's index of each entry
-  std::size_t num_gridded_ = 0;   // entries [0, num_gridded_) are in cells, the rest unhashable
+  std::vector<int> ids_;         // the caller's index of each entry
+  std::size_t num_gridded_ = 0;  // entries [0, num_gridded_) are in cells, the rest unhashable
   std::size_t num_cells_ = 0;
   std::int64_t min_cx_ = 0, max_cx_ = -1, min_cy_ = 0, max_cy_ = -1;  // occupied bounding box
   // Scratch of build(), kept to reuse its capacity.

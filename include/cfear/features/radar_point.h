@@ -8,9 +8,9 @@
 namespace cfear {
 
 struct RadarPoint {
-  float x_m = 0, y_m = 0;     // in the sensor frame (x forward, y left)
-  float intensity = 0;        // raw 0..255
-  float time_offset_s = 0;    // azimuth time minus the scan timestamp (negative before mid-sweep)
+  float x_m = 0, y_m = 0;   // in the sensor frame (x forward, y left)
+  float intensity = 0;      // raw 0..255
+  float time_offset_s = 0;  // azimuth time minus the scan timestamp (negative before mid-sweep)
 };
 
 using RadarPoints = std::vector<RadarPoint>;

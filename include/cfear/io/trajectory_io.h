@@ -25,6 +25,11 @@ std::string trajectoryFileSuffix(TrajectoryFormat format);
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format);
 
+// The format of a trajectory file, from the count of numbers on its first line that is not
+// empty or a comment: 12 KITTI, 13 Boreas, 8 TUM. Throws cfear::Error naming the file for an
+// empty file or another count.
+TrajectoryFormat detectTrajectoryFormat(const std::string& path);
+
 // Throws cfear::Error naming the file and line on a malformed line, non-finite value,
 // or (TUM, Boreas) timestamps that do not increase. KITTI poses get timestamp 0.
 Trajectory readTrajectory(const std::string& path, TrajectoryFormat format);

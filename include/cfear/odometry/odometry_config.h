@@ -1,6 +1,6 @@
 #pragma once
 // One plain configuration for the whole odometry pipeline, and the published presets
-// (cfear_method.md, "Published configurations").
+// (docs/method.md, "Published configurations").
 #include <string>
 #include <vector>
 
@@ -29,12 +29,5 @@ struct OdometryConfig {
 // presets. Throws cfear::Error for an unknown name.
 OdometryConfig presetConfig(const std::string& name, DatasetKind dataset = DatasetKind::kOxford);
 std::vector<std::string> presetNames();
-
-// "key = value" lines, the format the tool records next to its results and reads back with
-// --config (unknown keys and bad values throw cfear::Error naming the line).
-std::string configToText(const OdometryConfig& config);
-void applyConfigText(const std::string& text, const std::string& source, OdometryConfig& config);
-// Sets one parameter by key (as in the text format); throws for unknown keys or bad values.
-void setConfigValue(OdometryConfig& config, const std::string& key, const std::string& value);
 
 }  // namespace cfear

@@ -13,22 +13,11 @@
 #include "cfear/features/surface_feature.h"
 #include "cfear/odometry/odometry_config.h"
 #include "cfear/odometry/scan_matcher.h"
+#include "cfear/odometry/scan_report.h"
 #include "cfear/polar_scan.h"
 #include "cfear/pose.h"
 
 namespace cfear {
-
-struct ScanReport {
-  std::int64_t timestamp_us = 0;
-  Se2 pose;  // T_world_scan
-  int points = 0, features = 0;
-  double filter_ms = 0, compensation_ms = 0, features_ms = 0, registration_ms = 0;
-  int outer_iterations = 0, inner_iterations = 0, correspondences = 0;
-  StopReason reason = StopReason::kNotRun;
-  bool fallback = false;  // the registration was rejected and the guess used
-  bool keyframe = false;  // this scan became a keyframe
-  double totalMs() const { return filter_ms + compensation_ms + features_ms + registration_ms; }
-};
 
 class RadarOdometry {
  public:

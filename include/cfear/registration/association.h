@@ -27,14 +27,15 @@ struct ResidualTerm {
 
 struct Association {
   std::vector<ResidualTerm> terms;
-  std::vector<Correspondence> matches;        // one per term, same order
+  std::vector<Correspondence> matches;                       // one per term, same order
   Eigen::Matrix2d normal_scatter = Eigen::Matrix2d::Zero();  // sum of n_t n_t^T (degeneracy.h)
   void clear();
 };
 
 // `x` = (t_x, t_y, yaw) is the current estimate of T_world_scan; `targets[k]` are keyframe
 // k's surface points in the world (targetFeaturesInWorld).
-void associate(const std::vector<SurfaceFeature>& source, const std::vector<KeyframeView>& keyframes,
+void associate(const std::vector<SurfaceFeature>& source,
+               const std::vector<KeyframeView>& keyframes,
                const std::vector<std::vector<TargetFeature>>& targets, const Eigen::Vector3d& x,
                double radius_m, const RegistrationParams& params, Association& out);
 

@@ -11,9 +11,9 @@
 namespace cfear {
 
 struct LmOutcome {
-  double cost = 0;                                // at the final x
+  double cost = 0;                                    // at the final x
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();  // Gauss-Newton H at the final x
-  int iterations = 0;                             // steps tried
+  int iterations = 0;                                 // steps tried
 };
 
 // Moves x to the minimum it reaches.

@@ -19,8 +19,9 @@ enum class StopReason {
 std::string costTypeName(CostType c);
 std::string lossTypeName(LossType l);
 std::string stopReasonName(StopReason r);
-CostType costTypeFromName(const std::string& name);  // "p2p", "p2l", "p2d"; throws cfear::Error
-LossType lossTypeFromName(const std::string& name);  // "none", "huber", "cauchy"
+StopReason stopReasonFromName(const std::string& name);  // throws cfear::Error
+CostType costTypeFromName(const std::string& name);      // "p2p", "p2l", "p2d"; throws cfear::Error
+LossType lossTypeFromName(const std::string& name);      // "none", "huber", "cauchy"
 
 struct RegistrationParams {
   CostType cost = CostType::kP2D;

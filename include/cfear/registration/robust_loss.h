@@ -15,18 +15,24 @@ struct RobustLoss {
   double rho(double s) const {
     const double a2 = scale * scale;
     switch (type) {
-      case LossType::kHuber: return s <= a2 ? s : 2.0 * scale * std::sqrt(s) - a2;
-      case LossType::kCauchy: return a2 * std::log1p(s / a2);
-      case LossType::kNone: break;
+      case LossType::kHuber:
+        return s <= a2 ? s : 2.0 * scale * std::sqrt(s) - a2;
+      case LossType::kCauchy:
+        return a2 * std::log1p(s / a2);
+      case LossType::kNone:
+        break;
     }
     return s;
   }
   double weight(double s) const {
     const double a2 = scale * scale;
     switch (type) {
-      case LossType::kHuber: return s <= a2 ? 1.0 : scale / std::sqrt(s);
-      case LossType::kCauchy: return 1.0 / (1.0 + s / a2);
-      case LossType::kNone: break;
+      case LossType::kHuber:
+        return s <= a2 ? 1.0 : scale / std::sqrt(s);
+      case LossType::kCauchy:
+        return 1.0 / (1.0 + s / a2);
+      case LossType::kNone:
+        break;
     }
     return 1.0;
   }

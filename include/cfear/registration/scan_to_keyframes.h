@@ -39,8 +39,8 @@ struct RegistrationResult {
 using IterationCallback = std::function<void(const Se2&, const std::vector<Correspondence>&)>;
 
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
-                                       const std::vector<KeyframeView>& keyframes,
-                                       const Se2& guess, const RegistrationParams& params,
+                                       const std::vector<KeyframeView>& keyframes, const Se2& guess,
+                                       const RegistrationParams& params,
                                        const IterationCallback& callback = {});
 
 }  // namespace cfear

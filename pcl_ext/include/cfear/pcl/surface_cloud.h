@@ -1,11 +1,10 @@
 #pragma once
 // The core's surface points (cfear/features/surface_feature.h) as cfear::PointSurface and
-// back, whole clouds of them, PCD files of them, and moving such a cloud (positions, normals
+// back, whole clouds of them, and moving such a cloud (positions, normals
 // and covariances all rotate; pcl::transformPointCloud would move the positions only).
 #include <pcl/point_cloud.h>
 
 #include <Eigen/Core>
-#include <string>
 #include <vector>
 
 #include "cfear/features/surface_feature.h"
@@ -22,9 +21,5 @@ std::vector<SurfaceFeature> toSurfaceFeatures(const pcl::PointCloud<PointSurface
 
 void transformSurfaceCloud(const pcl::PointCloud<PointSurface>& in,
                            pcl::PointCloud<PointSurface>& out, const Eigen::Matrix4f& transform);
-
-// Binary PCD, written atomically; throws cfear::Error naming the file.
-void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& features);
-std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path);
 
 }  // namespace cfear

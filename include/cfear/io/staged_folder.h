@@ -1,19 +1,19 @@
 #pragma once
-// An output folder that appears only when complete: the tool writes into a hidden staging
-// folder and commit() moves it into place; if the tool fails or is interrupted first, the
-// staging folder is removed and the destination is as it was.
+// An output folder that appears only when complete: results are written into a hidden
+// staging folder and commit() moves them into place; if anything fails first, the staging
+// folder is removed and the destination is as it was.
 #include <filesystem>
 #include <string>
 
-namespace cfear::cli {
+namespace cfear {
 
-class StagedOutput {
+class StagedFolder {
  public:
   // Throws cfear::Error if `folder` exists and is not an empty folder, unless `force`.
-  StagedOutput(const std::string& folder, bool force);
-  ~StagedOutput();
-  StagedOutput(const StagedOutput&) = delete;
-  StagedOutput& operator=(const StagedOutput&) = delete;
+  StagedFolder(const std::string& folder, bool force);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
   // Creates and returns the staging folder (call once, after validating the input).
   const std::filesystem::path& begin();
   const std::filesystem::path& stage() const { return stage_; }
@@ -25,4 +25,4 @@ class StagedOutput {
   bool final_existed_ = false, done_ = false;
 };
 
-}  // namespace cfear::cli
+}  // namespace cfear

@@ -11,7 +11,7 @@
 #include "cfear/pcl/radar_k_strongest.h"
 #include "cfear/pcl/surface_cloud.h"
 #include "cfear/sim/simulated_sequence.h"
-#include "oxford_fixture.h"
+#include "oxford_clouds.h"
 
 namespace {
 
@@ -71,7 +71,7 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
                                         planar(1.2, 1.2, -5.0), planar(-2.0, 0.5, 5.0)};
   double worst_t = 0, worst_r = 0;
   for (std::size_t s = 0; s < scans_->scans.size(); ++s) {
-    const auto source = scans_->features(s);
+    const auto source = cfear::test::surfaceCloud(*scans_, s);
     for (const auto& T : transforms) {
       const auto target = moved(*source, T);
       for (const auto& c : configs) {
@@ -109,8 +109,8 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
   double sum_t = 0, sum_r = 0;
   std::printf("pair | est x y yaw(deg) | gt x y yaw(deg) | error m deg\n");
   for (std::size_t i = 1; i < scans_->scans.size(); ++i) {
-    const auto target = scans_->features(i - 1, &motion);
-    const auto source = scans_->features(i, &motion);
+    const auto target = cfear::test::surfaceCloud(*scans_, i - 1, &motion);
+    const auto source = cfear::test::surfaceCloud(*scans_, i, &motion);
     Registration reg;
     reg.setInputSource(source);
     reg.setInputTarget(target);
@@ -138,7 +138,7 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
 
 TEST_F(RealOxford, PlainCloudsAndPclConventions) {
   // pcl::PointXYZI in, exactly as an ICP user would call it.
-  const auto radar = scans_->points(3);
+  const auto radar = cfear::test::pointCloud(*scans_, 3);
   pcl::PointCloud<pcl::PointXYZI>::Ptr source(new pcl::PointCloud<pcl::PointXYZI>),
       target(new pcl::PointCloud<pcl::PointXYZI>);
   for (const auto& p : *radar) {
@@ -193,9 +193,10 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   cfear::RegistrationParams p;
   p.coarse_to_fine = true;
   reg.setRegistrationParams(p);
-  for (int k = 0; k < 3; ++k) reg.addKeyframe(scans_->features(k), gt[k].pose.cast<float>());
+  for (int k = 0; k < 3; ++k)
+    reg.addKeyframe(cfear::test::surfaceCloud(*scans_, k), gt[k].pose.cast<float>());
   EXPECT_EQ(reg.getNumberOfKeyframes(), 3u);
-  reg.setInputSource(scans_->features(3));
+  reg.setInputSource(cfear::test::surfaceCloud(*scans_, 3));
   const Eigen::Matrix4f guess =
       (gt[2].pose * cfear::rigidInverse(gt[1].pose) * gt[2].pose).cast<float>();
   Surface aligned;
@@ -210,7 +211,7 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
 }
 
 TEST_F(RealOxford, HashGridAndKdTreeGiveTheSameResult) {
-  const auto source = scans_->features(5);
+  const auto source = cfear::test::surfaceCloud(*scans_, 5);
   const auto target = moved(*source, planar(1.5, 0.7, -3.0));
   Eigen::Matrix4f results[2];
   for (int i = 0; i < 2; ++i) {

@@ -1,4 +1,4 @@
-#include "staged_output.h"
+#include "cfear/io/staged_folder.h"
 
 #include <unistd.h>
 
@@ -6,9 +6,9 @@
 
 namespace fs = std::filesystem;
 
-namespace cfear::cli {
+namespace cfear {
 
-StagedOutput::StagedOutput(const std::string& folder, bool force) : final_(folder) {
+StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folder) {
   std::error_code ec;
   final_existed_ = fs::exists(final_, ec);
   if (!final_existed_) return;
@@ -18,12 +18,12 @@ StagedOutput::StagedOutput(const std::string& folder, bool force) : final_(folde
     throw Error(final_.string(), "output folder is not empty (use --force to overwrite)");
 }
 
-StagedOutput::~StagedOutput() {
+StagedFolder::~StagedFolder() {
   std::error_code ec;
   if (!done_ && !stage_.empty()) fs::remove_all(stage_, ec);
 }
 
-const fs::path& StagedOutput::begin() {
+const fs::path& StagedFolder::begin() {
   const std::string tag = ".partial." + std::to_string(::getpid());
   stage_ = final_existed_ ? final_ / ("." + final_.filename().string() + tag)
                           : fs::path(final_.string() + tag);
@@ -34,7 +34,7 @@ const fs::path& StagedOutput::begin() {
   return stage_;
 }
 
-void StagedOutput::commit() {
+void StagedFolder::commit() {
   std::error_code ec;
   if (!final_existed_) {
     fs::rename(stage_, final_, ec);
@@ -51,4 +51,4 @@ void StagedOutput::commit() {
   done_ = true;
 }
 
-}  // namespace cfear::cli
+}  // namespace cfear

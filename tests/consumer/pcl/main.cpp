@@ -1,4 +1,4 @@
-// Filters a hand-made organized polar cloud through the installed library's PCL interface.
+// Filters a hand-made organized polar cloud through the installed cfear::pcl.
 #include <cfear/pcl/point_types.h>
 #include <cfear/pcl/radar_k_strongest.h>
 

@@ -8,6 +8,7 @@
 
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/odometry/config_text.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "oxford_fixture.h"

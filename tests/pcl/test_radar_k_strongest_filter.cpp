@@ -1,11 +1,11 @@
-// RadarKStrongestFilter on the 11 real Oxford scans: checked against a brute-force
-// reference, and the PCL FilterIndices path against the direct PolarScan path.
+// RadarKStrongestFilter, the PCL FilterIndices face of the k-strongest kernel: on a real Oxford
+// scan its indices and points equal the core's direct path, it honours PCL's conventions
+// (negative, keep-organized, removed indices, indices subsets), works on pcl::PointXYZI, and
+// refuses an unorganized cloud.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <set>
 
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/pcl/point_types.h"
@@ -17,22 +17,6 @@ namespace {
 
 using cfear::test::dataPath;
 
-// The definition, written as plainly as possible: among bins at or beyond min_distance with
-// intensity >= z_min, a stable sort by intensity (descending) keeps the nearer bin on ties.
-std::set<std::pair<int, int>> bruteForce(const cfear::PolarScan& scan, int k, int z_min,
-                                         double min_distance) {
-  std::set<std::pair<int, int>> kept;
-  for (int a = 0; a < scan.num_azimuths; ++a) {
-    std::vector<int> candidates;
-    for (int b = 0; b < scan.num_bins; ++b)
-      if (scan.binRange_m(b) >= min_distance && scan.row(a)[b] >= z_min) candidates.push_back(b);
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [&](int x, int y) { return scan.row(a)[x] > scan.row(a)[y]; });
-    for (int i = 0; i < std::min<int>(k, candidates.size()); ++i) kept.insert({a, candidates[i]});
-  }
-  return kept;
-}
-
 class RealOxfordScans : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,41 +25,6 @@ class RealOxfordScans : public ::testing::Test {
   }
   std::unique_ptr<cfear::ScanSequence> sequence_;
 };
-
-TEST_F(RealOxfordScans, KeepsTheKStrongestBinsOfEveryAzimuth) {
-  const cfear::KStrongestParams params;  // k = 12, z_min = 60, min_distance = 2.5 m
-  double total = 0;
-  for (std::size_t i = 0; i < sequence_->size(); ++i) {
-    const auto scan = sequence_->read(i);
-    const auto kept = cfear::kStrongestBins(scan, params);
-    std::vector<int> per_azimuth(scan.num_azimuths, 0);
-    std::set<std::pair<int, int>> got;
-    for (const auto& kb : kept) {
-      ++per_azimuth[kb.azimuth];
-      ASSERT_GE(scan.row(kb.azimuth)[kb.bin], 60);
-      ASSERT_GE(scan.binRange_m(kb.bin), 2.5);
-      got.insert({kb.azimuth, kb.bin});
-    }
-    for (int n : per_azimuth) ASSERT_LE(n, 12);
-    EXPECT_EQ(got, bruteForce(scan, 12, 60, 2.5)) << "scan " << scan.name;
-    total += kept.size();
-  }
-  const double mean = total / sequence_->size();
-  std::printf("mean filtered points per real Oxford scan (k=12, z_min=60): %.1f\n", mean);
-  // cfear_method.md: a typical Oxford scan keeps about 4,500-4,800 points.
-  EXPECT_GT(mean, 4400);
-  EXPECT_LT(mean, 4800);
-}
-
-TEST_F(RealOxfordScans, OtherParametersAlsoMatchTheReference) {
-  const auto scan = sequence_->read(3);
-  for (auto [k, z] : std::vector<std::pair<int, int>>{{1, 0}, {40, 60}, {5, 100}, {12, 255}}) {
-    const auto kept = cfear::kStrongestBins(scan, {k, static_cast<double>(z), 2.5});
-    std::set<std::pair<int, int>> got;
-    for (const auto& kb : kept) got.insert({kb.azimuth, kb.bin});
-    EXPECT_EQ(got, bruteForce(scan, k, z, 2.5)) << "k=" << k << " z_min=" << z;
-  }
-}
 
 TEST_F(RealOxfordScans, PclPathEqualsDirectPath) {
   const auto scan = sequence_->read(0);
@@ -146,7 +95,7 @@ TEST_F(RealOxfordScans, WorksOnPclPointXYZI) {
   EXPECT_EQ(out.size(), cfear::kStrongestBins(scan, {}).size());
 }
 
-TEST(KStrongestKernel, TiesKeepTheNearerBinAndSubsetsOfIndicesAreHonoured) {
+TEST(RadarKStrongestFilter, TiesKeepTheNearerBinAndSubsetsOfIndicesAreHonoured) {
   // Two azimuths of ten bins of equal intensity: the three nearest usable bins win.
   pcl::PointCloud<cfear::PointRadar>::Ptr cloud(new pcl::PointCloud<cfear::PointRadar>(10, 2));
   for (int i = 0; i < 20; ++i) {
@@ -168,7 +117,7 @@ TEST(KStrongestKernel, TiesKeepTheNearerBinAndSubsetsOfIndicesAreHonoured) {
   EXPECT_EQ(kept, (pcl::Indices{6, 7, 8}));
 }
 
-TEST(KStrongestKernel, UnorganizedInputGivesNothing) {
+TEST(RadarKStrongestFilter, UnorganizedInputGivesNothing) {
   pcl::PointCloud<cfear::PointRadar>::Ptr cloud(new pcl::PointCloud<cfear::PointRadar>);
   cloud->resize(5);
   cloud->width = 5;

@@ -1,9 +1,9 @@
-#include "median.h"
+#include "cfear/eval/statistics.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace cfear::cli {
+namespace cfear {
 
 double medianOf(std::vector<double> values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -12,4 +12,4 @@ double medianOf(std::vector<double> values) {
   return *mid;
 }
 
-}  // namespace cfear::cli
+}  // namespace cfear

@@ -4,6 +4,7 @@
 
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/eval/trajectory_errors.h"
 #include "cfear/io/trajectory_io.h"
 #include "test_data.h"
 

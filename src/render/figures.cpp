@@ -1,4 +1,4 @@
-#include "figures.h"
+#include "cfear/render/figures.h"
 
 #include <cstdio>
 
@@ -6,11 +6,22 @@
 #include "cfear/io/cartesian_image.h"
 #include "cfear/render/x_display.h"
 
-namespace cfear::cli {
+namespace cfear::render {
+
+StageTimes stageTimesOf(const std::vector<ScanReport>& reports) {
+  StageTimes t;
+  for (const ScanReport& r : reports) {
+    t.filter_ms.push_back(r.filter_ms);
+    t.compensation_ms.push_back(r.compensation_ms);
+    t.features_ms.push_back(r.features_ms);
+    t.registration_ms.push_back(r.registration_ms);
+  }
+  return t;
+}
 
 std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesystem::path& folder) {
   std::vector<std::string> written;
-  const render::EnsureXDisplay display;  // VTK 9.1 on Debian needs X, even offscreen
+  const EnsureXDisplay display;  // VTK 9.1 on Debian needs X, even offscreen
   std::string title = "Trajectory";
   std::optional<DriftResult> drift;
   if (in.ground_truth && in.ground_truth->size() == in.estimate.size()) {
@@ -28,13 +39,12 @@ std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesys
     written.push_back((folder / name).string());
     return written.back();
   };
-  render::renderTrajectoryPlot(in.estimate, in.ground_truth ? &*in.ground_truth : nullptr, title,
-                               add("trajectory.png"));
-  if (drift && !drift->segments.empty()) render::renderDriftPlot(*drift, add("drift.png"));
-  if (in.times && !in.times->filter_ms.empty())
-    render::renderTimingPlot(*in.times, add("timing.png"));
+  renderTrajectoryPlot(in.estimate, in.ground_truth ? &*in.ground_truth : nullptr, title,
+                       add("trajectory.png"));
+  if (drift && !drift->segments.empty()) renderDriftPlot(*drift, add("drift.png"));
+  if (in.times && !in.times->filter_ms.empty()) renderTimingPlot(*in.times, add("timing.png"));
   if (!in.keyframe_map.empty())
-    render::renderKeyframeMap(in.keyframe_map, in.estimate, add("keyframe_map.png"));
+    renderKeyframeMap(in.keyframe_map, in.estimate, add("keyframe_map.png"));
   if (in.scan) {
     CartesianImageParams params;
     params.features = &in.scan_features;
@@ -44,4 +54,4 @@ std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesys
   return written;
 }
 
-}  // namespace cfear::cli
+}  // namespace cfear::render

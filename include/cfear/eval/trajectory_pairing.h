@@ -1,0 +1,32 @@
+#pragma once
+// Which estimate goes with which ground truth: trajectory files paired by name (gt/01.txt with
+// est/01.txt, as radar_kitti_benchmark lays them out) or given as two files, and their poses
+// paired by timestamp when both files carry timestamps (nearest within a tenth of the median
+// frame interval), by line otherwise.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfear/io/trajectory_io.h"
+#include "cfear/pose.h"
+
+namespace cfear {
+
+struct TrajectoryFilePair {
+  std::string ground_truth, estimate;
+};
+// Two folders: every estimate file with a ground-truth file of the same name, sorted by name;
+// two files: that pair. Throws cfear::Error naming what is missing.
+std::vector<TrajectoryFilePair> findTrajectoryPairs(const std::string& ground_truth,
+                                                    const std::string& estimate);
+
+struct PairedTrajectories {
+  Trajectory ground_truth, estimate;  // equally long, pose i with pose i
+};
+// Reads both files (in `format`, or each in its recognised format) and pairs their poses.
+// Throws cfear::Error naming the file for an estimate pose without a ground-truth partner, or
+// untimed files of different lengths.
+PairedTrajectories readPairedTrajectories(const TrajectoryFilePair& files,
+                                          std::optional<TrajectoryFormat> format = {});
+
+}  // namespace cfear

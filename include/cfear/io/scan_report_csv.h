@@ -1,0 +1,37 @@
+#pragma once
+// scans.csv, the per-scan record of an odometry run: a header line naming the columns, then
+// one row per scan
+//   timestamp_us, x_m, y_m, yaw_rad, points, features, filter_ms, compensation_ms,
+//   features_ms, registration_ms, outer_iterations, inner_iterations, correspondences,
+//   stop_reason, fallback, keyframe
+// The writer flushes every row (a long run can be followed with tail -f) into a temporary
+// file that commit() renames into place; the reader reads what the writer writes, by column
+// name, and names the file and line of anything it cannot read.
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cfear/io/atomic_file.h"
+#include "cfear/odometry/scan_report.h"
+
+namespace cfear {
+
+class ScanReportCsvWriter {
+ public:
+  // Throws cfear::Error naming the file if it cannot be created.
+  explicit ScanReportCsvWriter(const std::string& path);
+  void write(const ScanReport& report);
+  // Renames the file into place; throws cfear::Error if anything could not be written.
+  void commit();
+
+ private:
+  AtomicFile file_;
+  std::ofstream out_;
+};
+
+// The row as the writer formats it (poses to the micrometre, times to 0.1 us).
+std::string scanReportCsvRow(const ScanReport& report);
+
+std::vector<ScanReport> readScanReports(const std::string& path);
+
+}  // namespace cfear

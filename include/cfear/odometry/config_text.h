@@ -1,0 +1,36 @@
+#pragma once
+// The odometry configuration as text, "key = value" lines with one key per parameter, and
+// how a run's configuration is put together: the preset for the dataset, then a file of such
+// lines, then single overrides ("key=value,key=value", the tools' --set), each layer changing
+// only the keys it names. config.txt, which every run writes, reads back to the same values.
+#include <string>
+#include <vector>
+
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/odometry/odometry_config.h"
+
+namespace cfear {
+
+std::string configToText(const OdometryConfig& config);
+// Applies the lines of `text`; `source` names it in errors ("<source>:<line>: ..."). Unknown
+// keys and bad values throw cfear::Error. Returns one notice per deprecated key used.
+std::vector<std::string> applyConfigText(const std::string& text, const std::string& source,
+                                         OdometryConfig& config);
+// Sets one parameter by key; throws cfear::Error for unknown keys or bad values. A deprecated
+// key still works and yields a notice.
+std::vector<std::string> setConfigValue(OdometryConfig& config, const std::string& key,
+                                        const std::string& value);
+// Every key, in the order configToText writes them.
+std::vector<std::string> configKeys();
+
+struct ConfigSources {
+  std::string preset = "cfear-ctf-s10";
+  DatasetKind dataset = DatasetKind::kOxford;
+  std::string config_file;  // "key = value" lines; empty: none
+  std::string overrides;    // "key=value[,key=value]"; empty: none
+};
+// preset -> file -> overrides. Throws cfear::Error naming the file (and line) or the override.
+OdometryConfig layeredConfig(const ConfigSources& sources,
+                             std::vector<std::string>* notices = nullptr);
+
+}  // namespace cfear

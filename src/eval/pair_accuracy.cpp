@@ -1,0 +1,35 @@
+#include "cfear/eval/pair_accuracy.h"
+
+#include <cmath>
+
+#include "cfear/eval/drift_metric.h"
+#include "cfear/eval/trajectory_errors.h"
+
+namespace cfear {
+
+Accuracy accuracyOf(const Trajectory& est, const Trajectory& ground_truth) {
+  Accuracy a;
+  if (est.size() < 2 || est.size() > ground_truth.size()) return a;
+  const Trajectory gt(ground_truth.begin(),
+                      ground_truth.begin() + static_cast<std::ptrdiff_t>(est.size()));
+  for (std::size_t i = 1; i < est.size(); ++i) {
+    const Eigen::Matrix4d e = rigidInverse(rigidInverse(gt[i - 1].pose) * gt[i].pose) *
+                              (rigidInverse(est[i - 1].pose) * est[i].pose);
+    const Se2 p = Se2::fromMatrix(e);
+    a.gross_pairs += std::hypot(p.x_m, p.y_m) > kGrossPairError_m ||
+                     std::abs(p.yaw_rad) * 180 / M_PI > kGrossPairError_deg;
+  }
+  const DriftResult drift = kittiDrift(gt, est);
+  if (!drift.segments.empty()) {
+    a.drift = true;
+    a.translation = drift.translation_percent;
+    a.rotation = drift.rotation_deg_per_100m;
+  } else {
+    const TrajectoryErrors e = trajectoryErrors(gt, est);
+    a.translation = e.rpe_mean_m;
+    a.rotation = e.rpe_mean_deg;
+  }
+  return a;
+}
+
+}  // namespace cfear

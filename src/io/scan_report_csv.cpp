@@ -1,0 +1,117 @@
+#include "cfear/io/scan_report_csv.h"
+
+#include <cstdio>
+#include <map>
+
+#include "cfear/error.h"
+#include "io/text_fields.h"
+
+namespace cfear {
+
+namespace {
+
+const char* const kColumns[] = {"timestamp_us",
+                                "x_m",
+                                "y_m",
+                                "yaw_rad",
+                                "points",
+                                "features",
+                                "filter_ms",
+                                "compensation_ms",
+                                "features_ms",
+                                "registration_ms",
+                                "outer_iterations",
+                                "inner_iterations",
+                                "correspondences",
+                                "stop_reason",
+                                "fallback",
+                                "keyframe"};
+
+}  // namespace
+
+std::string scanReportCsvRow(const ScanReport& r) {
+  const char* format = "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n";
+  const auto print = [&](char* buffer, std::size_t size) {
+    return std::snprintf(buffer, size, format, static_cast<long long>(r.timestamp_us), r.pose.x_m,
+                         r.pose.y_m, r.pose.yaw_rad, r.points, r.features, r.filter_ms,
+                         r.compensation_ms, r.features_ms, r.registration_ms, r.outer_iterations,
+                         r.inner_iterations, r.correspondences, stopReasonName(r.reason).c_str(),
+                         r.fallback ? 1 : 0, r.keyframe ? 1 : 0);
+  };
+  std::string row(static_cast<std::size_t>(print(nullptr, 0)) + 1, '\0');
+  print(row.data(), row.size());
+  row.pop_back();  // the terminating NUL
+  return row;
+}
+
+ScanReportCsvWriter::ScanReportCsvWriter(const std::string& path)
+    : file_(path), out_(file_.tempPath()) {
+  if (!out_) throw Error(path, "cannot create file");
+  for (std::size_t i = 0; i < std::size(kColumns); ++i) out_ << (i ? "," : "") << kColumns[i];
+  out_ << '\n';
+}
+
+void ScanReportCsvWriter::write(const ScanReport& report) {
+  out_ << scanReportCsvRow(report) << std::flush;
+}
+
+void ScanReportCsvWriter::commit() {
+  out_.close();
+  if (!out_) throw Error(file_.finalPath(), "write failed (disk full?)");
+  file_.commit();
+}
+
+std::vector<ScanReport> readScanReports(const std::string& path) {
+  const auto lines = detail::readLines(path, "per-scan CSV");
+  if (lines.empty()) throw Error(path, "empty CSV file (expected a header line)");
+  std::map<std::string, std::size_t> column;
+  const auto header = detail::splitFields(lines[0], ',');
+  for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  for (const char* name : kColumns)
+    if (!column.count(name)) detail::failAt(path, 0, std::string("no column '") + name + "'");
+  std::vector<ScanReport> reports;
+  for (std::size_t n = 1; n < lines.size(); ++n) {
+    if (lines[n].empty()) continue;
+    const auto f = detail::splitFields(lines[n], ',');
+    if (f.size() != header.size())
+      detail::failAt(path, n,
+                     "expected " + std::to_string(header.size()) + " fields, found " +
+                         std::to_string(f.size()));
+    const auto number = [&](const char* name) {
+      double v = 0;
+      if (!detail::parseFiniteDouble(f[column[name]], v))
+        detail::failAt(path, n, "'" + f[column[name]] + "' in column " + name + " is not a number");
+      return v;
+    };
+    const auto whole = [&](const char* name) {
+      std::int64_t v = 0;
+      if (!detail::parseInt64(f[column[name]], v))
+        detail::failAt(path, n,
+                       "'" + f[column[name]] + "' in column " + name + " is not a whole number");
+      return v;
+    };
+    ScanReport r;
+    r.timestamp_us = whole("timestamp_us");
+    r.pose = {number("x_m"), number("y_m"), number("yaw_rad")};
+    r.points = static_cast<int>(whole("points"));
+    r.features = static_cast<int>(whole("features"));
+    r.filter_ms = number("filter_ms");
+    r.compensation_ms = number("compensation_ms");
+    r.features_ms = number("features_ms");
+    r.registration_ms = number("registration_ms");
+    r.outer_iterations = static_cast<int>(whole("outer_iterations"));
+    r.inner_iterations = static_cast<int>(whole("inner_iterations"));
+    r.correspondences = static_cast<int>(whole("correspondences"));
+    try {
+      r.reason = stopReasonFromName(f[column["stop_reason"]]);
+    } catch (const Error& e) {
+      detail::failAt(path, n, e.what());
+    }
+    r.fallback = whole("fallback") != 0;
+    r.keyframe = whole("keyframe") != 0;
+    reports.push_back(r);
+  }
+  return reports;
+}
+
+}  // namespace cfear

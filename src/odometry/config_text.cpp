@@ -1,0 +1,182 @@
+#include "cfear/odometry/config_text.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "cfear/error.h"
+#include "io/text_fields.h"
+
+namespace cfear {
+
+namespace {
+
+struct Field {
+  std::string key;
+  std::function<std::string(const OdometryConfig&)> get;
+  std::function<void(OdometryConfig&, const std::string&)> set;
+};
+
+// The shortest text that reads back as the same double.
+std::string exactText(double v) {
+  char text[32];
+  for (const int digits : {15, 16, 17}) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return text;
+}
+
+template <typename Access>
+Field number(const std::string& key, Access access) {
+  return {key, [=](const OdometryConfig& c) { return exactText(access(c)); },
+          [=](OdometryConfig& c, const std::string& v) {
+            double x = 0;
+            if (!detail::parseFiniteDouble(v, x))
+              throw Error("", key + " needs a number, got '" + v + "'");
+            access(c) = x;
+          }};
+}
+template <typename Access>
+Field count(const std::string& key, Access access) {
+  return {key, [=](const OdometryConfig& c) { return std::to_string(access(c)); },
+          [=](OdometryConfig& c, const std::string& v) {
+            std::int64_t x = 0;
+            if (!detail::parseInt64(v, x) || x < 0 || x > 1000000)
+              throw Error("", key + " needs a whole number >= 0, got '" + v + "'");
+            access(c) = static_cast<int>(x);
+          }};
+}
+template <typename Access>
+Field flag(const std::string& key, Access access) {
+  return {key, [=](const OdometryConfig& c) { return std::string(access(c) ? "true" : "false"); },
+          [=](OdometryConfig& c, const std::string& v) {
+            if (v == "true" || v == "1" || v == "on")
+              access(c) = true;
+            else if (v == "false" || v == "0" || v == "off")
+              access(c) = false;
+            else
+              throw Error("", key + " needs true or false, got '" + v + "'");
+          }};
+}
+
+// A member of either constness: the same accessor reads and writes it.
+#define CFEAR_MEMBER(path) \
+  [](auto& c) -> auto& { return c.path; }
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> kFields = {
+      {"preset", [](const OdometryConfig& c) { return c.preset; },
+       [](OdometryConfig& c, const std::string& v) { c.preset = v; }},
+      count("k", CFEAR_MEMBER(filter.k)),
+      number("z_min", CFEAR_MEMBER(filter.z_min)),
+      number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m)),
+      flag("motion_compensation", CFEAR_MEMBER(motion_compensation)),
+      number("grid_resolution_m", CFEAR_MEMBER(features.resolution_m)),
+      count("min_points_per_cell", CFEAR_MEMBER(features.min_points)),
+      flag("intensity_weighting", CFEAR_MEMBER(features.intensity_weighting)),
+      {"cost", [](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
+       [](OdometryConfig& c, const std::string& v) { c.registration.cost = costTypeFromName(v); }},
+      {"loss", [](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
+       [](OdometryConfig& c, const std::string& v) { c.registration.loss = lossTypeFromName(v); }},
+      number("loss_scale", CFEAR_MEMBER(registration.loss_scale)),
+      flag("coarse_to_fine", CFEAR_MEMBER(registration.coarse_to_fine)),
+      flag("similarity_weights", CFEAR_MEMBER(registration.similarity_weights)),
+      number("regularization", CFEAR_MEMBER(registration.regularization)),
+      number("normal_gate_deg", CFEAR_MEMBER(registration.normal_gate_deg)),
+      number("first_radius_m", CFEAR_MEMBER(registration.first_radius_m)),
+      number("radius_m", CFEAR_MEMBER(registration.radius_m)),
+      number("fine_radius_m", CFEAR_MEMBER(registration.fine_radius_m)),
+      count("max_outer_iterations", CFEAR_MEMBER(registration.max_outer)),
+      count("max_inner_iterations", CFEAR_MEMBER(registration.max_inner)),
+      count("min_correspondences", CFEAR_MEMBER(registration.min_correspondences)),
+      number("min_normal_spread", CFEAR_MEMBER(registration.min_normal_spread)),
+      count("keyframes", CFEAR_MEMBER(keyframes)),
+      number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m)),
+      number("keyframe_angle_deg", CFEAR_MEMBER(keyframe_angle_deg)),
+      number("max_speed_mps", CFEAR_MEMBER(max_speed_mps)),
+      number("max_acceleration_mps2", CFEAR_MEMBER(max_acceleration_mps2)),
+  };
+  return kFields;
+}
+
+#undef CFEAR_MEMBER
+
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+std::vector<std::string> configKeys() {
+  std::vector<std::string> keys;
+  for (const Field& f : fields()) keys.push_back(f.key);
+  return keys;
+}
+
+std::vector<std::string> setConfigValue(OdometryConfig& config, const std::string& key,
+                                        const std::string& value) {
+  for (const Field& f : fields()) {
+    if (f.key != key) continue;
+    f.set(config, value);
+    if (config.keyframes < 1) throw Error("", "keyframes must be at least 1");
+    if (config.filter.k < 1) throw Error("", "k must be at least 1");
+    if (!(config.features.resolution_m > 0)) throw Error("", "grid_resolution_m must be positive");
+    return {};
+  }
+  throw Error("", "unknown parameter '" + key + "'");
+}
+
+std::string configToText(const OdometryConfig& config) {
+  std::string text;
+  for (const Field& f : fields()) text += f.key + " = " + f.get(config) + "\n";
+  return text;
+}
+
+std::vector<std::string> applyConfigText(const std::string& text, const std::string& source,
+                                         OdometryConfig& config) {
+  std::vector<std::string> notices;
+  std::istringstream in(text);
+  std::string line;
+  for (std::size_t n = 0; std::getline(in, line); ++n) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line = line.substr(0, hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) detail::failAt(source, n, "expected 'key = value'");
+    try {
+      for (const auto& notice :
+           setConfigValue(config, trimmed(line.substr(0, eq)), trimmed(line.substr(eq + 1))))
+        notices.push_back(source + ":" + std::to_string(n + 1) + ": " + notice);
+    } catch (const Error& e) {
+      detail::failAt(source, n, e.what());
+    }
+  }
+  return notices;
+}
+
+OdometryConfig layeredConfig(const ConfigSources& sources, std::vector<std::string>* notices) {
+  OdometryConfig config = presetConfig(sources.preset, sources.dataset);
+  std::vector<std::string> said;
+  if (!sources.config_file.empty()) {
+    std::ifstream in(sources.config_file);
+    if (!in) throw Error(sources.config_file, "cannot open configuration file");
+    std::stringstream text;
+    text << in.rdbuf();
+    for (auto& n : applyConfigText(text.str(), sources.config_file, config)) said.push_back(n);
+  }
+  std::stringstream list(sources.overrides);
+  for (std::string item; std::getline(list, item, ',');) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw Error("", "--set needs key=value, got '" + item + "'");
+    for (auto& n : setConfigValue(config, item.substr(0, eq), item.substr(eq + 1)))
+      said.push_back("--set: " + n);
+  }
+  if (notices) *notices = said;
+  return config;
+}
+
+}  // namespace cfear

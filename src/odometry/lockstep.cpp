@@ -1,0 +1,47 @@
+#include "cfear/odometry/lockstep.h"
+
+#include <chrono>
+#include <future>
+
+namespace cfear {
+
+std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
+                        const std::vector<LockstepRun*>& runs, const LockstepHooks& hooks) {
+  for (LockstepRun* run : runs) {
+    run->ms_per_scan.clear();
+    run->reports.clear();
+    run->fallbacks = 0;
+    run->error.clear();
+    run->failure = nullptr;
+  }
+  if (scans == 0) return 0;
+  std::future<PolarScan> next = std::async(std::launch::async, [&] { return sequence.read(0); });
+  std::size_t done = 0;
+  for (std::size_t i = 0; i < scans; ++i) {
+    if (hooks.should_stop && hooks.should_stop()) break;
+    const PolarScan scan = next.get();
+    if (i + 1 < scans)
+      next = std::async(std::launch::async, [&, i] { return sequence.read(i + 1); });
+    for (LockstepRun* run : runs) {
+      if (run->failure) continue;
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        const ScanReport r = run->odometry->process(scan);
+        run->ms_per_scan.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        run->reports.push_back(r);
+        run->fallbacks += r.fallback;
+      } catch (const std::exception& e) {
+        run->error = "stopped at scan " + std::to_string(i) + ": " + e.what();
+        run->failure = std::current_exception();
+      }
+    }
+    ++done;
+    if (hooks.after_scan) hooks.after_scan(i, scan);
+  }
+  if (next.valid()) next.wait();
+  return done;
+}
+
+}  // namespace cfear

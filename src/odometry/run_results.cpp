@@ -1,0 +1,51 @@
+#include "cfear/odometry/run_results.h"
+
+#include <cstdio>
+#include <ostream>
+
+#include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
+#include "cfear/io/trajectory_io.h"
+#include "cfear/odometry/config_text.h"
+
+namespace cfear {
+
+std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
+                                           const RunResults& r) {
+  if (r.file_stamps_us.size() != r.estimate.size())
+    throw Error(folder.string(), "one file stamp per pose is needed for the Boreas format");
+  writeTrajectory((folder / "trajectory_kitti.txt").string(), r.estimate, TrajectoryFormat::kKitti);
+  writeTrajectory((folder / "trajectory.tum").string(), r.estimate, TrajectoryFormat::kTum);
+  Trajectory boreas = r.estimate;  // the Boreas benchmark names scans by their file stamps
+  for (std::size_t i = 0; i < boreas.size(); ++i) boreas[i].timestamp_us = r.file_stamps_us[i];
+  writeTrajectory((folder / (r.name + ".txt")).string(), boreas, TrajectoryFormat::kBoreas);
+  writeTextFileAtomically((folder / "config.txt").string(), [&](std::ostream& o) {
+    o << "# cfear_odometry configuration (read back with --config)\n" << configToText(r.config);
+  });
+  if (!r.ground_truth) return std::nullopt;
+  writeTrajectory((folder / "ground_truth_kitti.txt").string(), *r.ground_truth,
+                  TrajectoryFormat::kKitti);
+  const DriftResult drift = kittiDrift(*r.ground_truth, r.estimate);
+  writeTextFileAtomically((folder / "drift.txt").string(), [&](std::ostream& o) {
+    o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m "
+      << drift.rotation_deg_per_100m << "\nsegments " << drift.segments.size() << "\n";
+  });
+  return drift;
+}
+
+std::string driftLine(const std::optional<DriftResult>& drift, const RunResults& r) {
+  if (!drift) return "no ground truth";
+  char text[256];
+  if (drift->segments.empty())
+    std::snprintf(text, sizeof text,
+                  "no drift: the ground-truth path (%.1f m) is shorter than 100 m",
+                  pathLength_m(*r.ground_truth));
+  else
+    std::snprintf(text, sizeof text,
+                  "drift %.2f %% / %.2f deg/100m over %zu segments (KITTI, 100-800 m, every 10th "
+                  "frame)",
+                  drift->translation_percent, drift->rotation_deg_per_100m, drift->segments.size());
+  return text;
+}
+
+}  // namespace cfear
