@@ -16,9 +16,6 @@ function(cfear_test name)
   target_compile_definitions(${name} PRIVATE
     CFEAR_SHARED_DATA_DIR="${CFEAR_SHARED_DATA_DIR}"
     CFEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(CFEAR_BUILD_TOOLS)
-    target_compile_definitions(${name} PRIVATE CFEAR_TOOLS_DIR="${PROJECT_BINARY_DIR}/tools")
-  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 

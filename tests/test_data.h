@@ -44,6 +44,7 @@ struct TempFolder {
   std::string str() const { return path.string(); }
 };
 
+#ifdef CFEAR_TOOLS_DIR  // defined for tests built with the tools (tests/tools)
 // Runs one of the built tools with `args` (and, with no_display, without DISPLAY), capturing
 // its exit code, standard output and standard error.
 struct ToolResult {
@@ -64,6 +65,7 @@ inline ToolResult runTool(const std::string& tool, const std::string& args,
   };
   return {WEXITSTATUS(status), slurp(o), slurp(e)};
 }
+#endif
 
 }  // namespace cfear::test
 

@@ -9,7 +9,7 @@ void GridFeatureExtractor::extract(const RadarPoints& points, const SurfaceFeatu
                                    std::vector<SurfaceFeature>& features,
                                    const Eigen::Vector2d& sensor) {
   features.clear();
-  const double r = params.resolution_m;
+  const double r = params.grid_resolution_m;
   // 1. Voxel-grid centroids (unweighted, as pcl::VoxelGrid computes them): sort the finite
   //    points by cell and average each run.
   keyed_.clear();

@@ -7,7 +7,7 @@ namespace cfear {
 
 bool SurfaceFeatureAccumulator::evaluate(const SurfaceFeatureParams& params,
                                          const Eigen::Vector2d& sensor, SurfaceFeature& out) const {
-  if (static_cast<int>(points_.size()) < params.min_points) return false;
+  if (static_cast<int>(points_.size()) < params.min_points_per_cell) return false;
   double weight_sum = 0, intensity_sum = 0;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const auto& p : points_) {

@@ -66,17 +66,26 @@ Field flag(const std::string& key, Access access) {
 #define CFEAR_MEMBER(path) \
   [](auto& c) -> auto& { return c.path; }
 
+// One key per member of OdometryConfig and its parts, named as the member is (the parts' member
+// names do not collide, so the keys are flat).
 const std::vector<Field>& fields() {
   static const std::vector<Field> kFields = {
       {"preset", [](const OdometryConfig& c) { return c.preset; },
        [](OdometryConfig& c, const std::string& v) { c.preset = v; }},
+      // KStrongestParams (docs/method.md, step 1)
       count("k", CFEAR_MEMBER(filter.k)),
       number("z_min", CFEAR_MEMBER(filter.z_min)),
       number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m)),
+      // docs/method.md, step 2
       flag("motion_compensation", CFEAR_MEMBER(motion_compensation)),
-      number("grid_resolution_m", CFEAR_MEMBER(features.resolution_m)),
-      count("min_points_per_cell", CFEAR_MEMBER(features.min_points)),
+      // SurfaceFeatureParams (docs/method.md, step 3)
+      number("grid_resolution_m", CFEAR_MEMBER(features.grid_resolution_m)),
+      count("min_points_per_cell", CFEAR_MEMBER(features.min_points_per_cell)),
       flag("intensity_weighting", CFEAR_MEMBER(features.intensity_weighting)),
+      number("intensity_offset", CFEAR_MEMBER(features.intensity_offset)),
+      number("max_condition", CFEAR_MEMBER(features.max_condition)),
+      number("min_eigen_product", CFEAR_MEMBER(features.min_eigen_product)),
+      // RegistrationParams (docs/method.md, step 4)
       {"cost", [](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
        [](OdometryConfig& c, const std::string& v) { c.registration.cost = costTypeFromName(v); }},
       {"loss", [](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
@@ -89,11 +98,16 @@ const std::vector<Field>& fields() {
       number("first_radius_m", CFEAR_MEMBER(registration.first_radius_m)),
       number("radius_m", CFEAR_MEMBER(registration.radius_m)),
       number("fine_radius_m", CFEAR_MEMBER(registration.fine_radius_m)),
-      count("max_outer_iterations", CFEAR_MEMBER(registration.max_outer)),
-      count("max_inner_iterations", CFEAR_MEMBER(registration.max_inner)),
+      count("max_outer_iterations", CFEAR_MEMBER(registration.max_outer_iterations)),
+      count("min_outer_iterations", CFEAR_MEMBER(registration.min_outer_iterations)),
+      count("max_inner_iterations", CFEAR_MEMBER(registration.max_inner_iterations)),
+      number("relative_cost_epsilon", CFEAR_MEMBER(registration.relative_cost_epsilon)),
+      number("translation_epsilon_m", CFEAR_MEMBER(registration.translation_epsilon_m)),
+      number("rotation_epsilon_rad", CFEAR_MEMBER(registration.rotation_epsilon_rad)),
       count("min_correspondences", CFEAR_MEMBER(registration.min_correspondences)),
       number("min_normal_spread", CFEAR_MEMBER(registration.min_normal_spread)),
-      count("keyframes", CFEAR_MEMBER(keyframes)),
+      // docs/method.md, steps 5 and 6
+      count("max_keyframes", CFEAR_MEMBER(max_keyframes)),
       number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m)),
       number("keyframe_angle_deg", CFEAR_MEMBER(keyframe_angle_deg)),
       number("max_speed_mps", CFEAR_MEMBER(max_speed_mps)),
@@ -101,6 +115,13 @@ const std::vector<Field>& fields() {
   };
   return kFields;
 }
+
+// Keys of earlier versions, still read from old config.txt files.
+struct Deprecated {
+  const char* old_key;
+  const char* key;
+};
+constexpr Deprecated kDeprecated[] = {{"keyframes", "max_keyframes"}};
 
 #undef CFEAR_MEMBER
 
@@ -117,15 +138,23 @@ std::vector<std::string> configKeys() {
   return keys;
 }
 
-std::vector<std::string> setConfigValue(OdometryConfig& config, const std::string& key,
+std::vector<std::string> setConfigValue(OdometryConfig& config, const std::string& given_key,
                                         const std::string& value) {
+  std::string key = given_key;
+  std::vector<std::string> notices;
+  for (const Deprecated& d : kDeprecated)
+    if (key == d.old_key) {
+      key = d.key;
+      notices.push_back("warning: '" + given_key + "' is deprecated, use '" + key + "'");
+    }
   for (const Field& f : fields()) {
     if (f.key != key) continue;
     f.set(config, value);
-    if (config.keyframes < 1) throw Error("", "keyframes must be at least 1");
+    if (config.max_keyframes < 1) throw Error("", "max_keyframes must be at least 1");
     if (config.filter.k < 1) throw Error("", "k must be at least 1");
-    if (!(config.features.resolution_m > 0)) throw Error("", "grid_resolution_m must be positive");
-    return {};
+    if (!(config.features.grid_resolution_m > 0))
+      throw Error("", "grid_resolution_m must be positive");
+    return notices;
   }
   throw Error("", "unknown parameter '" + key + "'");
 }

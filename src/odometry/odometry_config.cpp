@@ -17,23 +17,23 @@ OdometryConfig presetConfig(const std::string& name, DatasetKind dataset) {
   if (name == "cfear-1" || name == "cfear-2") {
     c.filter.k = 12;
     c.filter.z_min = dataset == DatasetKind::kMulran ? 70 : 60;
-    c.features.resolution_m = 3.5;
+    c.features.grid_resolution_m = 3.5;
     c.features.intensity_weighting = false;
-    c.keyframes = name == "cfear-1" ? 1 : 3;
+    c.max_keyframes = name == "cfear-1" ? 1 : 3;
     r.cost = CostType::kP2L;
     r.regularization = 1.0;
   } else if (name == "cfear-3") {
     c.filter.k = 40;
     c.filter.z_min = 60;
-    c.features.resolution_m = 3.0;
-    c.keyframes = 4;
+    c.features.grid_resolution_m = 3.0;
+    c.max_keyframes = 4;
     r.cost = CostType::kP2P;
     r.regularization = 1.0;
   } else if (name == "cfear-3-p2d" || name == "cfear-ctf" || name == "cfear-ctf-s10") {
     c.filter.k = 12;
     c.filter.z_min = 60;
-    c.features.resolution_m = 3.0;
-    c.keyframes = name == "cfear-ctf-s10" ? 10 : 4;
+    c.features.grid_resolution_m = 3.0;
+    c.max_keyframes = name == "cfear-ctf-s10" ? 10 : 4;
     r.cost = CostType::kP2D;
     r.coarse_to_fine = name != "cfear-3-p2d";
     r.regularization = dataset == DatasetKind::kBoreas ? 1.0 : 0.1;

@@ -109,7 +109,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
                  std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
     matcher_->addKeyframe(current, pose);
-    if (static_cast<int>(matcher_->keyframeCount()) > config_.keyframes)
+    if (static_cast<int>(matcher_->keyframeCount()) > config_.max_keyframes)
       matcher_->removeOldestKeyframe();
     last_keyframe_ = pose;
     report.keyframe = true;

@@ -6,13 +6,13 @@
 namespace cfear {
 
 LmOutcome levenbergMarquardt(const std::vector<ResidualTerm>& terms, CostType cost,
-                             const RobustLoss& loss, int max_inner, double relative_cost_epsilon,
-                             Eigen::Vector3d& x) {
+                             const RobustLoss& loss, int max_iterations,
+                             double relative_cost_epsilon, Eigen::Vector3d& x) {
   LmOutcome out;
   Eigen::Vector3d g;
   out.cost = evaluateCost(terms, cost, loss, x, &out.hessian, &g);
   double lambda = 1e-4;
-  for (int inner = 0; inner < max_inner; ++inner) {
+  for (int inner = 0; inner < max_iterations; ++inner) {
     ++out.iterations;
     Eigen::Matrix3d A = out.hessian;
     A.diagonal() += lambda * (out.hessian.diagonal().array() + 1e-9).matrix();

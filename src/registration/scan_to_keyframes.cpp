@@ -30,7 +30,7 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   OuterConvergence convergence(params);
   result.reason = StopReason::kIterationLimit;
-  for (int outer = 0; outer < params.max_outer; ++outer) {
+  for (int outer = 0; outer < params.max_outer_iterations; ++outer) {
     const OuterStage stage = outerStage(outer, params);
     associate(source, keyframes, targets, x, stage.radius_m, params, association);
     result.correspondences = static_cast<int>(association.terms.size());
@@ -46,7 +46,7 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
     const Eigen::Vector3d x_start = x;
     const LmOutcome lm =
         levenbergMarquardt(association.terms, params.cost, {stage.loss, params.loss_scale},
-                           params.max_inner, params.relative_cost_epsilon, x);
+                           params.max_inner_iterations, params.relative_cost_epsilon, x);
     result.inner_iterations += lm.iterations;
     hessian = lm.hessian;
     result.outer_iterations = outer + 1;

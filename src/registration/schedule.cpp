@@ -14,7 +14,8 @@ OuterStage outerStage(int outer, const RegistrationParams& params) {
 }
 
 int minOuterIterations(const RegistrationParams& params) {
-  return params.coarse_to_fine ? std::max(3, params.min_outer) : params.min_outer;
+  return params.coarse_to_fine ? std::max(3, params.min_outer_iterations)
+                               : params.min_outer_iterations;
 }
 
 }  // namespace cfear

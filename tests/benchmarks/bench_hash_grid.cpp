@@ -2,7 +2,7 @@
 // ~200 feature-like points (every 24th), the registration's two target sizes:
 //   build/<method>/<set>  building the search structure
 //   query/<method>/<set>  200 "nearest within 2 m" queries, as the registration's association
-//                         asks them (cfear_method.md step 4): target points moved by a small motion
+//                         asks them (docs/method.md, step 4): target points moved by a small motion
 // Single thread. A ratio table (time / HashGridSearch time) follows the usual output. Run:
 //   build/tests/benchmarks/bench_hash_grid --benchmark_repetitions=10
 //       --benchmark_report_aggregates_only=true   (one command line)

@@ -73,7 +73,7 @@ double meanNearestDistance(const std::vector<Eigen::Vector2d>& target,
   return sum / source.size();
 }
 
-// data_formats.md: "verify the sign convention against the 11 real frames". The relative
+// docs/datasets.md, "Ground truth": the sign convention checked on the 11 real frames. The relative
 // motion T_{i-1}^-1 T_i must carry scan i's points onto scan i-1's; the inverse motion and a
 // y-mirrored motion (x, -y, -yaw) must fit clearly worse.
 TEST(OxfordSequence, GroundTruthSignConventionFitsTheScans) {

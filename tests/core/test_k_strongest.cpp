@@ -60,7 +60,7 @@ TEST_F(RealOxfordScans, KeepsTheKStrongestBinsOfEveryAzimuth) {
   }
   const double mean = total / sequence_->size();
   std::printf("mean filtered points per real Oxford scan (k=12, z_min=60): %.1f\n", mean);
-  // cfear_method.md: a typical Oxford scan keeps about 4,500-4,800 points.
+  // docs/method.md: a typical Oxford scan keeps about 4,500-4,800 points.
   EXPECT_GT(mean, 4400);
   EXPECT_LT(mean, 4800);
 }

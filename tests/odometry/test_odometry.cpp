@@ -116,7 +116,7 @@ TEST(Odometry, RejectsNonIncreasingTimestamps) {
 TEST(OdometryConfig, TextRoundTripAndErrors) {
   cfear::OdometryConfig c = cfear::presetConfig("cfear-2", cfear::DatasetKind::kMulran);
   EXPECT_EQ(c.filter.z_min, 70);
-  EXPECT_EQ(c.keyframes, 3);
+  EXPECT_EQ(c.max_keyframes, 3);
   EXPECT_EQ(c.registration.cost, cfear::CostType::kP2L);
   EXPECT_EQ(
       cfear::presetConfig("cfear-ctf", cfear::DatasetKind::kBoreas).registration.regularization,

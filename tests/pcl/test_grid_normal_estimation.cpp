@@ -118,7 +118,7 @@ TEST_F(RealScanFeatures, CountsAndBruteForceStatistics) {
   }
   const double mean = total / seq->size();
   std::printf("mean surface points per real Oxford scan (k=12, z_min=60, r=3): %.1f\n", mean);
-  // cfear_method.md: 160-240 features on a typical Oxford scan.
+  // docs/method.md: 160-240 features on a typical Oxford scan.
   EXPECT_GT(mean, 150);
   EXPECT_LT(mean, 260);
 }

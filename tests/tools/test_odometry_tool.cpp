@@ -46,7 +46,7 @@ TEST(OdometryTool, RealOxfordScans) {
   std::ifstream config(out / "config.txt");
   std::string text((std::istreambuf_iterator<char>(config)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("preset = cfear-3-p2d"), std::string::npos);
-  EXPECT_NE(text.find("keyframes = 4"), std::string::npos);
+  EXPECT_NE(text.find("max_keyframes = 4"), std::string::npos);
   // The recorded configuration runs again and gives the same trajectory.
   const fs::path again = dir.path / "again";
   ASSERT_EQ(odometry(cfear::test::dataPath("oxford_tiny") + " --out " + again.string() +

@@ -1,5 +1,5 @@
 #pragma once
-// Sensor facts of the datasets (../shared/docs/data_formats.md, cfear_method.md).
+// Sensor facts of the datasets (docs/datasets.md, docs/method.md).
 #include <cstdint>
 
 namespace cfear {

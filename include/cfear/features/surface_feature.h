@@ -1,5 +1,5 @@
 #pragma once
-// The statistics of one oriented surface point (cfear_method.md, step 3), independent of
+// The statistics of one oriented surface point (docs/method.md, step 3), independent of
 // PCL: intensity-weighted mean and covariance of the points gathered for a grid cell, the
 // normal (eigenvector of the smallest eigenvalue, flipped towards the sensor), the validity
 // tests and the planarity.
@@ -9,8 +9,8 @@
 namespace cfear {
 
 struct SurfaceFeatureParams {
-  double resolution_m = 3.0;        // grid cell size r, also the gathering radius
-  int min_points = 6;               // a feature needs at least this many points
+  double grid_resolution_m = 3.0;   // grid cell size r, also the gathering radius
+  int min_points_per_cell = 6;      // a feature needs at least this many points
   bool intensity_weighting = true;  // w = max(I - intensity_offset, 0), else w = 1
   double intensity_offset = 60.0;   // the constant 60 of the authors' release (not z_min)
   double max_condition = 1e4;       // lambda_max / lambda_min must not exceed this

@@ -17,7 +17,7 @@ struct OdometryConfig {
   bool motion_compensation = true;
   SurfaceFeatureParams features;     // grid r, min points, intensity weights
   RegistrationParams registration;   // cost, loss, schedule, regularization
-  int keyframes = 10;                // FIFO size s ("submap size")
+  int max_keyframes = 10;            // FIFO size s ("submap size")
   double keyframe_distance_m = 1.5;  // a scan farther than this from the last keyframe ...
   double keyframe_angle_deg = 5.0;   // ... or turned more than this becomes a keyframe
   double max_speed_mps = 200.0;      // implausible results fall back to the guess

@@ -1,8 +1,8 @@
 #pragma once
 // The inner loop of the registration (docs/method.md, eq. M9): Levenberg-Marquardt on
-// x = (t_x, t_y, yaw) with the correspondences fixed. The damping grows 4x on a rejected step
-// and shrinks 3x on an accepted one; the loop ends when the relative cost decrease falls
-// below the epsilon, the step vanishes, the damping runs away or max_inner steps were tried.
+// x = (t_x, t_y, yaw) with the correspondences fixed, at most max_iterations steps. The damping
+// grows 4x on a rejected step and shrinks 3x on an accepted one; the loop ends when the relative
+// cost decrease falls below the epsilon, the step vanishes or the damping runs away.
 #include <Eigen/Core>
 #include <vector>
 
@@ -18,7 +18,7 @@ struct LmOutcome {
 
 // Moves x to the minimum it reaches.
 LmOutcome levenbergMarquardt(const std::vector<ResidualTerm>& terms, CostType cost,
-                             const RobustLoss& loss, int max_inner, double relative_cost_epsilon,
-                             Eigen::Vector3d& x);
+                             const RobustLoss& loss, int max_iterations,
+                             double relative_cost_epsilon, Eigen::Vector3d& x);
 
 }  // namespace cfear

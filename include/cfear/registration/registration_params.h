@@ -36,9 +36,9 @@ struct RegistrationParams {
   double first_radius_m = 4.0;     // association radius of the first outer iteration
   double radius_m = 2.0;           // afterwards
   double fine_radius_m = 1.5;      // coarse-to-fine: once the Cauchy loss is on
-  int max_outer = 8;
-  int min_outer = 2;  // coarse-to-fine forces at least 3
-  int max_inner = 20;
+  int max_outer_iterations = 8;
+  int min_outer_iterations = 2;  // coarse-to-fine forces at least 3
+  int max_inner_iterations = 20;
   double relative_cost_epsilon = 1e-5;
   double translation_epsilon_m = 1e-4;  // outer loop: stop when the estimate moves less
   double rotation_epsilon_rad = 1e-5;

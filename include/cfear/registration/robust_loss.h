@@ -1,5 +1,5 @@
 #pragma once
-// The robust losses L of the seed paper's eq. (1) (docs/method.md, eq. M7), on the squared
+// The robust losses L of the 2024 paper's eq. (1) (docs/method.md, eq. M7), on the squared
 // residual s: Huber(a) = s if s <= a^2, else 2 a sqrt(s) - a^2; Cauchy(c) = c^2 log(1 + s/c^2).
 // weight() is dL/ds, the iteratively reweighted least-squares weight of a residual.
 #include <cmath>

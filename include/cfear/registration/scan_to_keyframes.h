@@ -1,5 +1,5 @@
 #pragma once
-// Scan-to-multi-keyframe registration, the seed paper's eq. (1) (docs/method.md, step 4):
+// Scan-to-multi-keyframe registration, the 2024 paper's eq. (1) (docs/method.md, step 4):
 //
 //   f(x) = sum_k sum_(i,j) w_ij L(g(m_j^k, m_i^t, x)),  x = T_world_scan in SE(2),
 //

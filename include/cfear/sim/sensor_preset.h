@@ -1,6 +1,6 @@
 #pragma once
 // The radars the simulator imitates, with the facts of their datasets
-// (../shared/docs/data_formats.md) and the on-disk format each is written in.
+// (docs/datasets.md) and the on-disk format each is written in.
 #include <cstdint>
 #include <string>
 #include <vector>

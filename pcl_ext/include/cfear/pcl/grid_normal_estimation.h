@@ -26,9 +26,9 @@ class GridNormalEstimation : public pcl::PCLBase<PointIn> {
   GridNormalEstimation() = default;
 
   // Grid cell size r, also the gathering radius (metres).
-  void setResolution(double r) { params_.resolution_m = r; }
-  double getResolution() const { return params_.resolution_m; }
-  void setMinPointsPerCell(int n) { params_.min_points = n; }
+  void setResolution(double r) { params_.grid_resolution_m = r; }
+  double getResolution() const { return params_.grid_resolution_m; }
+  void setMinPointsPerCell(int n) { params_.min_points_per_cell = n; }
   // Weights max(I - offset, 0) when on (needs an intensity field), 1 otherwise.
   void setIntensityWeighting(bool on) { params_.intensity_weighting = on; }
   void setParams(const SurfaceFeatureParams& params) { params_ = params; }

@@ -11,7 +11,7 @@
 // Plain clouds (PointXYZI, PointRadar, ...) get their surface points computed as
 // GridNormalEstimation computes them; PointSurface clouds are used as they are; addKeyframe()
 // registers against several targets at fixed poses (the scan-to-multi-keyframe problem of the
-// seed paper's eq. (1), docs/method.md step 4). Base settings map as follows:
+// 2024 paper's eq. (1), docs/method.md, step 4). Base settings map as follows:
 //   setMaximumIterations        outer (re-association) iterations, default 8
 //   setMaxCorrespondenceDistance association radius after the first iteration; the whole
 //                               radius schedule scales with it (first 2x, fine 0.75x)

@@ -16,7 +16,7 @@ struct EIGEN_ALIGN16 PointRadar {
   PCL_MAKE_ALIGNED_OPERATOR_NEW
 };
 
-// An oriented surface point, CFEAR's feature (cfear_method.md, step 3): the weighted mean
+// An oriented surface point, CFEAR's feature (docs/method.md, step 3): the weighted mean
 // of the filtered points in a grid cell, the normal (eigenvector of the smallest
 // eigenvalue, towards the sensor), the 2x2 sample covariance (row-major), the number of
 // points, the planarity log(1 + cond / 2), and the mean intensity of its points.

@@ -85,7 +85,7 @@ void PointToDistributionRegistration<PointSource, PointTarget>::setRegistrationP
     const RegistrationParams& params) {
   params_ = params;
   // The settings PCL users already call are the base class's members; keep them the truth.
-  max_iterations_ = params.max_outer;
+  max_iterations_ = params.max_outer_iterations;
   corr_dist_threshold_ = params.radius_m;
   euclidean_fitness_epsilon_ = params.relative_cost_epsilon;
   transformation_epsilon_ = params.translation_epsilon_m * params.translation_epsilon_m;
@@ -95,7 +95,7 @@ template <typename PointSource, typename PointTarget>
 RegistrationParams
 PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams() const {
   RegistrationParams p = params_;
-  p.max_outer = max_iterations_;
+  p.max_outer_iterations = max_iterations_;
   // setMaxCorrespondenceDistance scales the whole radius schedule (4 / 2 / 1.5 m at 2 m).
   const double scale = corr_dist_threshold_ / params_.radius_m;
   p.radius_m = corr_dist_threshold_;
