@@ -71,6 +71,7 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   // that works.
   const Se2 previous = last_pose_;
   const Se2 guess = previous * velocity_.scaled(dt);
+  report.guess = guess;
   t0 = Clock::now();
   const MatchResult r = matcher_->match(current, guess);
   report.registration_ms = msSince(t0);

@@ -109,7 +109,9 @@ void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std
   if (gt && !gt->empty()) {
     const auto [x, y] = columns(*gt);
     keep.push_back(table({{"x", x}, {"ground truth", y}}));
-    c.line(keep.back(), 0, 1, kGroundTruthRgb, 3.0f);
+    // A wide band under the estimate: a perfect estimate still shows the ground truth on
+    // both sides of its line.
+    c.line(keep.back(), 0, 1, kGroundTruthRgb, 7.0f);
   }
   const auto [ex, ey] = columns(est);
   keep.push_back(table({{"x", ex}, {"estimate", ey}}));

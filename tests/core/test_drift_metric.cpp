@@ -42,7 +42,8 @@ INSTANTIATE_TEST_SUITE_P(
     ThreeDatasets, AuthorsEvaluation,
     ::testing::Values(Oracle{"oxford", 1.17769, 0.43857, 48.06191, 0.04878, 0.67538},
                       Oracle{"mulran", 0.96944, 0.40891, 6.60255, 0.05766, 0.76448},
-                      Oracle{"boreas", 0.79502, 0.34901, 158.41470, 0.08449, 0.77505}));
+                      Oracle{"boreas", 0.79502, 0.34901, 158.41470, 0.08449, 0.77505}),
+    [](const auto& info) { return std::string(info.param.dataset); });
 
 TEST(DriftMetric, KnownAnswers) {
   // A straight 1 km drive sampled every 0.1 m; the estimate is 1 % too long: 1 % drift. (A

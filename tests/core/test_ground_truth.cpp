@@ -213,6 +213,55 @@ TEST(BoreasGroundTruth, PlanarTrajectoryOfTheRealSequence) {
   EXPECT_NEAR(cfear::pathLength_m(poses), enu_length, 0.01 * enu_length);
 }
 
+// pyboreas' convention, written out as pyboreas writes it (utils.py): C_enu_sensor =
+// roll(r) @ pitch(p) @ yaw(y) with its passive elementary rotations.
+static Eigen::Matrix3d pyboreasRotation(double y, double p, double r) {
+  Eigen::Matrix3d roll, pitch, yaw;
+  roll << 1, 0, 0, 0, std::cos(r), std::sin(r), 0, -std::sin(r), std::cos(r);
+  pitch << std::cos(p), 0, -std::sin(p), 0, 1, 0, std::sin(p), 0, std::cos(p);
+  yaw << std::cos(y), std::sin(y), 0, -std::sin(y), std::cos(y), 0, 0, 0, 1;
+  return roll * pitch * yaw;
+}
+
+// Known headings on an upright radar (roll = pitch = 0): pyboreas' rotation is then Rz(-h),
+// so the radar's yaw in ENU is -heading and the relative planar poses are
+// yaw_k = -(h_k - h_0), t_k = Rz(h_0) (e_k - e_0, n_k - n_0). With roll and pitch the
+// rotation must equal pyboreas' product too.
+TEST(BoreasGroundTruth, KnownHeadingsFollowPyboreasConvention) {
+  std::vector<cfear::BoreasPoseRow> rows;
+  const double headings[] = {0.5, 0.6, 0.9, -2.0};
+  for (int k = 0; k < 4; ++k) {
+    cfear::BoreasPoseRow r;
+    r.gps_time_us = 1000000 * (k + 1);
+    r.easting = 620000 + 3.0 * k;
+    r.northing = 4840000 - 1.5 * k * k;
+    r.altitude = 150;
+    r.heading = headings[k];
+    rows.push_back(r);
+  }
+  std::vector<std::int64_t> stamps;
+  for (const auto& r : rows) stamps.push_back(r.gps_time_us);
+  const auto poses = cfear::boreasPlanarTrajectory(rows, stamps, "known.csv");
+  ASSERT_EQ(poses.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const cfear::Se2 p = cfear::Se2::fromMatrix(poses[k].pose);
+    const double de = rows[k].easting - rows[0].easting, dn = rows[k].northing - rows[0].northing;
+    const double h0 = headings[0];
+    EXPECT_NEAR(p.x_m, std::cos(h0) * de - std::sin(h0) * dn, 1e-9) << k;
+    EXPECT_NEAR(p.y_m, std::sin(h0) * de + std::cos(h0) * dn, 1e-9) << k;
+    EXPECT_NEAR(std::remainder(p.yaw_rad + (headings[k] - h0), 2 * M_PI), 0.0, 1e-12) << k;
+  }
+  cfear::BoreasPoseRow tilted = rows[2];
+  tilted.roll = 3.1;  // the real radar hangs upside down
+  tilted.pitch = 0.04;
+  const Eigen::Matrix4d T = cfear::boreasEnuPose(tilted);
+  const Eigen::Matrix3d expected = pyboreasRotation(0.9, 0.04, 3.1);
+  const Eigen::Matrix3d got = T.topLeftCorner<3, 3>();
+  EXPECT_TRUE(got.isApprox(expected, 1e-14)) << got;
+  EXPECT_EQ(T(0, 3), tilted.easting);
+  EXPECT_EQ(T(2, 3), tilted.altitude);
+}
+
 TEST(BoreasGroundTruth, StampWithoutRowThrows) {
   REQUIRE_SHARED_DATA();
   const auto rows = cfear::readBoreasRadarPoses(kBoreasCsv);

@@ -94,7 +94,13 @@ TEST_P(RoundTrip, ReadersReturnWhatWasSimulated) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySensor, RoundTrip,
-                         ::testing::Values("oxford", "boreas", "boreas-rt", "mulran"));
+                         ::testing::Values("oxford", "boreas", "boreas-rt", "mulran"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
 
 // Side by side with the 11 real Oxford scans: the k-strongest filter keeps as many points,
 // of the same intensities, from a simulated Oxford urban scan.

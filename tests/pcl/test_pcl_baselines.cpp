@@ -50,17 +50,25 @@ PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherPa
   return e;
 }
 
+// Bounds 25 % above the errors measured at commit, which stand beside them.
 TEST(PclBaselines, IcpGicpAndNdtRecoverTheRealOxfordPairMotions) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   const cfear::test::OxfordScans data;
-  for (const auto& p : {cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2),
-                        cfear::pclSetting(PclMethod::kIcp, PclInput::kSurfacePoints, 4),
-                        cfear::pclSetting(PclMethod::kGicp, PclInput::kFilteredPoints, 2),
-                        cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 4)}) {
-    const PairError e = registerPairs(data, p);
-    EXPECT_EQ(e.failures, 0) << cfear::pclSettingText(p);
-    EXPECT_LT(e.mean_m, 0.3) << cfear::pclSettingText(p);  // the guess is 0.58 m off
-    EXPECT_LT(e.mean_deg, 0.3) << cfear::pclSettingText(p);
+  struct Case {
+    PclMatcherParams params;
+    double bound_m, bound_deg;
+  };
+  for (const Case& c : {
+           Case{cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2), 0.129, 0.123},
+           Case{cfear::pclSetting(PclMethod::kIcp, PclInput::kSurfacePoints, 4), 0.324, 0.203},
+           Case{cfear::pclSetting(PclMethod::kGicp, PclInput::kFilteredPoints, 2), 0.144, 0.129},
+           Case{cfear::pclSetting(PclMethod::kNdt, PclInput::kFilteredPoints, 4), 0.098, 0.115},
+       }) {  // measured 0.103/0.098, 0.259/0.162, 0.115/0.103, 0.078/0.092 (m/deg); guess 0.58 m
+             // off
+    const PairError e = registerPairs(data, c.params);
+    EXPECT_EQ(e.failures, 0) << cfear::pclSettingText(c.params);
+    EXPECT_LT(e.mean_m, c.bound_m) << cfear::pclSettingText(c.params);
+    EXPECT_LT(e.mean_deg, c.bound_deg) << cfear::pclSettingText(c.params);
   }
 }
 
@@ -130,7 +138,7 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
   std::printf("odometry with pcl-ndt (cell 4 m): %.3f m per pair, %d fallbacks\n", mean_m,
               fallbacks);
   EXPECT_EQ(fallbacks, 0);
-  EXPECT_LT(mean_m, 0.15);  // cfear_compare measures 0.069 m
+  EXPECT_LT(mean_m, 0.087);  // measured 0.069 m (cfear_compare's table too)
   EXPECT_THROW(cfear::RadarOdometry(pipeline, nullptr), cfear::Error);
 }
 

@@ -52,21 +52,14 @@ struct Config {
   bool ctf;
 };
 
-// Every scan's features registered to a copy moved by known transforms up to 2 m and 5
-// degrees: recovered to 1 cm and 0.05 degrees with every cost and loss.
-TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
-  const Config configs[] = {
-      {"p2p none", cfear::CostType::kP2P, cfear::LossType::kNone, false},
-      {"p2p huber", cfear::CostType::kP2P, cfear::LossType::kHuber, false},
-      {"p2p cauchy", cfear::CostType::kP2P, cfear::LossType::kCauchy, false},
-      {"p2l none", cfear::CostType::kP2L, cfear::LossType::kNone, false},
-      {"p2l huber", cfear::CostType::kP2L, cfear::LossType::kHuber, false},
-      {"p2l cauchy", cfear::CostType::kP2L, cfear::LossType::kCauchy, false},
-      {"p2d none", cfear::CostType::kP2D, cfear::LossType::kNone, false},
-      {"p2d huber", cfear::CostType::kP2D, cfear::LossType::kHuber, false},
-      {"p2d cauchy", cfear::CostType::kP2D, cfear::LossType::kCauchy, false},
-      {"p2d ctf", cfear::CostType::kP2D, cfear::LossType::kHuber, true},
-  };
+// Every scan's surface points registered, through the pcl::Registration interface from an
+// identity guess, to a copy moved by known transforms up to 2 m and 5 degrees: every cost and
+// loss recovers them to 1 cm and 0.05 degrees. (An exact copy has an exact answer for every
+// cost: what tells the costs, losses and weights apart is in tests/core/test_registration.)
+class ExactCopy : public RealOxford, public ::testing::WithParamInterface<Config> {};
+
+TEST_P(ExactCopy, RecoversKnownTransforms) {
+  const Config& c = GetParam();
   const Eigen::Matrix4f transforms[] = {planar(2.0, 0.0, 0.0), planar(0.0, -1.5, 3.0),
                                         planar(1.2, 1.2, -5.0), planar(-2.0, 0.5, 5.0)};
   double worst_t = 0, worst_r = 0;
@@ -74,32 +67,44 @@ TEST_F(RealOxford, RecoversKnownTransformsWithEveryCostAndLoss) {
     const auto source = cfear::test::surfaceCloud(*scans_, s);
     for (const auto& T : transforms) {
       const auto target = moved(*source, T);
-      for (const auto& c : configs) {
-        Registration reg;
-        cfear::RegistrationParams p;
-        p.cost = c.cost;
-        p.loss = c.loss;
-        p.coarse_to_fine = c.ctf;
-        reg.setRegistrationParams(p);
-        reg.setInputSource(source);
-        reg.setInputTarget(target);
-        Surface aligned;
-        reg.align(aligned);
-        ASSERT_TRUE(reg.hasConverged())
-            << c.name << " scan " << s << ": " << cfear::stopReasonName(reg.getStopReason());
-        const Eigen::Matrix4f E = reg.getFinalTransformation();
-        const double dt = (E.topRightCorner<2, 1>() - T.topRightCorner<2, 1>()).norm();
-        const double dr = std::abs(yawDeg(E) - yawDeg(T));
-        worst_t = std::max(worst_t, dt);
-        worst_r = std::max(worst_r, dr);
-        EXPECT_LT(dt, 0.01) << c.name << " scan " << s;
-        EXPECT_LT(dr, 0.05) << c.name << " scan " << s;
-      }
+      Registration reg;
+      cfear::RegistrationParams p;
+      p.cost = c.cost;
+      p.loss = c.loss;
+      p.coarse_to_fine = c.ctf;
+      reg.setRegistrationParams(p);
+      reg.setInputSource(source);
+      reg.setInputTarget(target);
+      Surface aligned;
+      reg.align(aligned);
+      ASSERT_TRUE(reg.hasConverged())
+          << "scan " << s << ": " << cfear::stopReasonName(reg.getStopReason());
+      const Eigen::Matrix4f E = reg.getFinalTransformation();
+      const double dt = (E.topRightCorner<2, 1>() - T.topRightCorner<2, 1>()).norm();
+      const double dr = std::abs(yawDeg(E) - yawDeg(T));
+      worst_t = std::max(worst_t, dt);
+      worst_r = std::max(worst_r, dr);
+      EXPECT_LT(dt, 0.01) << "scan " << s;
+      EXPECT_LT(dr, 0.05) << "scan " << s;
     }
   }
-  std::printf("worst error over 11 scans x 4 transforms x 10 configurations: %.5f m, %.5f deg\n",
-              worst_t, worst_r);
+  std::printf("%s: worst error over 11 scans x 4 transforms: %.5f m, %.5f deg\n", c.name, worst_t,
+              worst_r);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCostAndLoss, ExactCopy,
+    ::testing::Values(Config{"p2p_none", cfear::CostType::kP2P, cfear::LossType::kNone, false},
+                      Config{"p2p_huber", cfear::CostType::kP2P, cfear::LossType::kHuber, false},
+                      Config{"p2p_cauchy", cfear::CostType::kP2P, cfear::LossType::kCauchy, false},
+                      Config{"p2l_none", cfear::CostType::kP2L, cfear::LossType::kNone, false},
+                      Config{"p2l_huber", cfear::CostType::kP2L, cfear::LossType::kHuber, false},
+                      Config{"p2l_cauchy", cfear::CostType::kP2L, cfear::LossType::kCauchy, false},
+                      Config{"p2d_none", cfear::CostType::kP2D, cfear::LossType::kNone, false},
+                      Config{"p2d_huber", cfear::CostType::kP2D, cfear::LossType::kHuber, false},
+                      Config{"p2d_cauchy", cfear::CostType::kP2D, cfear::LossType::kCauchy, false},
+                      Config{"p2d_ctf", cfear::CostType::kP2D, cfear::LossType::kHuber, true}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // Scan i registered to scan i-1 with the CFEAR-3 P2D settings (k = 12, z_min = 60, r = 3,
 // P2D, Huber 0.1, intensity weights, lambda 0.1), motion-compensated with the previous
@@ -132,8 +137,9 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
   std::printf(
       "mean error per pair: %.3f m, %.3f deg (authors' code, 4 keyframes: 0.090 m, 0.107 deg)\n",
       sum_t / 10, sum_r / 10);
-  EXPECT_LT(sum_t / 10, 0.10);
-  EXPECT_LT(sum_r / 10, 0.15);
+  // Measured at commit: 0.080 m / 0.098 deg; bounds 25 % above.
+  EXPECT_LT(sum_t / 10, 0.100);
+  EXPECT_LT(sum_r / 10, 0.123);
 }
 
 TEST_F(RealOxford, PlainCloudsAndPclConventions) {
@@ -204,8 +210,12 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   ASSERT_TRUE(reg.hasConverged()) << cfear::stopReasonName(reg.getStopReason());
   const cfear::Se2 est = cfear::Se2::fromMatrix(reg.getFinalTransformation().cast<double>());
   const cfear::Se2 want = cfear::Se2::fromMatrix(gt[3].pose);
-  EXPECT_LT(std::hypot(est.x_m - want.x_m, est.y_m - want.y_m), 0.15);
-  EXPECT_LT(std::abs(est.yaw_rad - want.yaw_rad) * 180 / M_PI, 0.3);
+  const double error_m = std::hypot(est.x_m - want.x_m, est.y_m - want.y_m);
+  const double error_deg = std::abs(est.yaw_rad - want.yaw_rad) * 180 / M_PI;
+  std::printf("scan 3 against 3 keyframes: %.4f m, %.4f deg off the ground truth\n", error_m,
+              error_deg);
+  EXPECT_LT(error_m, 0.079);    // measured 0.063 m
+  EXPECT_LT(error_deg, 0.132);  // measured 0.105 deg
   // Matched in several keyframes: more correspondences than source features.
   EXPECT_GT(reg.getResult().correspondences, 1.5 * reg.getSourceFeatures().size());
 }

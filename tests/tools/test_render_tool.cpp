@@ -51,12 +51,19 @@ TEST(RenderTool, FiguresWithoutADisplay) {
     cv::meanStdDev(image, mean, stddev);
     EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 10.0) << name << " is blank";
   }
-  // The ground truth is drawn: hundreds of pixels in its colour (228, 26, 28), and the
-  // estimate (31, 100, 200) too.
+  // Both lines are drawn: the estimate (31, 100, 200) and the ground truth (228, 26, 28).
   const cv::Mat trajectory = cv::imread((res / "trajectory.png").string(), cv::IMREAD_COLOR);
-  EXPECT_GT(pixelsNear(trajectory, 228, 26, 28, 40),
-            150u);  // partly under the estimate, which follows it closely
+  EXPECT_GT(pixelsNear(trajectory, 228, 26, 28, 40), 300u);
   EXPECT_GT(pixelsNear(trajectory, 31, 100, 200, 40), 300u);
+  // A perfect estimate must not hide the ground truth: with the estimate replaced by the
+  // ground truth itself, the ground truth's band still shows on both sides of the line.
+  fs::copy_file(res / "ground_truth_kitti.txt", res / "trajectory_kitti.txt",
+                fs::copy_options::overwrite_existing);
+  const fs::path perfect = dir.path / "perfect";
+  ASSERT_EQ(run("cfear_render", res.string() + " --out " + perfect.string(), &err), 0) << err;
+  const cv::Mat same = cv::imread((perfect / "trajectory.png").string(), cv::IMREAD_COLOR);
+  EXPECT_GT(pixelsNear(same, 228, 26, 28, 40), 300u);
+  EXPECT_GT(pixelsNear(same, 31, 100, 200, 40), 300u);
 }
 
 TEST(RenderTool, ScanImageAndBadInput) {

@@ -9,7 +9,8 @@ namespace cfear {
 
 struct ScanReport {
   std::int64_t timestamp_us = 0;
-  Se2 pose;  // T_world_scan
+  Se2 pose;   // T_world_scan
+  Se2 guess;  // the constant-velocity guess the registration started from (docs/method.md, M14)
   int points = 0, features = 0;
   double filter_ms = 0, compensation_ms = 0, features_ms = 0, registration_ms = 0;
   int outer_iterations = 0, inner_iterations = 0, correspondences = 0;

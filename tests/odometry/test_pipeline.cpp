@@ -1,0 +1,237 @@
+// The pipeline's own rules (docs/method.md, steps 2, 5 and 6), each checked where it acts:
+// with a scripted ScanMatcher (the registration's answers chosen by the test) the
+// constant-velocity guess, the fallback to it, the plausibility check, the keyframe rule and
+// the FIFO; with CFEAR's matcher the FIFO length of every preset and the motion compensation
+// the pipeline applies to each scan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <functional>
+
+#include "cfear/error.h"
+#include "cfear/features/k_strongest.h"
+#include "cfear/features/motion_compensation.h"
+#include "cfear/odometry/radar_odometry.h"
+#include "cfear/sim/simulated_sequence.h"
+
+namespace {
+
+using cfear::Se2;
+
+// Answers match() with whatever `answer` says for each call, and records what it was given.
+class ScriptedMatcher : public cfear::ScanMatcher {
+ public:
+  std::function<cfear::MatchResult(int call, const Se2& guess)> answer;
+  std::vector<Se2> guesses, keyframe_poses;
+  std::deque<Se2> fifo;
+
+  std::string name() const override { return "scripted"; }
+  bool usesSurfacePoints() const override { return false; }
+  void addKeyframe(const cfear::MatcherScan&, const Se2& pose) override {
+    keyframe_poses.push_back(pose);
+    fifo.push_back(pose);
+  }
+  void removeOldestKeyframe() override { fifo.pop_front(); }
+  std::size_t keyframeCount() const override { return fifo.size(); }
+  cfear::MatchResult match(const cfear::MatcherScan&, const Se2& guess) override {
+    guesses.push_back(guess);
+    return answer(static_cast<int>(guesses.size()), guess);
+  }
+};
+
+cfear::MatchResult converged(const Se2& pose) {
+  cfear::MatchResult r;
+  r.converged = true;
+  r.reason = cfear::StopReason::kConverged;
+  r.pose = pose;
+  return r;
+}
+cfear::MatchResult failed() {
+  cfear::MatchResult r;
+  r.reason = cfear::StopReason::kTooFewCorrespondences;
+  return r;
+}
+
+// Short simulated scans, 0.25 s apart (their content does not matter to a scripted matcher).
+const cfear::sim::SimulatedSequence& scans() {
+  static const cfear::sim::SimulatedSequence sim([] {
+    cfear::sim::SimulationParams p;
+    p.length_m = 100;
+    p.max_scans = 12;
+    return p;
+  }());
+  return sim;
+}
+
+struct PipelineRun {
+  ScriptedMatcher* matcher;
+  std::unique_ptr<cfear::RadarOdometry> odometry;
+  std::vector<cfear::ScanReport> reports;
+};
+PipelineRun run(std::function<cfear::MatchResult(int, const Se2&)> answer, int max_keyframes = 10,
+                std::size_t n = 12) {
+  auto matcher = std::make_unique<ScriptedMatcher>();
+  matcher->answer = std::move(answer);
+  PipelineRun r{matcher.get(), nullptr, {}};
+  cfear::OdometryConfig config = cfear::presetConfig("cfear-ctf-s10");
+  config.max_keyframes = max_keyframes;
+  r.odometry = std::make_unique<cfear::RadarOdometry>(config, std::move(matcher));
+  for (std::size_t i = 0; i < n; ++i) r.reports.push_back(r.odometry->process(scans().read(i)));
+  return r;
+}
+
+void expectPose(const Se2& a, const Se2& b, const std::string& what) {
+  EXPECT_NEAR(a.x_m, b.x_m, 1e-12) << what;
+  EXPECT_NEAR(a.y_m, b.y_m, 1e-12) << what;
+  EXPECT_NEAR(a.yaw_rad, b.yaw_rad, 1e-12) << what;
+}
+
+// After one registered step the registration fails on every scan: each pose is then the
+// previous one moved by the last velocity times the interval (eq. M14), the heading
+// included, and it is what the next registration was given as its guess.
+TEST(Pipeline, FallbackPoseIsThePreviousPoseMovedAtTheLastVelocity) {
+  const Se2 step{1.2, 0.05, 0.03};
+  const PipelineRun r =
+      run([&](int call, const Se2&) { return call == 1 ? converged(step) : failed(); });
+  Se2 expected = step;
+  for (std::size_t i = 2; i < r.reports.size(); ++i) {
+    expected = expected * step;  // scans are exactly 0.25 s apart: v * dt = step
+    expectPose(r.reports[i].pose, expected, "scan " + std::to_string(i));
+    expectPose(r.reports[i].guess, expected, "guess " + std::to_string(i));
+    expectPose(r.matcher->guesses[i - 1], expected, "matcher's guess " + std::to_string(i));
+    EXPECT_TRUE(r.reports[i].fallback);
+  }
+  expectPose(r.matcher->guesses[0], Se2{}, "the first guess: at rest");
+}
+
+// A registration that implies 200 m/s or more (here 100 m in a quarter second) is replaced by
+// the guess; a degenerate one keeps its constrained pose.
+TEST(Pipeline, ImplausibleResultsFallBackAndDegenerateOnesKeepTheirConstrainedPose) {
+  const Se2 step{1.0, 0.0, 0.0};
+  const Se2 constrained{2.9, 0.3, 0.01};
+  const PipelineRun r = run(
+      [&](int call, const Se2& guess) {
+        if (call == 1) return converged(step);
+        if (call == 2) return converged(guess * Se2{100, 0, 0});
+        cfear::MatchResult m;
+        m.reason = cfear::StopReason::kDegenerate;
+        m.constrained_pose = constrained;
+        return m;
+      },
+      10, 4);
+  expectPose(r.reports[2].pose, r.reports[2].guess, "implausible: the guess");
+  EXPECT_TRUE(r.reports[2].fallback);
+  expectPose(r.reports[3].pose, constrained, "degenerate: the constrained pose");
+  EXPECT_TRUE(r.reports[3].fallback);
+  EXPECT_EQ(r.reports[3].reason, cfear::StopReason::kDegenerate);
+}
+
+// Keyframes (step 6): the first scan, then every scan more than 1.5 m or 5 degrees from the
+// last keyframe; a fallback scan never, a degenerate one may.
+TEST(Pipeline, KeyframeRule) {
+  const PipelineRun by_distance = run(
+      [](int call, const Se2&) {
+        return converged(Se2{1.0 * call, 0, 0});
+      },
+      10, 8);
+  // Poses 0, 1, 2, ... m: keyframes at 0, 2, 4, 6 (1 m from the last is not enough, 2 m is).
+  std::vector<bool> expected = {true, false, true, false, true, false, true, false};
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(by_distance.reports[i].keyframe, expected[i]) << i;
+  const PipelineRun by_angle = run(
+      [](int call, const Se2&) {
+        return converged(Se2{0, 0, call * 3.0 * M_PI / 180});  // 3 degrees per scan, no translation
+      },
+      10, 6);
+  expected = {true, false, true, false, true, false};
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(by_angle.reports[i].keyframe, expected[i]) << i;
+  const PipelineRun failing = run(
+      [](int call, const Se2&) {
+        return call == 1 ? converged(Se2{2, 0, 0}) : failed();
+      },
+      10, 6);
+  for (std::size_t i = 2; i < 6; ++i) EXPECT_FALSE(failing.reports[i].keyframe) << i;
+}
+
+// The keyframe FIFO holds exactly max_keyframes: the oldest leaves when one more arrives.
+TEST(Pipeline, KeyframeFifoHoldsMaxKeyframes) {
+  const PipelineRun r = run(
+      [](int call, const Se2&) {
+        return converged(Se2{2.0 * call, 0, 0});
+      },
+      4, 12);
+  ASSERT_EQ(r.matcher->keyframe_poses.size(), 12u);  // every scan is 2 m from the last
+  EXPECT_EQ(r.matcher->keyframeCount(), 4u);
+  EXPECT_EQ(r.odometry->matcher().keyframeCount(), 4u);
+  EXPECT_EQ(r.matcher->fifo.front().x_m, 16.0);  // scans 8..11 remain
+  EXPECT_EQ(r.matcher->fifo.back().x_m, 22.0);
+}
+
+// With CFEAR's matcher, every preset's FIFO ends as long as its published submap size.
+class PresetFifo : public ::testing::TestWithParam<std::pair<const char*, std::size_t>> {};
+TEST_P(PresetFifo, HoldsThePublishedNumberOfKeyframes) {
+  cfear::sim::SimulationParams params;
+  params.length_m = 300;
+  params.max_scans = 60;
+  const cfear::sim::SimulatedSequence sim(params);
+  cfear::RadarOdometry odometry(cfear::presetConfig(GetParam().first));
+  for (std::size_t i = 0; i < sim.size(); ++i) odometry.process(sim.read(i));
+  EXPECT_EQ(odometry.config().max_keyframes, static_cast<int>(GetParam().second));
+  EXPECT_EQ(odometry.matcher().keyframeCount(), GetParam().second);
+}
+INSTANTIATE_TEST_SUITE_P(
+    Presets, PresetFifo,
+    ::testing::Values(std::make_pair("cfear-1", 1u), std::make_pair("cfear-2", 3u),
+                      std::make_pair("cfear-3", 4u), std::make_pair("cfear-3-p2d", 4u),
+                      std::make_pair("cfear-ctf", 4u), std::make_pair("cfear-ctf-s10", 10u)),
+    [](const auto& info) {
+      std::string name = info.param.first;
+      for (char& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
+
+// Step 2 as the pipeline applies it: each scan's points are compensated with the previous
+// scan-to-scan motion, divided by its interval and multiplied by this scan's sweep.
+TEST(Pipeline, CompensatesEachScanWithThePreviousMotionOverOneSweep) {
+  cfear::sim::SimulationParams params;
+  params.length_m = 300;
+  params.max_scans = 40;
+  const cfear::sim::SimulatedSequence sim(params);
+  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-3-p2d"));
+  double largest_shift = 0;
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const cfear::PolarScan scan = sim.read(i);
+    odometry.process(scan);
+    if (i < 2) continue;
+    const auto& t = odometry.trajectory();
+    const Se2 motion =
+        cfear::between(Se2::fromMatrix(t[i - 2].pose), Se2::fromMatrix(t[i - 1].pose));
+    const double dt = 1e-6 * (t[i - 1].timestamp_us - t[i - 2].timestamp_us);
+    cfear::RadarPoints expected;
+    cfear::kStrongestPoints(scan, odometry.config().filter, expected);
+    const cfear::RadarPoints raw = expected;
+    cfear::compensateMotion(expected, motion.scaled(scan.sweepDuration_s() / dt),
+                            scan.sweepDuration_s());
+    const cfear::RadarPoints& got = odometry.lastScanPoints();
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t j = 0; j < got.size(); j += 37) {
+      ASSERT_NEAR(got[j].x_m, expected[j].x_m, 1e-4) << "scan " << i << " point " << j;
+      ASSERT_NEAR(got[j].y_m, expected[j].y_m, 1e-4) << "scan " << i << " point " << j;
+      largest_shift = std::max(
+          largest_shift,
+          static_cast<double>(std::hypot(got[j].x_m - raw[j].x_m, got[j].y_m - raw[j].y_m)));
+    }
+  }
+  EXPECT_GT(largest_shift, 0.5);  // the drive reaches speeds where compensation matters
+}
+
+TEST(Pipeline, RejectsNonIncreasingTimestampsAndAMissingMatcher) {
+  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-3-p2d"));
+  const auto scan = scans().read(1);
+  odometry.process(scan);
+  EXPECT_THROW(odometry.process(scan), cfear::Error);
+  EXPECT_THROW(cfear::RadarOdometry(cfear::presetConfig("cfear-3-p2d"), nullptr), cfear::Error);
+}
+
+}  // namespace
