@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds in Release and runs every test through ctest.
-# CFEAR_SANITIZE=1 tools/run_tests.sh runs the same suite under ASan + UBSan.
+# Installs what is missing, checks the formatting, builds in Release and runs every test
+# through ctest. CFEAR_SANITIZE=1 tools/run_tests.sh runs the same suite under ASan + UBSan.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/tools/install_deps.sh"
+"$root/tools/check_format.sh"
 build=$("$root/tools/build.sh" | tail -n 1)
 cd "$build"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
