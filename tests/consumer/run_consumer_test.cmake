@@ -47,4 +47,8 @@ foreach(consumer IN LISTS consumers)
   step(${CMAKE_COMMAND} --build "${WORK_DIR}/${consumer}")
   step("${WORK_DIR}/${consumer}/${consumer}_consumer" "${DATA_DIR}")
 endforeach()
+# The installed tools find their libraries in the moved prefix too.
+if(EXISTS "${prefix}/bin/cfear_eval")
+  step("${prefix}/bin/cfear_eval" --version)
+endif()
 message(STATUS "consumers built and ran against the moved cfear package")
