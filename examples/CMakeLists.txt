@@ -1,4 +1,11 @@
-# The shortest programs that show a PCL user how to drop the classes in.
+# The shortest programs that show a PCL user how to drop the classes in, and the odometry
+# through cfear::core alone.
+add_executable(example_odometry_core odometry_core.cpp)
+target_link_libraries(example_odometry_core PRIVATE cfear_core)
+target_compile_options(example_odometry_core PRIVATE ${CFEAR_WARNINGS})
+if(NOT CFEAR_BUILD_PCL)
+  return()
+endif()
 add_executable(example_k_strongest_filter k_strongest_filter.cpp)
 target_link_libraries(example_k_strongest_filter PRIVATE cfear_pcl)
 add_executable(example_registration registration.cpp)

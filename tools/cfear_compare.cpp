@@ -104,7 +104,9 @@ void plot(const cfear::InputComparison& c, const std::string& label, const fs::p
       points, c.drift() ? "translation drift (%)" : "mean error per scan pair (m)",
       label + ": accuracy against time per scan", (folder / "accuracy_vs_time.png").string());
 #else
-  (void)c, (void)label, (void)folder;
+  (void)c, (void)folder;
+  std::fprintf(stderr, "cfear_compare: %s: no plot, this build has no VTK rendering\n",
+               label.c_str());
 #endif
 }
 

@@ -39,7 +39,18 @@ void BM_KStrongestBins(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cfear::kStrongestBins(scan, {}));
 }
 
-// The odometry's entry point: kernel plus conversion to Cartesian points.
+// The odometry's entry point: kernel plus conversion to Cartesian points (the core's points).
+void BM_KStrongestPoints(benchmark::State& state) {
+  const auto scan = cfear::decodeOxfordScan(scanPath());
+  cfear::RadarPoints points;
+  for (auto _ : state) {
+    cfear::kStrongestPoints(scan, {}, points);
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+}
+
+// The same through the PCL class, into a pcl::PointCloud<cfear::PointRadar>.
 void BM_RadarKStrongestFilterScan(benchmark::State& state) {
   const auto scan = cfear::decodeOxfordScan(scanPath());
   cfear::RadarKStrongestFilter<cfear::PointRadar> filter;
@@ -56,6 +67,7 @@ void BM_RadarKStrongestFilterScan(benchmark::State& state) {
 BENCHMARK(BM_DecodeOxfordPng)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OpenCvImreadOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KStrongestBins)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KStrongestPoints)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RadarKStrongestFilterScan)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {

@@ -36,9 +36,8 @@ class KdTreeFeatureIndex : public FeatureIndex {
   mutable std::vector<float> distances_;
 };
 
-inline Se2 planarOf(const Eigen::Matrix4f& T) {
-  return {T(0, 3), T(1, 3), std::atan2(T(1, 0), T(0, 0))};
-}
+// The planar part of PCL's float transforms.
+inline Se2 planarOf(const Eigen::Matrix4f& T) { return Se2::fromMatrix(T.cast<double>()); }
 
 template <typename PointT>
 bool allFinite(const pcl::PointCloud<PointT>& cloud) {
