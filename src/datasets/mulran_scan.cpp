@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "cfear/datasets/dataset_constants.h"
@@ -51,23 +50,23 @@ std::int64_t mulranScanTimestamp_us(std::int64_t last_azimuth_ns) {
 PolarScan decodeMulranPolarPng(const std::string& path, double resolution_override_m) {
   std::int64_t last_azimuth_ns = 0;
   const std::string stem = stemOf(path);
-  if (!detail::parseInt64(stem, last_azimuth_ns) || last_azimuth_ns <= 0)
+  if (!detail::parseTimestamp_ns(stem, last_azimuth_ns) || last_azimuth_ns <= 0)
     throw Error(path, "MulRan scan files must be named by their timestamp in ns");
-  const cv::Mat image = detail::readPngChecked(path);
-  if (image.type() != CV_8UC1) throw Error(path, "expected an 8-bit single-channel image");
-  if (image.rows != kMulranBins || image.cols != kMulranAzimuths)
-    throw Error(path, "image is " + std::to_string(image.rows) + " x " +
-                          std::to_string(image.cols) +
-                          "; MulRan polar scans are 3360 range rows x 400 azimuth columns");
+  const detail::GrayImage image = detail::readGrayPng(path, [&](const detail::PngHeader& header) {
+    if (header.height != kMulranBins || header.width != kMulranAzimuths)
+      throw Error(path, "image is " + std::to_string(header.height) + " x " +
+                            std::to_string(header.width) +
+                            "; MulRan polar scans are 3360 range rows x 400 azimuth columns");
+  });
   PolarScan scan;
-  scan.num_azimuths = image.cols;
-  scan.num_bins = image.rows;
+  scan.num_azimuths = image.width;
+  scan.num_bins = image.height;
   scan.name = stem;
   scan.intensity.resize(static_cast<std::size_t>(scan.num_azimuths) * scan.num_bins);
   // Stored range x azimuth: transpose into one row per azimuth.
-  for (int b = 0; b < image.rows; ++b) {
-    const std::uint8_t* px = image.ptr<std::uint8_t>(b);
-    for (int a = 0; a < image.cols; ++a) scan.row(a)[b] = px[a];
+  for (int b = 0; b < image.height; ++b) {
+    const std::uint8_t* px = image.row(b);
+    for (int a = 0; a < image.width; ++a) scan.row(a)[b] = px[a];
   }
   scan.azimuth_time_us = mulranAzimuthTimes_us(last_azimuth_ns);
   for (int a = 0; a < scan.num_azimuths; ++a)

@@ -34,29 +34,31 @@ std::string listOf(const std::vector<int>& values) {
 
 PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allowed_bins,
                            bool flag_is_valid) {
-  const cv::Mat image = detail::readPngChecked(path);
-  if (image.type() != CV_8UC1)
-    throw Error(path, "expected an 8-bit single-channel image, found " +
-                          std::to_string(image.channels()) + " channel(s) of depth " +
-                          std::to_string(image.depth()));
-  const int bins = image.cols - kNavtechMetadataColumns;
-  bool width_ok = false;
-  for (int b : allowed_bins) width_ok = width_ok || b == bins;
-  if (!width_ok)
-    throw Error(path, "image is " + std::to_string(image.cols) + " pixels wide (" +
-                          std::to_string(bins) + " range bins); expected " + listOf(allowed_bins) +
-                          " bins + 11 metadata columns");
-  if (image.rows < 2) throw Error(path, "image has fewer than 2 azimuth rows");
+  const detail::GrayImage image = detail::readGrayPng(path, [&](const detail::PngHeader& header) {
+    const long long bins = static_cast<long long>(header.width) - kNavtechMetadataColumns;
+    bool width_ok = false;
+    for (int b : allowed_bins) width_ok = width_ok || b == bins;
+    if (!width_ok)
+      throw Error(path, "image is " + std::to_string(header.width) + " pixels wide (" +
+                            std::to_string(bins) + " range bins); expected " +
+                            listOf(allowed_bins) + " bins + 11 metadata columns");
+    // One row per azimuth, and a sweep has at most one azimuth per encoder count.
+    if (header.height < 2 || header.height > kNavtechEncoderCountsPerTurn)
+      throw Error(path, "image has " + std::to_string(header.height) +
+                            " azimuth rows (expected 2 to " +
+                            std::to_string(kNavtechEncoderCountsPerTurn) + ")");
+  });
+  const int bins = image.width - kNavtechMetadataColumns;
 
   PolarScan scan;
-  scan.num_azimuths = image.rows;
+  scan.num_azimuths = image.height;
   scan.num_bins = bins;
-  scan.intensity.resize(static_cast<std::size_t>(image.rows) * bins);
-  scan.azimuth_rad.resize(image.rows);
-  scan.azimuth_time_us.resize(image.rows);
-  scan.valid.resize(image.rows);
-  for (int a = 0; a < image.rows; ++a) {
-    const std::uint8_t* px = image.ptr<std::uint8_t>(a);
+  scan.intensity.resize(static_cast<std::size_t>(image.height) * bins);
+  scan.azimuth_rad.resize(image.height);
+  scan.azimuth_time_us.resize(image.height);
+  scan.valid.resize(image.height);
+  for (int a = 0; a < image.height; ++a) {
+    const std::uint8_t* px = image.row(a);
     scan.azimuth_time_us[a] = readInt64LE(px);
     const int encoder = px[8] | (px[9] << 8);
     if (encoder >= kNavtechEncoderCountsPerTurn)

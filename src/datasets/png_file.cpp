@@ -2,52 +2,165 @@
 
 #include <zlib.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <vector>
 
 #include "cfear/error.h"
 
 namespace cfear::detail {
 
 namespace {
-std::uint32_t bigEndian32(const unsigned char* p) {
+
+std::uint32_t bigEndian32(const std::uint8_t* p) {
   return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
          p[3];
 }
-}  // namespace
 
-cv::Mat readPngChecked(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(path, "radar scan file not found or not readable");
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(in.tellg()));
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-    throw Error(path, "read error");
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+[[noreturn]] void fail(const std::string& where, const std::string& problem) {
+  throw Error(where, "not a readable PNG image (" + problem + ")");
+}
+
+struct Chunks {
+  PngHeader header;
+  std::vector<std::pair<const std::uint8_t*, std::uint32_t>> image_data;  // the IDAT chunks
+};
+
+// Walks the chunk list: lengths inside the file, CRCs right, IHDR first, IEND last.
+Chunks readChunks(const std::vector<std::uint8_t>& bytes, const std::string& where) {
+  static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0)
-    throw Error(path, "not a readable PNG image (no PNG signature)");
+    throw Error(where, "not a readable PNG image (no PNG signature)");
+  Chunks chunks;
   std::size_t pos = 8;
-  bool ended = false;
-  while (!ended) {
-    if (pos + 12 > bytes.size())
-      throw Error(path, "not a readable PNG image (truncated: no end marker)");
+  for (bool ended = false; !ended;) {
+    if (pos + 12 > bytes.size()) fail(where, "truncated: no end marker");
     const std::uint32_t length = bigEndian32(&bytes[pos]);
-    if (length > bytes.size() - pos - 12)
-      throw Error(path, "not a readable PNG image (truncated inside a chunk)");
-    const unsigned char* type = &bytes[pos + 4];
-    const std::uint32_t stored_crc = bigEndian32(&bytes[pos + 8 + length]);
-    const auto crc = static_cast<std::uint32_t>(crc32(0L, type, length + 4));
-    if (crc != stored_crc)
-      throw Error(path, "not a readable PNG image (corrupt: CRC mismatch in chunk " +
-                            std::string(reinterpret_cast<const char*>(type), 4) + ")");
+    if (length > bytes.size() - pos - 12) fail(where, "truncated inside a chunk");
+    const std::uint8_t* type = &bytes[pos + 4];
+    const std::uint8_t* data = type + 4;
+    const std::uint32_t stored_crc = bigEndian32(data + length);
+    if (static_cast<std::uint32_t>(crc32(0L, type, length + 4)) != stored_crc)
+      fail(where,
+           "corrupt: CRC mismatch in chunk " + std::string(reinterpret_cast<const char*>(type), 4));
+    const bool first = pos == 8;
+    if (first != (std::memcmp(type, "IHDR", 4) == 0)) fail(where, "the first chunk is not IHDR");
+    if (first) {
+      if (length != 13) fail(where, "IHDR chunk of " + std::to_string(length) + " bytes");
+      chunks.header.width = bigEndian32(data);
+      chunks.header.height = bigEndian32(data + 4);
+      chunks.header.bit_depth = data[8];
+      chunks.header.color_type = data[9];
+      chunks.header.interlace = data[12];
+    } else if (std::memcmp(type, "IDAT", 4) == 0) {
+      chunks.image_data.emplace_back(data, length);
+    }
     ended = std::memcmp(type, "IEND", 4) == 0;
     pos += 12 + length;
   }
-  cv::Mat image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw Error(path, "not a readable PNG image (decoding failed)");
+  return chunks;
+}
+
+// Inflates the concatenated IDAT stream into exactly `out.size()` bytes.
+void inflateImageData(const Chunks& chunks, std::vector<std::uint8_t>& out,
+                      const std::string& where) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw Error(where, "cannot start the PNG decoder");
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  int status = Z_OK;
+  for (const auto& [data, length] : chunks.image_data) {
+    z.next_in = const_cast<Bytef*>(data);
+    z.avail_in = length;
+    while (z.avail_in > 0 && status == Z_OK) status = inflate(&z, Z_NO_FLUSH);
+    if (status != Z_OK) break;
+  }
+  const std::size_t produced = out.size() - z.avail_out;
+  const bool overflow = status == Z_BUF_ERROR && z.avail_out == 0;
+  inflateEnd(&z);
+  if (status == Z_DATA_ERROR || status == Z_NEED_DICT || status == Z_MEM_ERROR)
+    fail(where, "corrupt image data");
+  if (overflow) fail(where, "more image data than the header's size");
+  if (produced < out.size())
+    fail(where, "image data too short: " + std::to_string(produced) + " of " +
+                    std::to_string(out.size()) + " bytes");
+}
+
+std::uint8_t paeth(int left, int up, int up_left) {
+  const int p = left + up - up_left;
+  const int pa = std::abs(p - left), pb = std::abs(p - up), pc = std::abs(p - up_left);
+  if (pa <= pb && pa <= pc) return static_cast<std::uint8_t>(left);
+  return static_cast<std::uint8_t>(pb <= pc ? up : up_left);
+}
+
+// Undoes the per-row filters (one byte per pixel, so the "left" byte is the previous one).
+void unfilterRows(const std::vector<std::uint8_t>& filtered, GrayImage& image,
+                  const std::string& where) {
+  const std::size_t w = static_cast<std::size_t>(image.width);
+  const std::vector<std::uint8_t> zeros(w, 0);
+  for (int r = 0; r < image.height; ++r) {
+    const std::uint8_t* in = filtered.data() + r * (w + 1);
+    std::uint8_t* out = image.pixels.data() + r * w;
+    const std::uint8_t* up = r > 0 ? out - w : zeros.data();
+    const int filter = in[0];
+    ++in;
+    switch (filter) {
+      case 0:
+        std::memcpy(out, in, w);
+        break;
+      case 1:
+        for (std::size_t x = 0; x < w; ++x) out[x] = in[x] + (x ? out[x - 1] : 0);
+        break;
+      case 2:
+        for (std::size_t x = 0; x < w; ++x) out[x] = in[x] + up[x];
+        break;
+      case 3:
+        for (std::size_t x = 0; x < w; ++x) out[x] = in[x] + ((x ? out[x - 1] : 0) + up[x]) / 2;
+        break;
+      case 4:
+        for (std::size_t x = 0; x < w; ++x)
+          out[x] = in[x] + paeth(x ? out[x - 1] : 0, up[x], x ? up[x - 1] : 0);
+        break;
+      default:
+        fail(where, "row " + std::to_string(r) + " has filter type " + std::to_string(filter));
+    }
+  }
+}
+
+}  // namespace
+
+GrayImage decodeGrayPng(const std::vector<std::uint8_t>& bytes, const std::string& where,
+                        const std::function<void(const PngHeader&)>& check_shape) {
+  const Chunks chunks = readChunks(bytes, where);
+  const PngHeader& h = chunks.header;
+  if (h.bit_depth != 8 || h.color_type != 0)
+    throw Error(where, "expected an 8-bit greyscale PNG, found bit depth " +
+                           std::to_string(h.bit_depth) + ", colour type " +
+                           std::to_string(h.color_type));
+  if (h.interlace != 0) throw Error(where, "interlaced PNGs are not radar scans");
+  if (h.width == 0 || h.height == 0) fail(where, "image of zero size");
+  check_shape(h);  // before any allocation that the header's size decides
+  GrayImage image;
+  image.width = static_cast<int>(h.width);
+  image.height = static_cast<int>(h.height);
+  std::vector<std::uint8_t> filtered(static_cast<std::size_t>(h.height) * (h.width + 1));
+  inflateImageData(chunks, filtered, where);
+  image.pixels.resize(static_cast<std::size_t>(h.height) * h.width);
+  unfilterRows(filtered, image, where);
   return image;
+}
+
+GrayImage readGrayPng(const std::string& path,
+                      const std::function<void(const PngHeader&)>& check_shape) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(path, "radar scan file not found or not readable");
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw Error(path, "read error");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+    throw Error(path, "read error");
+  return decodeGrayPng(bytes, path, check_shape);
 }
 
 }  // namespace cfear::detail
