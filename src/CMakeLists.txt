@@ -7,11 +7,13 @@ find_package(Threads REQUIRED)
 add_library(cfear_core
   pose.cpp
   polar_scan.cpp
+  timestamp.cpp
   io/atomic_file.cpp
   io/staged_folder.cpp
   io/text_fields.cpp
   io/trajectory_io.cpp
   io/scan_report_csv.cpp
+  io/surface_pcd_stream.cpp
   io/cartesian_image.cpp
   datasets/navtech_png.cpp
   datasets/png_file.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "cfear/timestamp.h"
 
 namespace cfear {
 
@@ -22,8 +23,12 @@ double PolarScan::sweepDuration_s() const {
 
 std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us) {
   if (azimuth_time_us.empty()) return 0;
-  // Halves round up, as Oxford's ground truth does (checked on all 11 real scans).
-  return azimuth_time_us.front() + (azimuth_time_us.back() - azimuth_time_us.front() + 1) / 2;
+  const std::int64_t first = azimuth_time_us.front(), last = azimuth_time_us.back();
+  if (last <= first) return first;  // refused later by validatePolarScan
+  // Halves round up, as Oxford's ground truth does (checked on all 11 real scans). The span
+  // is taken in unsigned arithmetic: stamps near the int64 limits must not overflow.
+  const std::uint64_t span = static_cast<std::uint64_t>(last) - static_cast<std::uint64_t>(first);
+  return first + static_cast<std::int64_t>(span / 2 + span % 2);
 }
 
 void validatePolarScan(const PolarScan& scan, const std::string& source) {
@@ -38,6 +43,10 @@ void validatePolarScan(const PolarScan& scan, const std::string& source) {
   if (!(scan.range_resolution_m > 0.0) || !std::isfinite(scan.range_resolution_m))
     throw Error(source, "range resolution must be positive");
   for (std::size_t a = 0; a < rows; ++a) {
+    if (!isPlausibleTimestamp_us(scan.azimuth_time_us[a]))
+      throw Error(source, "azimuth " + std::to_string(a) + " has timestamp " +
+                              std::to_string(scan.azimuth_time_us[a]) +
+                              " us, outside +-2^53 us (about 285 years around 1970)");
     if (!std::isfinite(scan.azimuth_rad[a]))
       throw Error(source, "azimuth " + std::to_string(a) + " has a non-finite angle");
     if (a > 0 && scan.azimuth_time_us[a] <= scan.azimuth_time_us[a - 1])

@@ -7,6 +7,7 @@
 #include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
 #include "cfear/io/staged_folder.h"
+#include "cfear/odometry/config_text.h"
 #include "cfear/pcl/pcd_io.h"
 #include "cli_args.h"
 #include "progress.h"
@@ -72,14 +73,19 @@ int run(int argc, char** argv) {
                               {"--dense", "--ascii", "--no-gt", "--force", "--quiet"});
   if (args.helpShown()) return 0;
   cfear::PcdConversion conversion;
-  conversion.filter.k = args.integer("--k", 12);
-  conversion.filter.z_min = args.number("--z-min", 60.0);
-  conversion.filter.min_distance_m = args.number("--min-distance", 2.5);
-  if (conversion.filter.k < 1) throw cfear::Error("", "--k must be at least 1");
-  if (conversion.filter.z_min < 0 || conversion.filter.z_min > 255)
-    throw cfear::Error("", "--z-min must be within 0..255");
-  if (conversion.filter.min_distance_m < 0)
-    throw cfear::Error("", "--min-distance must not be negative");
+  {  // the odometry's own parameter checks: the same ranges and messages
+    cfear::OdometryConfig checked;
+    for (const auto& [flag, key] :
+         {std::pair{"--k", "k"}, {"--z-min", "z_min"}, {"--min-distance", "min_distance_m"}})
+      if (args.has(flag)) {
+        try {
+          cfear::setConfigValue(checked, key, args.text(flag, ""));
+        } catch (const cfear::Error& e) {
+          throw cfear::Error("", std::string(flag) + ": " + e.what());
+        }
+      }
+    conversion.filter = checked.filter;
+  }
   conversion.dense = args.has("--dense");
   conversion.encoding =
       args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;

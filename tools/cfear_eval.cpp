@@ -2,6 +2,7 @@
 // sequence and overall, plus ATE and RPE, as the authors' evaluation (radar_kitti_benchmark:
 // start every 10th frame, segments pooled) or pyboreas' 2-D protocol (every 4th frame,
 // averaged per sequence, then over sequences).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -59,6 +60,11 @@ Row evaluate(const cfear::TrajectoryFilePair& files, std::optional<cfear::Trajec
     throw cfear::Error(files.ground_truth, msg);
   }
   row.errors = cfear::trajectoryErrors(p.ground_truth, p.estimate);
+  for (double v : {row.drift.translation_percent, row.drift.rotation_deg_per_100m,
+                   row.errors.ate_rmse_m, row.errors.rpe_mean_m, row.errors.rpe_mean_deg})
+    if (!std::isfinite(v))
+      throw cfear::Error(files.estimate,
+                         "the evaluation gave a non-finite number; no table printed");
   return row;
 }
 

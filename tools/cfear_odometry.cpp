@@ -11,10 +11,10 @@
 #include "cfear/eval/statistics.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/staged_folder.h"
+#include "cfear/io/surface_pcd_stream.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/lockstep.h"
 #include "cfear/odometry/run_results.h"
-#include "cfear/pcl/pcd_io.h"
 #include "cli_args.h"
 #include "progress.h"
 #ifdef CFEAR_WITH_RENDER
@@ -50,7 +50,9 @@ options:
 Writes to the results folder (all at once when the run ends, also after Ctrl-C):
 trajectory_kitti.txt, trajectory.tum, <sequence>.txt (Boreas benchmark format), scans.csv
 (one row per scan), config.txt and, with ground truth, ground_truth_kitti.txt and drift.txt;
-keyframe_map.pcd holds every keyframe's surface points in the world frame (cfear::PointSurface).
+keyframe_map.pcd holds every keyframe's surface points in the world frame (cfear::PointSurface),
+written as keyframes are made; status.txt says whether the run completed or was interrupted.
+While the run goes on, its files are in <results folder>.partial.<host>.<pid>.
 )";
 
 cfear::InputSpec inputOf(const cfear::cli::Args& args) {
@@ -126,11 +128,16 @@ int run(int argc, char** argv) {
       max_scans > 0 ? std::min<std::size_t>(max_scans, sequence.size()) : sequence.size();
 
   cfear::StagedFolder output(args.text("--out", "results/" + input.label), args.has("--force"));
+  for (const auto& note : output.leftovers())
+    std::fprintf(stderr, "cfear_odometry: note: %s\n", note.c_str());
   const auto stage = output.begin();
   cfear::ScanReportCsvWriter csv((stage / "scans.csv").string());
+  cfear::SurfacePcdStream keyframe_map((stage / "keyframe_map.pcd").string());
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   cfear::RadarOdometry odometry(config);
+  odometry.setKeyframeSink([&](const auto& features) { keyframe_map.append(features); });
+  odometry.keepKeyframeMap(args.has("--render"));  // the figure draws it
   cfear::LockstepRun run;
   run.odometry = &odometry;
   cfear::cli::Progress progress(n, "odometry", args.has("--quiet"));
@@ -162,8 +169,10 @@ int run(int argc, char** argv) {
         sequence.groundTruth()->begin(),
         sequence.groundTruth()->begin() + static_cast<std::ptrdiff_t>(results.estimate.size()));
   results.config = config;
+  results.scans_in_input = n;
+  results.interrupted = g_interrupted != 0;
   const auto drift = cfear::writeRunResults(stage, results);
-  cfear::saveSurfacePcd((stage / "keyframe_map.pcd").string(), odometry.keyframeMap());
+  keyframe_map.close();
 #ifdef CFEAR_WITH_RENDER
   if (args.has("--render")) {
     cfear::render::FigureInputs figures;
@@ -184,6 +193,11 @@ int run(int argc, char** argv) {
   printSummary(input.label, config, run, n, progress.elapsed_s());
   std::printf("%s\nresults in %s\n", cfear::driftLine(drift, results).c_str(),
               output.destination().string().c_str());
+  if (g_interrupted)
+    std::printf(
+        "interrupted: the results hold the %zu poses computed before the signal "
+        "(status.txt says so)\n",
+        results.estimate.size());
   return g_interrupted ? 130 : 0;
 }
 

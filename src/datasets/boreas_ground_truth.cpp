@@ -18,12 +18,13 @@ std::vector<BoreasPoseRow> readBoreasRadarPoses(const std::string& csv_path) {
     const auto f = detail::splitFields(lines[i], ',');
     if (f.size() < 10) failAt(csv_path, i, "expected 13 fields, found " + std::to_string(f.size()));
     BoreasPoseRow r;
-    bool ok = detail::parseInt64(f[0], r.gps_time_us);
+    bool ok = detail::parseTimestamp_us(f[0], r.gps_time_us);
     double* values[] = {&r.easting, &r.northing, &r.altitude};
     for (int k = 0; k < 3 && ok; ++k) ok = detail::parseFiniteDouble(f[1 + k], *values[k]);
     ok = ok && detail::parseFiniteDouble(f[7], r.roll) &&
          detail::parseFiniteDouble(f[8], r.pitch) && detail::parseFiniteDouble(f[9], r.heading);
-    if (!ok) failAt(csv_path, i, "a field is not a number (or not finite)");
+    if (!ok)
+      failAt(csv_path, i, "a field is not a number, not finite, or a timestamp out of range");
     if (!rows.empty() && r.gps_time_us <= rows.back().gps_time_us)
       failAt(csv_path, i,
              "GPSTime " + std::to_string(r.gps_time_us) + " does not increase (previous " +

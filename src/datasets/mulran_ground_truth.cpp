@@ -16,7 +16,7 @@ std::vector<MulranPoseRow> readMulranGlobalPose(const std::string& csv_path) {
     if (lines[i].empty()) continue;
     const auto f = detail::splitFields(lines[i], ',');
     MulranPoseRow r;
-    if (f.size() != 13 || !detail::parseInt64(f[0], r.t_ns)) {
+    if (f.size() != 13 || !detail::parseTimestamp_ns(f[0], r.t_ns)) {
       if (i == 0 && rows.empty()) continue;  // tolerate a header line
       failAt(csv_path, i, "expected t_ns followed by 12 pose values");
     }

@@ -29,7 +29,7 @@ class MulranSequence : public ScanSequence {
       std::vector<std::int64_t> times_ns;
       for (const auto& e : entries_) {
         std::int64_t name_ns = 0;
-        detail::parseInt64(e.name, name_ns);
+        detail::parseTimestamp_ns(e.name, name_ns);
         times_ns.push_back(mulranScanTimestamp_us(name_ns) * 1000);
       }
       ground_truth_ = mulranPlanarTrajectory(readMulranGlobalPose(gt_path), times_ns, gt_path);

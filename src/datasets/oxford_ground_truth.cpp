@@ -21,12 +21,13 @@ std::vector<OxfordOdometryRow> readOxfordRadarOdometry(const std::string& csv_pa
       failAt(csv_path, i, "expected 10 fields, found " + std::to_string(f.size()));
     OxfordOdometryRow r;
     double* values[] = {&r.x, &r.y, &r.z, &r.roll, &r.pitch, &r.yaw};
-    bool ok = detail::parseInt64(f[0], r.source_timestamp_us) &&
-              detail::parseInt64(f[1], r.destination_timestamp_us) &&
-              detail::parseInt64(f[8], r.source_radar_timestamp_us) &&
-              detail::parseInt64(f[9], r.destination_radar_timestamp_us);
+    bool ok = detail::parseTimestamp_us(f[0], r.source_timestamp_us) &&
+              detail::parseTimestamp_us(f[1], r.destination_timestamp_us) &&
+              detail::parseTimestamp_us(f[8], r.source_radar_timestamp_us) &&
+              detail::parseTimestamp_us(f[9], r.destination_radar_timestamp_us);
     for (int k = 0; k < 6 && ok; ++k) ok = detail::parseFiniteDouble(f[2 + k], *values[k]);
-    if (!ok) failAt(csv_path, i, "a field is not a number (or not finite)");
+    if (!ok)
+      failAt(csv_path, i, "a field is not a number, not finite, or a timestamp out of range");
     rows.push_back(r);
   }
   return rows;

@@ -24,7 +24,7 @@ class OxfordSequence : public ScanSequence {
       const std::string token =
           lines[i].substr(first, lines[i].find_first_of(" \t", first) - first);
       std::int64_t stamp = 0;
-      if (!detail::parseInt64(token, stamp))
+      if (!detail::parseTimestamp_us(token, stamp))
         detail::failAt(list_path, i, "'" + token + "' is not a timestamp");
       if (!entries_.empty() && stamp <= entries_.back().name_stamp_us)
         detail::failAt(

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cfear/error.h"
+#include "cfear/timestamp.h"
 #include "datasets/sequence_detail.h"
 #include "io/text_fields.h"
 
@@ -58,10 +59,15 @@ std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::st
     if (stem.empty() || !std::all_of(stem.begin(), stem.end(), ::isdigit) ||
         !parseInt64(stem, stamp))
       continue;
+    requirePlausibleTimestamp_us(stamp / stamp_units_per_us, item.path().string());
     found.push_back({stamp, {item.path().string(), stem, stamp / stamp_units_per_us}});
   }
   std::sort(found.begin(), found.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
+  // "0<stamp>.png" beside "<stamp>.png" names the same time twice.
+  for (std::size_t i = 1; i < found.size(); ++i)
+    if (found[i].first == found[i - 1].first)
+      throw Error(found[i].second.path, "names the same timestamp as " + found[i - 1].second.path);
   std::vector<ScanEntry> entries;
   for (auto& f : found) entries.push_back(std::move(f.second));
   return entries;

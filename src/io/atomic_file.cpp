@@ -48,7 +48,7 @@ void writeTextFileAtomically(const std::string& path,
     std::ofstream out(file.tempPath());
     if (!out) throw Error(path, std::string("cannot create file (") + std::strerror(errno) + ")");
     write(out);
-    out.flush();
+    out.close();  // a write the disk refused shows here at the latest
     if (!out) throw Error(path, "write failed (disk full?)");
   }
   file.commit();

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "cfear/error.h"
+#include "cfear/timestamp.h"
 #include "io/text_fields.h"
 
 namespace cfear {
@@ -44,21 +45,21 @@ std::string scanReportCsvRow(const ScanReport& r) {
   return row;
 }
 
-ScanReportCsvWriter::ScanReportCsvWriter(const std::string& path)
-    : file_(path), out_(file_.tempPath()) {
+ScanReportCsvWriter::ScanReportCsvWriter(const std::string& path) : path_(path), out_(path) {
   if (!out_) throw Error(path, "cannot create file");
   for (std::size_t i = 0; i < std::size(kColumns); ++i) out_ << (i ? "," : "") << kColumns[i];
-  out_ << '\n';
+  out_ << '\n' << std::flush;
+  if (!out_) throw Error(path_, "write failed (disk full?)");
 }
 
 void ScanReportCsvWriter::write(const ScanReport& report) {
   out_ << scanReportCsvRow(report) << std::flush;
+  if (!out_) throw Error(path_, "write failed (disk full?)");
 }
 
 void ScanReportCsvWriter::commit() {
   out_.close();
-  if (!out_) throw Error(file_.finalPath(), "write failed (disk full?)");
-  file_.commit();
+  if (!out_) throw Error(path_, "write failed (disk full?)");
 }
 
 std::vector<ScanReport> readScanReports(const std::string& path) {
@@ -92,6 +93,9 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
     };
     ScanReport r;
     r.timestamp_us = whole("timestamp_us");
+    if (!isPlausibleTimestamp_us(r.timestamp_us))
+      detail::failAt(path, n,
+                     "timestamp_us " + std::to_string(r.timestamp_us) + " is out of range");
     r.pose = {number("x_m"), number("y_m"), number("yaw_rad")};
     r.points = static_cast<int>(whole("points"));
     r.features = static_cast<int>(whole("features"));

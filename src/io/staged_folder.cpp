@@ -1,20 +1,88 @@
 #include "cfear/io/staged_folder.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <fstream>
+#include <set>
+
 #include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 
 namespace cfear {
 
+namespace {
+
+std::string hostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
+  for (char* c = name; *c; ++c)
+    if (*c == '.' || *c == '/') *c = '_';  // keeps the tag one path component with one meaning
+  return name;
+}
+
+std::string stageTag() { return ".partial." + hostName() + "." + std::to_string(::getpid()); }
+
+// The staging folders of earlier runs for `final`: beside it, and hidden inside it.
+std::vector<fs::path> stagesOf(const fs::path& final) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  const fs::path parent = final.has_parent_path() ? final.parent_path() : fs::path(".");
+  const std::string beside = final.filename().string() + ".partial.";
+  for (const auto& item : fs::directory_iterator(parent, ec))
+    if (item.path().filename().string().rfind(beside, 0) == 0) found.push_back(item.path());
+  const std::string inside = "." + final.filename().string() + ".partial.";
+  if (fs::is_directory(final, ec))
+    for (const auto& item : fs::directory_iterator(final, ec))
+      if (item.path().filename().string().rfind(inside, 0) == 0) found.push_back(item.path());
+  return found;
+}
+
+std::set<std::string> readManifest(const fs::path& folder) {
+  std::set<std::string> names;
+  std::ifstream in(folder / StagedFolder::kManifest);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..")
+      names.insert(line);
+  return names;
+}
+
+}  // namespace
+
 StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folder) {
   std::error_code ec;
+  if (final_.filename().empty() || final_.filename() == ".")
+    final_ = fs::absolute(final_).lexically_normal().parent_path();  // "out/" and "out/."
   final_existed_ = fs::exists(final_, ec);
-  if (!final_existed_) return;
-  if (!fs::is_directory(final_, ec))
+  if (final_existed_ && !fs::is_directory(final_, ec))
     throw Error(final_.string(), "output exists and is not a folder");
-  if (!fs::is_empty(final_, ec) && !force)
+  const std::string host = hostName();
+  for (const fs::path& stage : stagesOf(final_)) {
+    // <name>.partial.<host>.<pid>: the pid is the last component, the host the one before.
+    const std::string tag = stage.filename().string();
+    const auto dot = tag.find_last_of('.');
+    const std::string pid_text = tag.substr(dot + 1);
+    const std::string rest = tag.substr(0, dot);
+    const std::string stage_host = rest.substr(rest.find_last_of('.') + 1);
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    if (stage_host == host && pid > 0 &&
+        (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM))
+      throw Error(final_.string(), "another run (process " + pid_text +
+                                       ") is writing this folder; its files are in " +
+                                       stage.string());
+    leftovers_.push_back(stage.string() + " was left by a run that did not finish (process " +
+                         pid_text + " on " + stage_host +
+                         "); its files are kept there for you to read or remove");
+  }
+  bool has_results = false;
+  if (final_existed_)
+    for (const auto& item : fs::directory_iterator(final_, ec))
+      has_results = has_results || item.path().filename().string().rfind(
+                                       "." + final_.filename().string() + ".partial.", 0) != 0;
+  if (has_results && !force)
     throw Error(final_.string(), "output folder is not empty (use --force to overwrite)");
 }
 
@@ -24,9 +92,8 @@ StagedFolder::~StagedFolder() {
 }
 
 const fs::path& StagedFolder::begin() {
-  const std::string tag = ".partial." + std::to_string(::getpid());
-  stage_ = final_existed_ ? final_ / ("." + final_.filename().string() + tag)
-                          : fs::path(final_.string() + tag);
+  stage_ = final_existed_ ? final_ / ("." + final_.filename().string() + stageTag())
+                          : fs::path(final_.string() + stageTag());
   std::error_code ec;
   if (!final_existed_ && final_.has_parent_path()) fs::create_directories(final_.parent_path(), ec);
   fs::create_directories(stage_, ec);
@@ -35,11 +102,21 @@ const fs::path& StagedFolder::begin() {
 }
 
 void StagedFolder::commit() {
+  std::set<std::string> written;
   std::error_code ec;
+  for (const auto& item : fs::directory_iterator(stage_, ec))
+    written.insert(item.path().filename().string());
+  if (ec) throw Error(stage_.string(), "cannot read the staged results (" + ec.message() + ")");
+  writeTextFileAtomically((stage_ / kManifest).string(), [&](std::ostream& out) {
+    for (const auto& name : written) out << name << '\n';
+  });
   if (!final_existed_) {
     fs::rename(stage_, final_, ec);
   } else {
-    for (const auto& item : fs::directory_iterator(stage_)) {
+    for (const auto& stale : readManifest(final_))
+      if (!written.count(stale)) fs::remove_all(final_ / stale, ec);
+    ec.clear();
+    for (const auto& item : fs::directory_iterator(stage_, ec)) {
       const fs::path target = final_ / item.path().filename();
       if (fs::is_directory(target) && item.is_directory()) fs::remove_all(target, ec);
       fs::rename(item.path(), target, ec);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "cfear/error.h"
+#include "cfear/timestamp.h"
 
 namespace cfear::detail {
 
@@ -31,6 +32,20 @@ bool parseInt64(const std::string& token, std::int64_t& value) {
   errno = 0;
   const long long v = std::strtoll(token.c_str(), &end, 10);
   if (*end != '\0' || errno == ERANGE) return false;
+  value = v;
+  return true;
+}
+
+bool parseTimestamp_us(const std::string& token, std::int64_t& value) {
+  std::int64_t v = 0;
+  if (!parseInt64(token, v) || !isPlausibleTimestamp_us(v)) return false;
+  value = v;
+  return true;
+}
+
+bool parseTimestamp_ns(const std::string& token, std::int64_t& value) {
+  std::int64_t v = 0;
+  if (!parseInt64(token, v) || !isPlausibleTimestamp_us(v / 1000)) return false;
   value = v;
   return true;
 }

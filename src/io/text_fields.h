@@ -11,6 +11,10 @@ std::vector<std::string> splitFields(const std::string& line, char delimiter);
 // Whole-token conversions; false if the token is not entirely a (finite) number.
 bool parseInt64(const std::string& token, std::int64_t& value);
 bool parseFiniteDouble(const std::string& token, double& value);
+// An integer timestamp within the plausible range of cfear/timestamp.h (in us, or in ns
+// for MulRan's nanosecond stamps); false otherwise.
+bool parseTimestamp_us(const std::string& token, std::int64_t& value);
+bool parseTimestamp_ns(const std::string& token, std::int64_t& value);
 
 // Reads a whole text file into lines (trailing '\r' removed); throws cfear::Error if the
 // file cannot be opened.

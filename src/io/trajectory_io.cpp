@@ -9,6 +9,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
+#include "cfear/timestamp.h"
 
 namespace cfear {
 
@@ -86,6 +87,20 @@ std::int64_t parseMicroseconds(const std::string& token) {
   return us;
 }
 
+// A pose must be a rigid motion: the rotation block orthonormal with determinant +1. The
+// tolerance admits files printed with 3 decimals (the authors' results: each entry off by up
+// to 5e-4, so R^T R off by about 2e-3) and refuses anything that is not a rotation (an
+// all-zero pose, a scaled or sheared matrix), which would otherwise give NaN or drift 0.
+void requireRigid(const Eigen::Matrix4d& T, const std::string& where) {
+  constexpr double kOrthonormalTolerance = 1e-2;
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kOrthonormalTolerance) || !(R.determinant() > 0))
+    throw Error(where, "the rotation is not orthonormal (R^T R differs from I by " +
+                           std::to_string(off) + ", determinant " +
+                           std::to_string(R.determinant()) + ")");
+}
+
 }  // namespace
 
 TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
@@ -123,9 +138,10 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
         case TrajectoryFormat::kTum: {
           // Seconds with 6 decimals keep the microseconds exactly.
           char stamp[40];
-          const long long us =
-              p.timestamp_us < 0 ? -static_cast<long long>(p.timestamp_us) : p.timestamp_us;
-          std::snprintf(stamp, sizeof stamp, "%s%lld.%06lld", p.timestamp_us < 0 ? "-" : "",
+          // The magnitude in unsigned arithmetic: negating INT64_MIN would overflow.
+          const auto bits = static_cast<unsigned long long>(p.timestamp_us);
+          const unsigned long long us = p.timestamp_us < 0 ? 0ULL - bits : bits;
+          std::snprintf(stamp, sizeof stamp, "%s%llu.%06llu", p.timestamp_us < 0 ? "-" : "",
                         us / 1000000, us % 1000000);
           out << stamp;
           const Eigen::Quaterniond q(Eigen::Matrix3d(p.pose.topLeftCorner<3, 3>()));
@@ -162,21 +178,27 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
     if (values.size() != expected)
       throw Error(where, "expected " + std::to_string(expected) + " numbers, found " +
                              std::to_string(values.size()));
+    std::string first;  // the stamp as written, for messages
+    std::istringstream(line) >> first;
     StampedPose p;
     switch (format) {
       case TrajectoryFormat::kKitti:
         p.pose = matrixFromTopRows(values.data());
+        requireRigid(p.pose, where);
         break;
       case TrajectoryFormat::kBoreas: {
-        std::istringstream tokens(line);
-        std::string first;
-        tokens >> first;
         p.timestamp_us = parseMicroseconds(first);
-        if (p.timestamp_us < 0) throw Error(where, "timestamp '" + first + "' is not an integer");
-        p.pose = matrixFromTopRows(values.data() + 1).inverse();
+        if (p.timestamp_us < 0 || !isPlausibleTimestamp_us(p.timestamp_us))
+          throw Error(where, "timestamp '" + first + "' is not an integer within +-2^53 us");
+        p.pose = matrixFromTopRows(values.data() + 1);
+        requireRigid(p.pose, where);
+        p.pose = p.pose.inverse().eval();
         break;
       }
       case TrajectoryFormat::kTum: {
+        if (!(std::abs(values[0]) * 1e6 <= static_cast<double>(kMaxAbsTimestamp_us)))
+          throw Error(where, "timestamp " + first +
+                                 " s is outside +-2^53 us (about 285 years around 1970)");
         p.timestamp_us = std::llround(values[0] * 1e6);
         Eigen::Quaterniond q(values[7], values[4], values[5], values[6]);
         if (std::abs(q.norm() - 1.0) > 1e-3) throw Error(where, "quaternion is not unit length");

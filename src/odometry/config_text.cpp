@@ -13,10 +13,27 @@ namespace cfear {
 
 namespace {
 
+// The values a parameter may take. Bounds are physical (an 8-bit intensity, a positive
+// radius) or keep the pipeline out of trouble it cannot report well (a 1e-9 m grid would make
+// billions of cells; a zero loss scale divides by zero).
+struct Range {
+  double lo, hi;
+  bool lo_open = false;  // lo itself excluded
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  std::string text() const {
+    return std::string(lo_open ? "> " : ">= ") + exactNumber(lo) + " and <= " + exactNumber(hi);
+  }
+  static std::string exactNumber(double v);
+};
+Range positive(double hi) { return {0, hi, true}; }
+Range within(double lo, double hi) { return {lo, hi, false}; }
+
 struct Field {
   std::string key;
   std::function<std::string(const OdometryConfig&)> get;
   std::function<void(OdometryConfig&, const std::string&)> set;
+  std::function<double(const OdometryConfig&)> value;  // numbers and counts; else empty
+  Range range{0, 0};
 };
 
 // The shortest text that reads back as the same double.
@@ -29,29 +46,41 @@ std::string exactText(double v) {
   return text;
 }
 
+std::string Range::exactNumber(double v) { return exactText(v); }
+
+void requireInRange(const std::string& key, const Range& range, double v) {
+  if (!range.contains(v))
+    throw Error("", key + " must be " + range.text() + " (got " + exactText(v) + ")");
+}
+
 template <typename Access>
-Field number(const std::string& key, Access access) {
+Field number(const std::string& key, Access access, Range range) {
   return {key, [=](const OdometryConfig& c) { return exactText(access(c)); },
           [=](OdometryConfig& c, const std::string& v) {
             double x = 0;
             if (!detail::parseFiniteDouble(v, x))
               throw Error("", key + " needs a number, got '" + v + "'");
+            requireInRange(key, range, x);
             access(c) = x;
-          }};
+          },
+          [=](const OdometryConfig& c) { return static_cast<double>(access(c)); }, range};
 }
 template <typename Access>
-Field count(const std::string& key, Access access) {
+Field count(const std::string& key, Access access, Range range) {
   return {key, [=](const OdometryConfig& c) { return std::to_string(access(c)); },
           [=](OdometryConfig& c, const std::string& v) {
             std::int64_t x = 0;
-            if (!detail::parseInt64(v, x) || x < 0 || x > 1000000)
-              throw Error("", key + " needs a whole number >= 0, got '" + v + "'");
+            if (!detail::parseInt64(v, x))
+              throw Error("", key + " needs a whole number, got '" + v + "'");
+            requireInRange(key, range, static_cast<double>(x));
             access(c) = static_cast<int>(x);
-          }};
+          },
+          [=](const OdometryConfig& c) { return static_cast<double>(access(c)); }, range};
 }
 template <typename Access>
 Field flag(const std::string& key, Access access) {
-  return {key, [=](const OdometryConfig& c) { return std::string(access(c) ? "true" : "false"); },
+  return {key,
+          [=](const OdometryConfig& c) { return std::string(access(c) ? "true" : "false"); },
           [=](OdometryConfig& c, const std::string& v) {
             if (v == "true" || v == "1" || v == "on")
               access(c) = true;
@@ -59,7 +88,9 @@ Field flag(const std::string& key, Access access) {
               access(c) = false;
             else
               throw Error("", key + " needs true or false, got '" + v + "'");
-          }};
+          },
+          {},
+          {0, 0}};
 }
 
 // A member of either constness: the same accessor reads and writes it.
@@ -70,48 +101,63 @@ Field flag(const std::string& key, Access access) {
 // names do not collide, so the keys are flat).
 const std::vector<Field>& fields() {
   static const std::vector<Field> kFields = {
-      {"preset", [](const OdometryConfig& c) { return c.preset; },
-       [](OdometryConfig& c, const std::string& v) { c.preset = v; }},
+      {"preset",
+       [](const OdometryConfig& c) { return c.preset; },
+       [](OdometryConfig& c, const std::string& v) { c.preset = v; },
+       {},
+       {0, 0}},
       // KStrongestParams (docs/method.md, step 1)
-      count("k", CFEAR_MEMBER(filter.k)),
-      number("z_min", CFEAR_MEMBER(filter.z_min)),
-      number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m)),
+      count("k", CFEAR_MEMBER(filter.k), within(1, 4096)),
+      number("z_min", CFEAR_MEMBER(filter.z_min), within(0, 255)),
+      number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m), within(0, 1000)),
       // docs/method.md, step 2
       flag("motion_compensation", CFEAR_MEMBER(motion_compensation)),
       // SurfaceFeatureParams (docs/method.md, step 3)
-      number("grid_resolution_m", CFEAR_MEMBER(features.grid_resolution_m)),
-      count("min_points_per_cell", CFEAR_MEMBER(features.min_points_per_cell)),
+      number("grid_resolution_m", CFEAR_MEMBER(features.grid_resolution_m), within(0.05, 100)),
+      count("min_points_per_cell", CFEAR_MEMBER(features.min_points_per_cell), within(2, 100000)),
       flag("intensity_weighting", CFEAR_MEMBER(features.intensity_weighting)),
-      number("intensity_offset", CFEAR_MEMBER(features.intensity_offset)),
-      number("max_condition", CFEAR_MEMBER(features.max_condition)),
-      number("min_eigen_product", CFEAR_MEMBER(features.min_eigen_product)),
+      number("intensity_offset", CFEAR_MEMBER(features.intensity_offset), within(0, 255)),
+      number("max_condition", CFEAR_MEMBER(features.max_condition), within(1, 1e15)),
+      number("min_eigen_product", CFEAR_MEMBER(features.min_eigen_product), within(0, 1e6)),
       // RegistrationParams (docs/method.md, step 4)
-      {"cost", [](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
-       [](OdometryConfig& c, const std::string& v) { c.registration.cost = costTypeFromName(v); }},
-      {"loss", [](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
-       [](OdometryConfig& c, const std::string& v) { c.registration.loss = lossTypeFromName(v); }},
-      number("loss_scale", CFEAR_MEMBER(registration.loss_scale)),
+      {"cost",
+       [](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
+       [](OdometryConfig& c, const std::string& v) { c.registration.cost = costTypeFromName(v); },
+       {},
+       {0, 0}},
+      {"loss",
+       [](const OdometryConfig& c) { return lossTypeName(c.registration.loss); },
+       [](OdometryConfig& c, const std::string& v) { c.registration.loss = lossTypeFromName(v); },
+       {},
+       {0, 0}},
+      number("loss_scale", CFEAR_MEMBER(registration.loss_scale), positive(100)),
       flag("coarse_to_fine", CFEAR_MEMBER(registration.coarse_to_fine)),
       flag("similarity_weights", CFEAR_MEMBER(registration.similarity_weights)),
-      number("regularization", CFEAR_MEMBER(registration.regularization)),
-      number("normal_gate_deg", CFEAR_MEMBER(registration.normal_gate_deg)),
-      number("first_radius_m", CFEAR_MEMBER(registration.first_radius_m)),
-      number("radius_m", CFEAR_MEMBER(registration.radius_m)),
-      number("fine_radius_m", CFEAR_MEMBER(registration.fine_radius_m)),
-      count("max_outer_iterations", CFEAR_MEMBER(registration.max_outer_iterations)),
-      count("min_outer_iterations", CFEAR_MEMBER(registration.min_outer_iterations)),
-      count("max_inner_iterations", CFEAR_MEMBER(registration.max_inner_iterations)),
-      number("relative_cost_epsilon", CFEAR_MEMBER(registration.relative_cost_epsilon)),
-      number("translation_epsilon_m", CFEAR_MEMBER(registration.translation_epsilon_m)),
-      number("rotation_epsilon_rad", CFEAR_MEMBER(registration.rotation_epsilon_rad)),
-      count("min_correspondences", CFEAR_MEMBER(registration.min_correspondences)),
-      number("min_normal_spread", CFEAR_MEMBER(registration.min_normal_spread)),
+      number("regularization", CFEAR_MEMBER(registration.regularization), within(0, 1e6)),
+      number("normal_gate_deg", CFEAR_MEMBER(registration.normal_gate_deg), positive(180)),
+      number("first_radius_m", CFEAR_MEMBER(registration.first_radius_m), positive(100)),
+      number("radius_m", CFEAR_MEMBER(registration.radius_m), positive(100)),
+      number("fine_radius_m", CFEAR_MEMBER(registration.fine_radius_m), positive(100)),
+      count("max_outer_iterations", CFEAR_MEMBER(registration.max_outer_iterations),
+            within(1, 1000)),
+      count("min_outer_iterations", CFEAR_MEMBER(registration.min_outer_iterations),
+            within(0, 1000)),
+      count("max_inner_iterations", CFEAR_MEMBER(registration.max_inner_iterations),
+            within(1, 1000)),
+      number("relative_cost_epsilon", CFEAR_MEMBER(registration.relative_cost_epsilon),
+             positive(1)),
+      number("translation_epsilon_m", CFEAR_MEMBER(registration.translation_epsilon_m),
+             positive(10)),
+      number("rotation_epsilon_rad", CFEAR_MEMBER(registration.rotation_epsilon_rad), positive(1)),
+      count("min_correspondences", CFEAR_MEMBER(registration.min_correspondences),
+            within(3, 1000000)),
+      number("min_normal_spread", CFEAR_MEMBER(registration.min_normal_spread), within(0, 1)),
       // docs/method.md, steps 5 and 6
-      count("max_keyframes", CFEAR_MEMBER(max_keyframes)),
-      number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m)),
-      number("keyframe_angle_deg", CFEAR_MEMBER(keyframe_angle_deg)),
-      number("max_speed_mps", CFEAR_MEMBER(max_speed_mps)),
-      number("max_acceleration_mps2", CFEAR_MEMBER(max_acceleration_mps2)),
+      count("max_keyframes", CFEAR_MEMBER(max_keyframes), within(1, 1000)),
+      number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m), within(0, 1000)),
+      number("keyframe_angle_deg", CFEAR_MEMBER(keyframe_angle_deg), within(0, 180)),
+      number("max_speed_mps", CFEAR_MEMBER(max_speed_mps), positive(1000)),
+      number("max_acceleration_mps2", CFEAR_MEMBER(max_acceleration_mps2), positive(10000)),
   };
   return kFields;
 }
@@ -147,16 +193,26 @@ std::vector<std::string> setConfigValue(OdometryConfig& config, const std::strin
       key = d.key;
       notices.push_back("warning: '" + given_key + "' is deprecated, use '" + key + "'");
     }
+  if (key == "preset")  // a preset is every value at once, not one of them
+    throw Error("",
+                "preset cannot be set as one value; choose it with --preset (or as the first "
+                "line of a configuration file)");
   for (const Field& f : fields()) {
     if (f.key != key) continue;
     f.set(config, value);
-    if (config.max_keyframes < 1) throw Error("", "max_keyframes must be at least 1");
-    if (config.filter.k < 1) throw Error("", "k must be at least 1");
-    if (!(config.features.grid_resolution_m > 0))
-      throw Error("", "grid_resolution_m must be positive");
     return notices;
   }
   throw Error("", "unknown parameter '" + key + "'");
+}
+
+void validateConfig(const OdometryConfig& config) {
+  for (const Field& f : fields())
+    if (f.value) requireInRange(f.key, f.range, f.value(config));
+  const RegistrationParams& r = config.registration;
+  if (r.min_outer_iterations > r.max_outer_iterations)
+    throw Error("", "min_outer_iterations (" + std::to_string(r.min_outer_iterations) +
+                        ") must not exceed max_outer_iterations (" +
+                        std::to_string(r.max_outer_iterations) + ")");
 }
 
 std::string configToText(const OdometryConfig& config) {
@@ -166,23 +222,31 @@ std::string configToText(const OdometryConfig& config) {
 }
 
 std::vector<std::string> applyConfigText(const std::string& text, const std::string& source,
-                                         OdometryConfig& config) {
+                                         OdometryConfig& config, DatasetKind dataset) {
   std::vector<std::string> notices;
   std::istringstream in(text);
   std::string line;
+  bool first_key = true;
   for (std::size_t n = 0; std::getline(in, line); ++n) {
     const auto hash = line.find('#');
     if (hash != std::string::npos) line = line.substr(0, hash);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto eq = line.find('=');
     if (eq == std::string::npos) detail::failAt(source, n, "expected 'key = value'");
+    const std::string key = trimmed(line.substr(0, eq)), value = trimmed(line.substr(eq + 1));
     try {
-      for (const auto& notice :
-           setConfigValue(config, trimmed(line.substr(0, eq)), trimmed(line.substr(eq + 1))))
-        notices.push_back(source + ":" + std::to_string(n + 1) + ": " + notice);
+      if (key == "preset") {
+        // Applies the preset: every parameter to its value, the lines after it then override.
+        if (!first_key) throw Error("", "preset must come before every other key");
+        config = presetConfig(value, dataset);
+      } else {
+        for (const auto& notice : setConfigValue(config, key, value))
+          notices.push_back(source + ":" + std::to_string(n + 1) + ": " + notice);
+      }
     } catch (const Error& e) {
       detail::failAt(source, n, e.what());
     }
+    first_key = false;
   }
   return notices;
 }
@@ -195,7 +259,8 @@ OdometryConfig layeredConfig(const ConfigSources& sources, std::vector<std::stri
     if (!in) throw Error(sources.config_file, "cannot open configuration file");
     std::stringstream text;
     text << in.rdbuf();
-    for (auto& n : applyConfigText(text.str(), sources.config_file, config)) said.push_back(n);
+    for (auto& n : applyConfigText(text.str(), sources.config_file, config, sources.dataset))
+      said.push_back(n);
   }
   std::stringstream list(sources.overrides);
   for (std::string item; std::getline(list, item, ',');) {
@@ -204,6 +269,7 @@ OdometryConfig layeredConfig(const ConfigSources& sources, std::vector<std::stri
     for (auto& n : setConfigValue(config, item.substr(0, eq), item.substr(eq + 1)))
       said.push_back("--set: " + n);
   }
+  validateConfig(config);
   if (notices) *notices = said;
   return config;
 }

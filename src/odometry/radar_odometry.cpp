@@ -6,6 +6,7 @@
 #include "cfear/error.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
+#include "cfear/odometry/config_text.h"
 
 namespace cfear {
 
@@ -24,6 +25,7 @@ RadarOdometry::RadarOdometry(const OdometryConfig& config)
 RadarOdometry::RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanMatcher> matcher)
     : config_(config), matcher_(std::move(matcher)) {
   if (!matcher_) throw Error("", "RadarOdometry needs a scan matcher");
+  validateConfig(config_);
 }
 
 ScanReport RadarOdometry::process(const PolarScan& scan) {
@@ -120,14 +122,19 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
 }
 
 void RadarOdometry::addToMap(const Se2& pose) {
+  if (!keyframe_sink_ && !keep_keyframe_map_) return;
   const Eigen::Matrix2d R = pose.rotation();
   const Eigen::Vector2d t = pose.translation();
+  new_keyframe_.clear();
   for (SurfaceFeature f : features_) {
     f.mean = R * f.mean + t;
     f.normal = R * f.normal;
     f.covariance = R * f.covariance * R.transpose();
-    keyframe_map_.push_back(f);
+    new_keyframe_.push_back(f);
   }
+  if (keyframe_sink_) keyframe_sink_(new_keyframe_);
+  if (keep_keyframe_map_)
+    keyframe_map_.insert(keyframe_map_.end(), new_keyframe_.begin(), new_keyframe_.end());
 }
 
 }  // namespace cfear

@@ -22,6 +22,11 @@ std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
   writeTextFileAtomically((folder / "config.txt").string(), [&](std::ostream& o) {
     o << "# cfear_odometry configuration (read back with --config)\n" << configToText(r.config);
   });
+  writeTextFileAtomically((folder / "status.txt").string(), [&](std::ostream& o) {
+    const bool complete = !r.interrupted && r.estimate.size() == r.scans_in_input;
+    o << "status " << (complete ? "complete" : "interrupted") << "\nscans " << r.estimate.size()
+      << " of " << r.scans_in_input << "\n";
+  });
   if (!r.ground_truth) return std::nullopt;
   writeTrajectory((folder / "ground_truth_kitti.txt").string(), *r.ground_truth,
                   TrajectoryFormat::kKitti);

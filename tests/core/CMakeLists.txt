@@ -1,6 +1,11 @@
 # The radar core alone: no PCL on these tests' include path either.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 foreach(test test_pose test_trajectory_io test_ground_truth test_polar_scan test_dataset_readers
-        test_drift_metric test_simulator test_k_strongest test_motion_compensation test_registration)
+        test_drift_metric test_simulator test_k_strongest test_motion_compensation test_registration
+        test_png_decoder test_timestamps test_staged_folder)
   cfear_test(${test} cfear_core opencv_core opencv_imgcodecs)
+endforeach()
+find_package(ZLIB REQUIRED)
+foreach(test test_png_decoder test_timestamps)  # tests/png_builder.h deflates
+  target_link_libraries(${test} PRIVATE ZLIB::ZLIB)
 endforeach()

@@ -9,6 +9,7 @@
 
 #include "cfear/error.h"
 #include "cfear/odometry/config_text.h"
+#include "cfear/odometry/radar_odometry.h"
 
 namespace {
 
@@ -90,7 +91,7 @@ TEST(OdometryConfig, ErrorsNameTheSourceAndLine) {
   EXPECT_EQ(errorOf([&] { cfear::setConfigValue(d, "z_min", "abc"); }),
             "z_min needs a number, got 'abc'");
   EXPECT_EQ(errorOf([&] { cfear::setConfigValue(d, "max_keyframes", "0"); }),
-            "max_keyframes must be at least 1");
+            "max_keyframes must be >= 1 and <= 1000 (got 0)");
   cfear::ConfigSources sources;
   sources.overrides = "z_min";
   EXPECT_EQ(errorOf([&] { cfear::layeredConfig(sources); }), "--set needs key=value, got 'z_min'");
@@ -101,3 +102,57 @@ TEST(OdometryConfig, ErrorsNameTheSourceAndLine) {
 }
 
 }  // namespace
+
+// Values that used to be accepted and then failed deep inside (PCL warnings, an empty
+// results folder) or ran silently degraded: each is refused when the configuration is built,
+// naming the key and the allowed range.
+TEST(OdometryConfig, EveryParameterIsCheckedAgainstItsRange) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"z_min=300", "z_min must be >= 0 and <= 255 (got 300)"},
+      {"loss_scale=0", "loss_scale must be > 0 and <= 100 (got 0)"},
+      {"loss_scale=-1", "loss_scale must be > 0 and <= 100 (got -1)"},
+      {"regularization=-5", "regularization must be >= 0 and <= 1000000 (got -5)"},
+      {"radius_m=-1", "radius_m must be > 0 and <= 100 (got -1)"},
+      {"max_outer_iterations=0", "max_outer_iterations must be >= 1 and <= 1000 (got 0)"},
+      {"max_speed_mps=0", "max_speed_mps must be > 0 and <= 1000 (got 0)"},
+      {"keyframe_distance_m=-1", "keyframe_distance_m must be >= 0 and <= 1000 (got -1)"},
+      {"grid_resolution_m=1e-9", "grid_resolution_m must be >= 0.05 and <= 100 (got 1e-09)"},
+      {"k=1000000000", "k must be >= 1 and <= 4096 (got 1000000000)"},
+      {"max_outer_iterations=2,min_outer_iterations=3",
+       "min_outer_iterations (3) must not exceed max_outer_iterations (2)"},
+      {"preset=cfear-1",
+       "preset cannot be set as one value; choose it with --preset (or as the "
+       "first line of a configuration file)"},
+  };
+  for (const auto& [overrides, message] : bad) {
+    cfear::ConfigSources sources;
+    sources.overrides = overrides;
+    EXPECT_EQ(errorOf([&] { cfear::layeredConfig(sources); }), message) << overrides;
+  }
+  // The library checks too: a configuration built in code is refused by the odometry.
+  cfear::OdometryConfig config;
+  config.registration.loss_scale = 0;
+  EXPECT_EQ(errorOf([&] { cfear::RadarOdometry odometry(config); }),
+            "loss_scale must be > 0 and <= 100 (got 0)");
+  // Every preset, on every dataset, is inside the ranges.
+  for (const auto& name : cfear::presetNames())
+    for (auto dataset :
+         {cfear::DatasetKind::kOxford, cfear::DatasetKind::kBoreas, cfear::DatasetKind::kMulran})
+      EXPECT_NO_THROW(cfear::validateConfig(cfear::presetConfig(name, dataset))) << name;
+}
+
+// "preset = NAME" in a file applies that preset (every value), then the lines after it
+// override; anywhere else it is refused rather than only relabelling the output.
+TEST(OdometryConfig, PresetInAFileAppliesThePreset) {
+  cfear::OdometryConfig c = cfear::presetConfig("cfear-ctf-s10");
+  cfear::applyConfigText("preset = cfear-1\nz_min = 65\n", "a.cfg", c, cfear::DatasetKind::kMulran);
+  cfear::OdometryConfig expected = cfear::presetConfig("cfear-1", cfear::DatasetKind::kMulran);
+  expected.filter.z_min = 65;
+  EXPECT_EQ(cfear::configToText(c), cfear::configToText(expected));
+  EXPECT_EQ(c.max_keyframes, 1);
+  EXPECT_EQ(errorOf([&] { cfear::applyConfigText("k = 12\npreset = cfear-1\n", "b.cfg", c); }),
+            "b.cfg:2: preset must come before every other key");
+  EXPECT_EQ(
+      errorOf([&] { cfear::applyConfigText("preset = cfear-9\n", "c.cfg", c); }).substr(0, 33),
+      "c.cfg:1: unknown preset 'cfear-9'");
+}

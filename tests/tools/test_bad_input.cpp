@@ -174,8 +174,10 @@ TEST(BadFlags, UnknownFlagAndBadValues) {
   cfear::test::TempFolder dir("flags");
   const std::string out = (dir.path / "out").string();
   expectConvertFails("--frobnicate a b", "unknown option '--frobnicate'", {});
-  expectConvertFails("a b --k twelve", "option '--k' needs a whole number, got 'twelve'", {});
-  expectConvertFails("a b --z-min 300", "--z-min must be within 0..255", {});
+  expectConvertFails("a b --k twelve", "--k: k needs a whole number, got 'twelve'", {});
+  expectConvertFails("a b --z-min 300", "--z-min: z_min must be >= 0 and <= 255 (got 300)", {});
+  // once printed std::bad_alloc
+  expectConvertFails("a b --k 1000000000", "--k: k must be >= 1 and <= 4096 (got 1000000000)", {});
   expectConvertFails("onlyone", "expected a dataset folder and an output folder", {});
   expectConvertFails("a b --dataset kitti", "unknown dataset 'kitti'", {});
 }

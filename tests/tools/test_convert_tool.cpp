@@ -67,7 +67,8 @@ TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
   for (const auto& p : cloud) max_intensity = std::max(max_intensity, p.intensity);
   EXPECT_EQ(max_intensity, 136.0f);
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()),
-            3);  // 1 pcd + 2 gt
+            4);  // 1 pcd + 2 gt + the manifest
+  EXPECT_TRUE(fs::exists(out / ".cfear_files"));
 }
 
 TEST(ConvertTool, SimulatedDemoSequence) {

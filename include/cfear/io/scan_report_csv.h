@@ -4,14 +4,15 @@
 //   timestamp_us, x_m, y_m, yaw_rad, points, features, filter_ms, compensation_ms,
 //   features_ms, registration_ms, outer_iterations, inner_iterations, correspondences,
 //   stop_reason, fallback, keyframe
-// The writer flushes every row (a long run can be followed with tail -f) into a temporary
-// file that commit() renames into place; the reader reads what the writer writes, by column
-// name, and names the file and line of anything it cannot read.
+// The writer writes the file in place, inside a staged results folder (staged_folder.h: the
+// folder, not the file, appears when complete), and flushes and checks every row, so a long
+// run can be followed with tail -f and a full disk stops the run at the row it hit. The reader
+// reads what the writer writes, by column name, and names the file and line of anything it
+// cannot read.
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include "cfear/io/atomic_file.h"
 #include "cfear/odometry/scan_report.h"
 
 namespace cfear {
@@ -21,11 +22,11 @@ class ScanReportCsvWriter {
   // Throws cfear::Error naming the file if it cannot be created.
   explicit ScanReportCsvWriter(const std::string& path);
   void write(const ScanReport& report);
-  // Renames the file into place; throws cfear::Error if anything could not be written.
+  // Closes the file; throws cfear::Error if anything could not be written.
   void commit();
 
  private:
-  AtomicFile file_;
+  std::string path_;
   std::ofstream out_;
 };
 

@@ -13,13 +13,19 @@ namespace cfear {
 
 std::string configToText(const OdometryConfig& config);
 // Applies the lines of `text`; `source` names it in errors ("<source>:<line>: ..."). Unknown
-// keys and bad values throw cfear::Error. Returns one notice per deprecated key used.
+// keys and bad values throw cfear::Error. A "preset = NAME" line, allowed only before every
+// other key, applies that preset (for `dataset`). Returns one notice per deprecated key used.
 std::vector<std::string> applyConfigText(const std::string& text, const std::string& source,
-                                         OdometryConfig& config);
-// Sets one parameter by key; throws cfear::Error for unknown keys or bad values. A deprecated
-// key still works and yields a notice.
+                                         OdometryConfig& config,
+                                         DatasetKind dataset = DatasetKind::kOxford);
+// Sets one parameter by key; throws cfear::Error for unknown keys, for values outside the
+// parameter's range (the message names the key and the range), and for "preset" (a preset is
+// every value at once: presetConfig). A deprecated key still works and yields a notice.
 std::vector<std::string> setConfigValue(OdometryConfig& config, const std::string& key,
                                         const std::string& value);
+// Throws cfear::Error naming the first parameter outside its range, or values that contradict
+// each other (min_outer_iterations above max_outer_iterations).
+void validateConfig(const OdometryConfig& config);
 // Every key, in the order configToText writes them.
 std::vector<std::string> configKeys();
 
@@ -29,7 +35,8 @@ struct ConfigSources {
   std::string config_file;  // "key = value" lines; empty: none
   std::string overrides;    // "key=value[,key=value]"; empty: none
 };
-// preset -> file -> overrides. Throws cfear::Error naming the file (and line) or the override.
+// preset -> file -> overrides, then validateConfig. Throws cfear::Error naming the file (and
+// line) or the override.
 OdometryConfig layeredConfig(const ConfigSources& sources,
                              std::vector<std::string>* notices = nullptr);
 

@@ -6,6 +6,7 @@
 // timestamp (mid-sweep). The registration step is a ScanMatcher (scan_matcher.h): CFEAR's by
 // default, or any other, such as the PCL baselines that cfear_compare runs through this very
 // pipeline.
+#include <functional>
 #include <memory>
 
 #include "cfear/features/grid_features.h"
@@ -30,7 +31,15 @@ class RadarOdometry {
   // Processes the next scan (timestamps must increase; throws cfear::Error otherwise).
   ScanReport process(const PolarScan& scan);
   const Trajectory& trajectory() const { return trajectory_; }
-  // Every keyframe's surface points so far, in the world frame (the keyframe map).
+  // Each new keyframe's surface points, in the world frame, go to `sink` as the keyframe is
+  // made (cfear_odometry appends them to keyframe_map.pcd), so that memory does not grow with
+  // the distance driven.
+  using KeyframeSink = std::function<void(const std::vector<SurfaceFeature>& world_features)>;
+  void setKeyframeSink(KeyframeSink sink) { keyframe_sink_ = std::move(sink); }
+  // On request, the odometry also keeps every keyframe's surface points in memory (the
+  // keyframe map): some 30 MB per km driven, so only for short runs and figures.
+  void keepKeyframeMap(bool keep) { keep_keyframe_map_ = keep; }
+  // The keyframe map so far; empty unless keepKeyframeMap(true) was called before processing.
   const std::vector<SurfaceFeature>& keyframeMap() const { return keyframe_map_; }
   // The last processed scan in its own frame: its k-strongest points after motion
   // compensation, and their surface points (empty with a matcher that does not use them).
@@ -48,7 +57,9 @@ class RadarOdometry {
   RadarPoints points_;
   std::vector<SurfaceFeature> features_;
   Trajectory trajectory_;
-  std::vector<SurfaceFeature> keyframe_map_;
+  std::vector<SurfaceFeature> keyframe_map_, new_keyframe_;
+  KeyframeSink keyframe_sink_;
+  bool keep_keyframe_map_ = false;
   Se2 last_pose_, last_keyframe_;
   Se2 velocity_;  // motion per second in the sensor frame, from the last two poses
   double last_speed_mps_ = 0;

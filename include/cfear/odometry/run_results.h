@@ -2,7 +2,8 @@
 // The result files of one odometry run, as cfear_odometry writes them into its results folder
 // (each atomically): trajectory_kitti.txt (KITTI), trajectory.tum (TUM), <name>.txt (the Boreas
 // odometry benchmark: one line per radar scan, stamped with the dataset's own file stamps),
-// config.txt (the configuration, readable with --config) and, with ground truth,
+// config.txt (the configuration, readable with --config), status.txt ("status complete" or
+// "status interrupted", and "scans <processed> of <asked>") and, with ground truth,
 // ground_truth_kitti.txt and drift.txt.
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +23,8 @@ struct RunResults {
   std::vector<std::int64_t> file_stamps_us;  // each scan's own file stamp (Boreas benchmark)
   std::optional<Trajectory> ground_truth;    // as long as the estimate, if there is one
   OdometryConfig config;
+  std::size_t scans_in_input = 0;  // scans asked for (the sequence, or --max-scans)
+  bool interrupted = false;        // stopped by a signal before the last of them
 };
 
 // Writes the files; returns the drift when there is ground truth.

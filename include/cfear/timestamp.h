@@ -1,0 +1,20 @@
+#pragma once
+// Timestamps are integer microseconds since the Unix epoch (std::int64_t). Every reader
+// accepts only |t| <= 2^53 us, about 285 years either side of 1970: any two accepted stamps
+// can then be subtracted, averaged and converted to double exactly, so no arithmetic on
+// them overflows (a scan claiming azimuth stamps near the int64 limits is refused at read).
+#include <cstdint>
+#include <string>
+
+namespace cfear {
+
+constexpr std::int64_t kMaxAbsTimestamp_us = std::int64_t{1} << 53;
+
+constexpr bool isPlausibleTimestamp_us(std::int64_t t_us) {
+  return t_us >= -kMaxAbsTimestamp_us && t_us <= kMaxAbsTimestamp_us;
+}
+
+// Throws cfear::Error(where, ...) naming the stamp when it is outside that range.
+void requirePlausibleTimestamp_us(std::int64_t t_us, const std::string& where);
+
+}  // namespace cfear

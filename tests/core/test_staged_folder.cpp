@@ -1,0 +1,106 @@
+// Staged results folders: complete or absent, never two runs mixed, and the folder of a run
+// that did not finish found by the next (pid, host) or refused while that run still goes on.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "cfear/error.h"
+#include "cfear/io/staged_folder.h"
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string hostName() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return host;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const cfear::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(StagedFolder, AppearsOnlyOnCommitWithItsManifest) {
+  cfear::test::TempFolder dir("staged");
+  const fs::path out = dir.path / "res";
+  {
+    cfear::StagedFolder staged(out.string(), false);
+    const fs::path stage = staged.begin();
+    EXPECT_EQ(stage.filename().string(),
+              "res.partial." + hostName() + "." + std::to_string(::getpid()));
+    std::ofstream(stage / "a.txt") << "a";
+    EXPECT_FALSE(fs::exists(out));
+  }  // destroyed without commit: nothing is left
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(fs::is_empty(dir.path));
+  cfear::StagedFolder staged(out.string(), false);
+  std::ofstream(staged.begin() / "a.txt") << "a";
+  staged.commit();
+  std::ifstream manifest(out / cfear::StagedFolder::kManifest);
+  std::string line;
+  std::getline(manifest, line);
+  EXPECT_EQ(line, "a.txt");
+}
+
+TEST(StagedFolder, OverwritingRemovesTheEarlierRunsFilesButNotTheUsers) {
+  cfear::test::TempFolder dir("overwrite");
+  const fs::path out = dir.path / "res";
+  {
+    cfear::StagedFolder first(out.string(), false);
+    std::ofstream(first.begin() / "trajectory.txt") << "1";
+    std::ofstream(first.stage() / "drift.txt") << "0.5 %";
+    first.commit();
+  }
+  std::ofstream(out / "my_notes.md") << "mine";
+  EXPECT_NE(errorOf([&] {
+              cfear::StagedFolder again(out.string(), false);
+            }).find("output folder is not empty (use --force to overwrite)"),
+            std::string::npos);
+  cfear::StagedFolder second(out.string(), true);  // a run without ground truth: no drift.txt
+  std::ofstream(second.begin() / "trajectory.txt") << "2";
+  second.commit();
+  EXPECT_FALSE(fs::exists(out / "drift.txt")) << "a stale drift.txt beside a new trajectory";
+  EXPECT_TRUE(fs::exists(out / "my_notes.md"));
+  std::ifstream t(out / "trajectory.txt");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(t), {}), "2");
+}
+
+TEST(StagedFolder, NamesAKilledRunsFolderAndRefusesARunningOnes) {
+  cfear::test::TempFolder dir("leftover");
+  const fs::path out = dir.path / "res";
+  const fs::path dead = dir.path / ("res.partial." + hostName() + ".4194303");
+  fs::create_directories(dead);
+  {
+    cfear::StagedFolder staged(out.string(), false);
+    ASSERT_EQ(staged.leftovers().size(), 1u);
+    EXPECT_EQ(staged.leftovers()[0],
+              dead.string() + " was left by a run that did not finish (process 4194303 on " +
+                  hostName() + "); its files are kept there for you to read or remove");
+  }
+  fs::remove_all(dead);
+  // This process is alive on this host: a second writer of the same results.
+  const fs::path live =
+      dir.path / ("res.partial." + hostName() + "." + std::to_string(::getppid()));
+  fs::create_directories(live);
+  EXPECT_EQ(errorOf([&] { cfear::StagedFolder staged(out.string(), false); }),
+            out.string() + ": another run (process " + std::to_string(::getppid()) +
+                ") is writing this folder; its files are in " + live.string());
+}
+
+TEST(StagedFolder, DestinationEndingInSlashIsTheFolderItself) {
+  cfear::test::TempFolder dir("slashout");
+  cfear::StagedFolder staged((dir.path / "res").string() + "/", false);
+  EXPECT_EQ(staged.destination().filename(), "res");
+}

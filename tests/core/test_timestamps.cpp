@@ -1,0 +1,124 @@
+// Timestamps from hostile files: stamps near the int64 limits, duplicates, non-rigid poses.
+// UBSan found signed overflow in the mid-sweep stamp, in the TUM writer and in pairing by
+// time; these inputs reproduce each (run them under CFEAR_SANITIZE=1 to see none is left).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+
+#include "cfear/datasets/dataset_constants.h"
+#include "cfear/datasets/scan_files.h"
+#include "cfear/datasets/scan_sequence.h"
+#include "cfear/error.h"
+#include "cfear/eval/trajectory_pairing.h"
+#include "cfear/io/trajectory_io.h"
+#include "cfear/polar_scan.h"
+#include "cfear/timestamp.h"
+#include "png_builder.h"
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::int64_t kInt64Max = std::numeric_limits<std::int64_t>::max();
+constexpr std::int64_t kInt64Min = std::numeric_limits<std::int64_t>::min();
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const cfear::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST(Timestamps, MidSweepStampDoesNotOverflowNearTheLimits) {
+  // Halves round up (Oxford's convention), also where first + last overflows int64.
+  EXPECT_EQ(cfear::midSweepTimestamp({kInt64Max - 1001, kInt64Max}), kInt64Max - 500);
+  EXPECT_EQ(cfear::midSweepTimestamp({kInt64Min, kInt64Max}), 0);
+  EXPECT_EQ(cfear::midSweepTimestamp({10, 13}), 12);
+  EXPECT_EQ(cfear::midSweepTimestamp({7, 7}), 7);  // not increasing: refused by validation
+}
+
+TEST(Timestamps, ScanWithStampsNearTheInt64LimitIsRefused) {
+  cfear::test::TempFolder dir("stamps");
+  const std::string path = (dir.path / "1547131046353776.png").string();
+  cfear::test::PngSpec spec;
+  spec.width = cfear::kOxfordBins + 11;
+  spec.height = 400;
+  spec.pixels = cfear::test::navtechPixels(400, cfear::kOxfordBins, kInt64Max - 400 * 625, 625);
+  cfear::test::writePng(path, spec);
+  EXPECT_EQ(errorOf([&] { cfear::decodeOxfordScan(path); }),
+            path +
+                ": azimuth 0 has timestamp 9223372036854525807 us, outside +-2^53 us (about "
+                "285 years around 1970)");
+}
+
+TEST(Timestamps, TumWriterHandlesTheMostNegativeStamp) {
+  cfear::test::TempFolder dir("tum_min");
+  const fs::path path = dir.path / "t.tum";
+  cfear::Trajectory t(1);
+  t[0].timestamp_us = kInt64Min;
+  cfear::writeTrajectory(path.string(), t, cfear::TrajectoryFormat::kTum);
+  EXPECT_EQ(slurp(path).substr(0, 22), "-9223372036854.775808 ");
+  // ... and the reader refuses it rather than computing with it.
+  EXPECT_NE(errorOf([&] {
+              cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum);
+            }).find(path.string() + ":1: timestamp -9223372036854.775808 s is outside"),
+            std::string::npos);
+}
+
+TEST(Timestamps, PairingFilesWithExtremeStampsIsAnErrorNotAnOverflow) {
+  cfear::test::TempFolder dir("pair_extreme");
+  const fs::path gt = dir.path / "gt.txt", est = dir.path / "est.txt";
+  const std::string pose = " 1 0 0 0 0 1 0 0 0 0 1 0\n";
+  std::ofstream(gt) << "0" << pose << "1000" << pose;
+  std::ofstream(est) << "0" << pose << "9223372036854775807" << pose;
+  EXPECT_EQ(
+      errorOf([&] {
+        cfear::readPairedTrajectories({gt.string(), est.string()});
+      }),
+      est.string() + ":2: timestamp '9223372036854775807' is not an integer within +-2^53 us");
+}
+
+TEST(Timestamps, TwoFileNamesForTheSameStampAreRefused) {
+  cfear::test::TempFolder dir("dup_names");
+  fs::create_directories(dir.path / "radar");
+  fs::create_directories(dir.path / "applanix");
+  std::ofstream(dir.path / "applanix" / "radar_poses.csv")
+      << "GPSTime,easting,northing,altitude,vel_east,vel_north,vel_up,roll,pitch,heading,"
+         "angvel_z,angvel_y,angvel_x\n";
+  std::ofstream(dir.path / "radar" / "1733239501983835.png") << "x";
+  std::ofstream(dir.path / "radar" / "01733239501983835.png") << "x";
+  const std::string message = errorOf([&] { cfear::openScanSequence(dir.str()); });
+  EXPECT_NE(message.find("names the same timestamp as"), std::string::npos) << message;
+  EXPECT_NE(message.find("01733239501983835.png"), std::string::npos) << message;
+}
+
+TEST(RigidPoses, AllZeroAndScaledPosesAreRefusedWithFileAndLine) {
+  cfear::test::TempFolder dir("rigid");
+  const fs::path kitti = dir.path / "k.txt", boreas = dir.path / "b.txt";
+  std::ofstream(kitti) << "1 0 0 0 0 1 0 0 0 0 1 0\n2 0 0 0 0 2 0 0 0 0 2 0\n";
+  EXPECT_NE(errorOf([&] {
+              cfear::readTrajectory(kitti.string(), cfear::TrajectoryFormat::kKitti);
+            }).find(kitti.string() + ":2: the rotation is not orthonormal"),
+            std::string::npos);
+  std::ofstream(boreas) << "10 1 0 0 0 0 1 0 0 0 0 1 0\n20 0 0 0 0 0 0 0 0 0 0 0 0\n";
+  EXPECT_NE(errorOf([&] {
+              cfear::readTrajectory(boreas.string(), cfear::TrajectoryFormat::kBoreas);
+            }).find(boreas.string() + ":2: the rotation is not orthonormal"),
+            std::string::npos);
+  // A rotation printed with 3 decimals, as the authors' files are, is still a rotation.
+  std::ofstream(kitti) << "0.995 -0.100 0 1.5 0.100 0.995 0 2.5 0 0 1 0\n";
+  EXPECT_EQ(cfear::readTrajectory(kitti.string(), cfear::TrajectoryFormat::kKitti).size(), 1u);
+}
