@@ -2,6 +2,8 @@
 // simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
 // the configuration used and, with ground truth, the drift. The next scan is decoded while
 // the current one is registered; Ctrl-C stops cleanly and keeps every pose computed so far.
+#include <sys/resource.h>
+
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -98,8 +100,12 @@ void printSummary(const std::string& name, const cfear::OdometryConfig& config,
       median(&cfear::ScanReport::features_ms), median(&cfear::ScanReport::registration_ms));
   std::printf("| total (decoding excluded) | %.3f (%.0f Hz) |\n", total_ms,
               total_ms > 0 ? 1000.0 / total_ms : 0.0);
-  std::printf("keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s\n",
-              keyframes, fallbacks, degenerate, wall_s);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);  // ru_maxrss is in KiB on Linux
+  std::printf(
+      "keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s, peak memory "
+      "%.0f MB\n",
+      keyframes, fallbacks, degenerate, wall_s, usage.ru_maxrss / 1024.0);
 }
 
 int run(int argc, char** argv) {

@@ -14,6 +14,13 @@ constexpr bool isPlausibleTimestamp_us(std::int64_t t_us) {
   return t_us >= -kMaxAbsTimestamp_us && t_us <= kMaxAbsTimestamp_us;
 }
 
+// MulRan's nanosecond stamps: |t| < 2^62 ns (about 146 years around 1970), so that the
+// difference of any two fits in int64.
+constexpr std::int64_t kMaxAbsTimestamp_ns = (std::int64_t{1} << 62) - 1;
+constexpr bool isPlausibleTimestamp_ns(std::int64_t t_ns) {
+  return t_ns >= -kMaxAbsTimestamp_ns && t_ns <= kMaxAbsTimestamp_ns;
+}
+
 // Throws cfear::Error(where, ...) naming the stamp when it is outside that range.
 void requirePlausibleTimestamp_us(std::int64_t t_us, const std::string& where);
 

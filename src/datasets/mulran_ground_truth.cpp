@@ -18,7 +18,7 @@ std::vector<MulranPoseRow> readMulranGlobalPose(const std::string& csv_path) {
     MulranPoseRow r;
     if (f.size() != 13 || !detail::parseTimestamp_ns(f[0], r.t_ns)) {
       if (i == 0 && rows.empty()) continue;  // tolerate a header line
-      failAt(csv_path, i, "expected t_ns followed by 12 pose values");
+      failAt(csv_path, i, "expected t_ns (an integer within +-2^62 ns) and 12 pose values");
     }
     for (int k = 0; k < 12; ++k) {
       double v = 0;

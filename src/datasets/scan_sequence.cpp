@@ -59,7 +59,11 @@ std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::st
     if (stem.empty() || !std::all_of(stem.begin(), stem.end(), ::isdigit) ||
         !parseInt64(stem, stamp))
       continue;
-    requirePlausibleTimestamp_us(stamp / stamp_units_per_us, item.path().string());
+    if (stamp_units_per_us == 1000 ? !isPlausibleTimestamp_ns(stamp)
+                                   : !isPlausibleTimestamp_us(stamp / stamp_units_per_us))
+      throw Error(item.path().string(),
+                  "the file name's timestamp is outside the readable range "
+                  "(about 146 years around 1970)");
     found.push_back({stamp, {item.path().string(), stem, stamp / stamp_units_per_us}});
   }
   std::sort(found.begin(), found.end(),

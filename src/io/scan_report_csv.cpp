@@ -4,7 +4,6 @@
 #include <map>
 
 #include "cfear/error.h"
-#include "cfear/timestamp.h"
 #include "io/text_fields.h"
 
 namespace cfear {
@@ -84,35 +83,36 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
         detail::failAt(path, n, "'" + f[column[name]] + "' in column " + name + " is not a number");
       return v;
     };
-    const auto whole = [&](const char* name) {
+    const auto count = [&](const char* name) {
       std::int64_t v = 0;
-      if (!detail::parseInt64(f[column[name]], v))
+      if (!detail::parseInt64(f[column[name]], v) || v < 0 || v > INT32_MAX)
         detail::failAt(path, n,
-                       "'" + f[column[name]] + "' in column " + name + " is not a whole number");
-      return v;
+                       "'" + f[column[name]] + "' in column " + name +
+                           " is not a count (a whole number within 0..2^31-1)");
+      return static_cast<int>(v);
     };
     ScanReport r;
-    r.timestamp_us = whole("timestamp_us");
-    if (!isPlausibleTimestamp_us(r.timestamp_us))
+    if (!detail::parseTimestamp_us(f[column["timestamp_us"]], r.timestamp_us))
       detail::failAt(path, n,
-                     "timestamp_us " + std::to_string(r.timestamp_us) + " is out of range");
+                     "'" + f[column["timestamp_us"]] +
+                         "' in column timestamp_us is not a timestamp within +-2^53 us");
     r.pose = {number("x_m"), number("y_m"), number("yaw_rad")};
-    r.points = static_cast<int>(whole("points"));
-    r.features = static_cast<int>(whole("features"));
+    r.points = count("points");
+    r.features = count("features");
     r.filter_ms = number("filter_ms");
     r.compensation_ms = number("compensation_ms");
     r.features_ms = number("features_ms");
     r.registration_ms = number("registration_ms");
-    r.outer_iterations = static_cast<int>(whole("outer_iterations"));
-    r.inner_iterations = static_cast<int>(whole("inner_iterations"));
-    r.correspondences = static_cast<int>(whole("correspondences"));
+    r.outer_iterations = count("outer_iterations");
+    r.inner_iterations = count("inner_iterations");
+    r.correspondences = count("correspondences");
     try {
       r.reason = stopReasonFromName(f[column["stop_reason"]]);
     } catch (const Error& e) {
       detail::failAt(path, n, e.what());
     }
-    r.fallback = whole("fallback") != 0;
-    r.keyframe = whole("keyframe") != 0;
+    r.fallback = count("fallback") != 0;
+    r.keyframe = count("keyframe") != 0;
     reports.push_back(r);
   }
   return reports;

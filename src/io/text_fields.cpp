@@ -45,7 +45,7 @@ bool parseTimestamp_us(const std::string& token, std::int64_t& value) {
 
 bool parseTimestamp_ns(const std::string& token, std::int64_t& value) {
   std::int64_t v = 0;
-  if (!parseInt64(token, v) || !isPlausibleTimestamp_us(v / 1000)) return false;
+  if (!parseInt64(token, v) || !isPlausibleTimestamp_ns(v)) return false;
   value = v;
   return true;
 }
@@ -55,7 +55,9 @@ bool parseFiniteDouble(const std::string& token, double& value) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(token.c_str(), &end);
-  if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
+  // Overflow gives +-HUGE_VAL, refused as not finite; underflow (ERANGE with a subnormal or
+  // zero) is a finite value like any other, and what the writers print for it must read back.
+  if (*end != '\0' || !std::isfinite(v)) return false;
   value = v;
   return true;
 }

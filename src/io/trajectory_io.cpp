@@ -1,5 +1,6 @@
 #include "cfear/io/trajectory_io.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +64,7 @@ bool parseNumbers(const std::string& line, std::vector<double>& values, std::str
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {  // underflow is finite
       bad = token;
       return false;
     }
@@ -77,6 +78,40 @@ Eigen::Matrix4d matrixFromTopRows(const double* v) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) T(r, c) = v[4 * r + c];
   return T;
+}
+
+// TUM stamps are seconds with a fraction. Parsed as decimal text, digit by digit, they give
+// the microseconds exactly (through a double, "4453963699.149100" is 1 us late); exponent
+// notation falls back to the double. Returns false when the token is not such a number.
+bool parseSecondsAsMicroseconds(const std::string& token, double as_double, std::int64_t& us) {
+  std::size_t i = token[0] == '-' || token[0] == '+' ? 1 : 0;
+  const bool negative = token[0] == '-';
+  if (token.find_first_of("eExXnN", i) != std::string::npos) {
+    if (!(std::abs(as_double) * 1e6 <= static_cast<double>(kMaxAbsTimestamp_us))) return false;
+    us = std::llround(as_double * 1e6);
+    return true;
+  }
+  std::int64_t whole = 0, fraction = 0;
+  int fraction_digits = 0;
+  bool round_up = false;
+  for (; i < token.size() && token[i] != '.'; ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(token[i]))) return false;
+    whole = whole * 10 + (token[i] - '0');
+    if (whole > kMaxAbsTimestamp_us / 1000000) return false;
+  }
+  if (i < token.size()) ++i;  // the '.'
+  for (; i < token.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(token[i]))) return false;
+    if (fraction_digits < 6)
+      fraction = fraction * 10 + (token[i] - '0');
+    else if (fraction_digits == 6)
+      round_up = token[i] >= '5';  // half away from zero, as llround
+    ++fraction_digits;
+  }
+  for (; fraction_digits < 6; ++fraction_digits) fraction *= 10;
+  const std::int64_t magnitude = whole * 1000000 + fraction + (round_up ? 1 : 0);
+  us = negative ? -magnitude : magnitude;
+  return isPlausibleTimestamp_us(us);
 }
 
 std::int64_t parseMicroseconds(const std::string& token) {
@@ -196,10 +231,9 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
         break;
       }
       case TrajectoryFormat::kTum: {
-        if (!(std::abs(values[0]) * 1e6 <= static_cast<double>(kMaxAbsTimestamp_us)))
+        if (!parseSecondsAsMicroseconds(first, values[0], p.timestamp_us))
           throw Error(where, "timestamp " + first +
                                  " s is outside +-2^53 us (about 285 years around 1970)");
-        p.timestamp_us = std::llround(values[0] * 1e6);
         Eigen::Quaterniond q(values[7], values[4], values[5], values[6]);
         if (std::abs(q.norm() - 1.0) > 1e-3) throw Error(where, "quaternion is not unit length");
         p.pose.topLeftCorner<3, 3>() = q.normalized().toRotationMatrix();

@@ -9,10 +9,12 @@
 #include <limits>
 
 #include "cfear/datasets/dataset_constants.h"
+#include "cfear/datasets/ground_truth.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
 #include "cfear/eval/trajectory_pairing.h"
+#include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/polar_scan.h"
 #include "cfear/timestamp.h"
@@ -121,4 +123,54 @@ TEST(RigidPoses, AllZeroAndScaledPosesAreRefusedWithFileAndLine) {
   // A rotation printed with 3 decimals, as the authors' files are, is still a rotation.
   std::ofstream(kitti) << "0.995 -0.100 0 1.5 0.100 0.995 0 2.5 0 0 1 0\n";
   EXPECT_EQ(cfear::readTrajectory(kitti.string(), cfear::TrajectoryFormat::kKitti).size(), 1u);
+}
+
+// Findings of the fuzzers (fuzz/), each the input that found it.
+TEST(FuzzFindings, TumStampsReadBackToTheMicrosecond) {
+  cfear::test::TempFolder dir("tum_exact");
+  const fs::path path = dir.path / "t.tum";
+  std::ofstream(path) << "1547131046.3537765 0 0 0 0 0 0 1\n4453963699.149100 0 0 0 0 0 0 1\n";
+  const auto t = cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].timestamp_us, 1547131046353777);  // the 7th decimal rounds half up
+  EXPECT_EQ(t[1].timestamp_us, 4453963699149100);  // through a double: ...149101
+  cfear::writeTrajectory(path.string(), t, cfear::TrajectoryFormat::kTum);
+  const auto again = cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum);
+  EXPECT_EQ(again[0].timestamp_us, t[0].timestamp_us);
+  EXPECT_EQ(again[1].timestamp_us, t[1].timestamp_us);
+}
+
+TEST(FuzzFindings, SubnormalNumbersReadBackAsWritten) {
+  cfear::test::TempFolder dir("subnormal");
+  const fs::path path = dir.path / "t.tum";
+  cfear::Trajectory t(1);
+  t[0].timestamp_us = 3000000;
+  t[0].pose(0, 3) = 4.9406564584124654e-324;  // the smallest subnormal
+  cfear::writeTrajectory(path.string(), t, cfear::TrajectoryFormat::kTum);
+  const auto again = cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].pose(0, 3), t[0].pose(0, 3));
+}
+
+TEST(FuzzFindings, ScanReportCountsAboveInt32AreRefused) {
+  cfear::test::TempFolder dir("csv_counts");
+  const fs::path path = dir.path / "scans.csv";
+  std::ofstream(path) << "timestamp_us,x_m,y_m,yaw_rad,points,features,filter_ms,compensation_ms,"
+                         "features_ms,registration_ms,outer_iterations,inner_iterations,"
+                         "correspondences,stop_reason,fallback,keyframe\n"
+                         "1547131046480285,0,0,0,4294967297,300,0.3,0.05,0.29,1.38,3,12,250,"
+                         "not run,0,1\n";
+  EXPECT_EQ(errorOf([&] { cfear::readScanReports(path.string()); }),
+            path.string() +
+                ":2: '4294967297' in column points is not a count (a whole number within "
+                "0..2^31-1)");  // was read as 1
+}
+
+TEST(FuzzFindings, MulranStampsWhoseDifferenceOverflowsAreRefused) {
+  cfear::test::TempFolder dir("mulran_ns");
+  const fs::path path = dir.path / "global_pose.csv";
+  std::ofstream(path) << "-9000000000000000000,1,0,0,0,0,1,0,0,0,0,1,0\n"
+                         "9000000000000000000,1,0,0,1,0,1,0,0,0,0,1,0\n";
+  EXPECT_EQ(errorOf([&] { cfear::readMulranGlobalPose(path.string()); }),
+            path.string() + ":2: expected t_ns (an integer within +-2^62 ns) and 12 pose values");
 }
