@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build, tests and demo need, only those missing.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config ccache git clang-format
+  build-essential cmake pkg-config ccache git clang-format clang time
   libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth libx11-dev
