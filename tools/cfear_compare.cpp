@@ -190,6 +190,7 @@ int run(int argc, char** argv) {
     if (inputs.back().sequence->size() < 2) throw cfear::Error(spec, "fewer than two scans");
   }
   cfear::StagedFolder output(args.text("--out", ""), args.has("--force"));
+  cfear::cli::noteLeftovers(output);
   const fs::path out = output.begin();
   // PCL prints an error line for every NDT-2D call without overlap; those are counted as
   // fallbacks instead. (PCL 1.13's ICP, GICP and NDT templates are single-threaded.)

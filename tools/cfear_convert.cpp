@@ -91,6 +91,7 @@ int run(int argc, char** argv) {
       args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
   const cfear::InputSpec spec = inputOf(args);
   cfear::StagedFolder output(args.positional().back(), args.has("--force"));
+  cfear::cli::noteLeftovers(output);
   const cfear::OpenedInput input = cfear::openInput(spec);
   const int limit = args.integer("--limit", 0);
   if (args.has("--limit") && limit < 1) throw cfear::Error("", "--limit must be at least 1");

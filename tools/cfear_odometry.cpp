@@ -126,7 +126,7 @@ int run(int argc, char** argv) {
   sources.overrides = args.text("--set", "");
   std::vector<std::string> notices;
   const cfear::OdometryConfig config = cfear::layeredConfig(sources, &notices);
-  for (const auto& notice : notices) std::fprintf(stderr, "cfear_odometry: %s\n", notice.c_str());
+  for (const auto& notice : notices) cfear::cli::say(notice);
   const int max_scans = args.integer("--max-scans", 0);
   if (args.has("--max-scans") && max_scans < 1)
     throw cfear::Error("", "--max-scans must be at least 1");
@@ -134,8 +134,7 @@ int run(int argc, char** argv) {
       max_scans > 0 ? std::min<std::size_t>(max_scans, sequence.size()) : sequence.size();
 
   cfear::StagedFolder output(args.text("--out", "results/" + input.label), args.has("--force"));
-  for (const auto& note : output.leftovers())
-    std::fprintf(stderr, "cfear_odometry: note: %s\n", note.c_str());
+  cfear::cli::noteLeftovers(output);
   const auto stage = output.begin();
   cfear::ScanReportCsvWriter csv((stage / "scans.csv").string());
   cfear::SurfacePcdStream keyframe_map((stage / "keyframe_map.pcd").string());

@@ -73,6 +73,7 @@ int run(int argc, char** argv) {
     throw cfear::Error("", "--moving-vehicles must not be negative");
 
   cfear::StagedFolder output(args.positional()[0], args.has("--force"));
+  cfear::cli::noteLeftovers(output);
   const cfear::sim::SimulatedSequence sequence(params);
   const auto stage = output.begin();
   std::signal(SIGINT, onSignal);

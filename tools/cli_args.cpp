@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "cfear/error.h"
+#include "cfear/io/staged_folder.h"
 #include "cfear/version.h"
 
 namespace cfear::cli {
@@ -103,6 +104,12 @@ void keepLargeBuffersInTheHeap() {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
 #endif
+}
+
+void say(const std::string& text) { std::fprintf(stderr, "%s: %s\n", g_tool, text.c_str()); }
+
+void noteLeftovers(const StagedFolder& output) {
+  for (const auto& leftover : output.leftovers()) say("note: " + leftover);
 }
 
 int runTool(const char* tool, int (*run)(int, char**), int argc, char** argv) {

@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace cfear {
+class StagedFolder;
+}
+
 namespace cfear::cli {
 
 class Args {
@@ -30,6 +34,11 @@ class Args {
 // Makes glibc keep multi-megabyte blocks in the heap instead of mapping them afresh for
 // every scan (halves the time to decode a scan). runTool calls it.
 void keepLargeBuffersInTheHeap();
+
+// "<tool>: <text>" on stderr: notices that are not errors.
+void say(const std::string& text);
+// One "note:" line per staging folder a killed run left beside the output (staged_folder.h).
+void noteLeftovers(const StagedFolder& output);
 
 // The tools' main(): runs `run` and turns any exception into one line
 // "<tool>: error: <message>" on stderr with exit code 1.

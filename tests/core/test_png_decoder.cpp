@@ -99,8 +99,17 @@ TEST(PngDecoder, HostileHeadersAreRefusedBeforeInflating) {
               cfear::decodeOxfordScan(path);
             }).find(path + ": image is 100 pixels wide (89 range bins); expected 3768 bins"),
             std::string::npos);
-  spec.width = cfear::kOxfordBins + 11;
+  spec.width = spec.height = 30000;  // RGBA16: OpenCV allocated 7.2 GB for this 70-byte file
   spec.bit_depth = 16;
+  spec.color_type = 6;
+  spec.pixels.clear();
+  cfear::test::writePng(path, spec);
+  EXPECT_EQ(errorOf([&] { cfear::decodeOxfordScan(path); }),
+            path + ": expected an 8-bit greyscale PNG, found bit depth 16, colour type 6");
+  spec.color_type = 0;
+  spec.height = 4;
+  spec.pixels = cfear::test::navtechPixels(4, cfear::kOxfordBins, 1547131046353776, 625);
+  spec.width = cfear::kOxfordBins + 11;
   cfear::test::writePng(path, spec);
   EXPECT_EQ(errorOf([&] { cfear::decodeOxfordScan(path); }),
             path + ": expected an 8-bit greyscale PNG, found bit depth 16, colour type 0");

@@ -140,6 +140,15 @@ TEST(FuzzFindings, TumStampsReadBackToTheMicrosecond) {
   EXPECT_EQ(again[1].timestamp_us, t[1].timestamp_us);
 }
 
+TEST(FuzzFindings, TumTimeBeyondInt64IsRefused) {
+  cfear::test::TempFolder dir("tum_huge");
+  const fs::path path = dir.path / "t.tum";
+  std::ofstream(path) << "1.6e28 0 0 0 0 0 0 1\n";  // once INT64_MIN, then negated by the writer
+  EXPECT_EQ(
+      errorOf([&] { cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum); }),
+      path.string() + ":1: timestamp 1.6e28 s is outside +-2^53 us (about 285 years around 1970)");
+}
+
 TEST(FuzzFindings, SubnormalNumbersReadBackAsWritten) {
   cfear::test::TempFolder dir("subnormal");
   const fs::path path = dir.path / "t.tum";
