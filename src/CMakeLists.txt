@@ -14,6 +14,7 @@ add_library(cfear_core
   io/trajectory_io.cpp
   io/scan_report_csv.cpp
   io/surface_pcd_stream.cpp
+  io/pcd_file_check.cpp
   io/cartesian_image.cpp
   datasets/navtech_png.cpp
   datasets/png_file.cpp

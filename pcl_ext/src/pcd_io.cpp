@@ -1,12 +1,11 @@
 #include "cfear/pcl/pcd_io.h"
 
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
-
-#include <fstream>
-#include <sstream>
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
+#include "cfear/io/pcd_file_check.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/polar_cloud.h"
 #include "cfear/pcl/radar_k_strongest.h"
@@ -16,50 +15,23 @@ namespace cfear {
 
 namespace {
 
-// PCL's ASCII writer returns success when the disk is full (its stream is never checked), so
-// a written file is checked against what it must hold: the header's point count, then for
-// binary data exactly POINTS x (the fields' bytes), for ASCII one complete line per point.
-void verifyPcdFile(const std::string& written, const std::string& path, std::size_t points) {
-  std::ifstream in(written, std::ios::binary);
-  std::string line, data;
-  std::size_t point_bytes = 0, header_points = 0;
-  std::vector<std::size_t> sizes, counts;
-  while (data.empty() && std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string key;
-    fields >> key;
-    std::size_t v = 0;
-    if (key == "SIZE")
-      while (fields >> v) sizes.push_back(v);
-    else if (key == "COUNT")
-      while (fields >> v) counts.push_back(v);
-    else if (key == "POINTS")
-      fields >> header_points;
-    else if (key == "DATA")
-      fields >> data;
+// PCL reports I/O trouble by printing its own stderr lines and sometimes by throwing
+// pcl::IOException (a full disk at posix_fallocate); the tools promise one line naming the file.
+// So PCL is kept quiet while it reads or writes, and its exceptions become cfear::Error.
+template <typename Call>
+int quietPcl(const std::string& path, const char* failure, Call call) {
+  const auto level = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  int status = -1;
+  std::string problem;
+  try {
+    status = call();
+  } catch (const std::exception& e) {
+    problem = e.what();
   }
-  if (data.empty() || header_points != points || sizes.size() != counts.size())
-    throw Error(path, "PCD file incomplete after writing (disk full?)");
-  for (std::size_t i = 0; i < sizes.size(); ++i) point_bytes += sizes[i] * counts[i];
-  const std::streamoff header_bytes = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff body = in.tellg() - header_bytes;
-  bool complete = false;
-  if (data == "binary") {
-    complete = body == static_cast<std::streamoff>(points * point_bytes);
-  } else if (data == "ascii") {
-    std::size_t lines = 0;
-    char last = '\n';
-    in.seekg(header_bytes);
-    for (char c; in.get(c);) {
-      lines += c == '\n';
-      last = c;
-    }
-    complete = lines == points && last == '\n';
-  }
-  if (!complete)
-    throw Error(path, "PCD file incomplete after writing (disk full?): " + std::to_string(body) +
-                          " bytes of point data for " + std::to_string(points) + " points");
+  pcl::console::setVerbosityLevel(level);
+  if (!problem.empty()) throw Error(path, failure);
+  return status;
 }
 
 template <typename PointT>
@@ -67,13 +39,15 @@ void saveAtomically(const std::string& path, const pcl::PointCloud<PointT>& clou
                     PcdEncoding encoding) {
   AtomicFile file(path);
   pcl::PCDWriter writer;
-  const int status =
-      cloud.empty()
-          // PCL refuses to write an empty cloud in binary; ASCII keeps a valid header.
-          ? writer.writeASCII(file.tempPath(), cloud)
-          : writer.write(file.tempPath(), cloud, encoding == PcdEncoding::kBinary);
-  if (status != 0) throw Error(path, "cannot write PCD file");
-  verifyPcdFile(file.tempPath(), path, cloud.size());
+  const int status = quietPcl(path, "cannot write PCD file (disk full?)", [&] {
+    return cloud.empty()
+               // PCL refuses to write an empty cloud in binary; ASCII keeps a valid header.
+               ? writer.writeASCII(file.tempPath(), cloud)
+               : writer.write(file.tempPath(), cloud, encoding == PcdEncoding::kBinary);
+  });
+  if (status != 0) throw Error(path, "cannot write PCD file (disk full?)");
+  if (checkPcdFile(file.tempPath(), path).points != cloud.size())
+    throw Error(path, "PCD file incomplete after writing (disk full?)");
   file.commit();
 }
 
@@ -85,8 +59,11 @@ void savePcdAtomically(const std::string& path, const pcl::PointCloud<PointRadar
 }
 
 void loadPcd(const std::string& path, pcl::PointCloud<PointRadar>& cloud) {
+  checkPcdFile(path, path);  // PCL's reader crashes on some files that are not PCD files
   pcl::PCDReader reader;
-  if (reader.read(path, cloud) != 0) throw Error(path, "cannot read PCD file");
+  if (quietPcl(path, "cannot read PCD file (damaged)", [&] { return reader.read(path, cloud); }) !=
+      0)
+    throw Error(path, "cannot read PCD file (missing, or not a PCD file of these fields)");
 }
 
 void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& features) {
@@ -97,7 +74,10 @@ void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& 
 
 std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path) {
   pcl::PointCloud<PointSurface> cloud;
-  if (pcl::PCDReader().read(path, cloud) != 0) throw Error(path, "cannot read PCD file");
+  checkPcdFile(path, path);
+  if (quietPcl(path, "cannot read PCD file (damaged)",
+               [&] { return pcl::PCDReader().read(path, cloud); }) != 0)
+    throw Error(path, "cannot read PCD file (missing, or not a PCD file of these fields)");
   return toSurfaceFeatures(cloud);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "cfear/error.h"
@@ -72,3 +73,31 @@ TEST(PcdFiles, WritingIntoAMissingFolderIsAnErrorNamingTheFile) {
 }
 
 }  // namespace
+
+namespace {
+std::string loadError(const std::string& path) {
+  try {
+    cfear::loadSurfacePcd(path);
+  } catch (const cfear::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+// PCL's reader crashed (a segmentation fault) on the first of these; each is now one error.
+TEST(PcdFiles, FilesThatAreNotWholePcdFilesAreRefusedBeforePclReadsThem) {
+  cfear::test::TempFolder dir("pcdbad");
+  const std::string path = (dir.path / "keyframe_map.pcd").string();
+  std::ofstream(path) << "garbage\n";
+  EXPECT_EQ(loadError(path), path + ": not a PCD file (unknown header line 'garbage')");
+  std::ofstream(path) << "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\nWIDTH 5\n"
+                         "HEIGHT 1\nPOINTS 5\nDATA binary\nabc";
+  EXPECT_EQ(loadError(path), path +
+                                 ": PCD file incomplete (disk full?): 3 bytes of "
+                                 "binary data for 5 points");
+  std::ofstream(path) << "VERSION 0.7\nFIELDS x y\nSIZE 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n";
+  EXPECT_EQ(loadError(path),
+            path + ": not a PCD file (FIELDS, SIZE, TYPE and COUNT do not name the same fields)");
+  EXPECT_EQ(loadError(path + ".missing"), path + ".missing: PCD file not found or not readable");
+}

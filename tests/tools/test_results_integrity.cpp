@@ -76,10 +76,14 @@ TEST(ResultsIntegrity, FullTmpfsLeavesNoResultsFolder) {
                          "--simulate urban --length-m 300 --quiet --out " + (mnt / "res").string());
   const auto r2 = runTool("cfear_convert", "--simulate urban " + (mnt / "pcd").string() +
                                                " --ascii --length-m 50 --quiet");
+  // Binary: PCL's writer printed its own line and threw an exception without the file name.
+  const auto r3 = runTool("cfear_convert",
+                          "--simulate urban " + (mnt / "bin").string() + " --length-m 50 --quiet");
   const bool left = fs::exists(mnt / "res") || fs::exists(mnt / "pcd") || !fs::is_empty(mnt);
   std::system(("umount " + mnt.string()).c_str());
   expectOneErrorLine(r, "cfear_odometry", ": write failed (disk full?)");
   expectOneErrorLine(r2, "cfear_convert", "disk full?");
+  expectOneErrorLine(r3, "cfear_convert", ".pcd: cannot write PCD file (disk full?)");
   EXPECT_FALSE(left) << "something was left on the full file system";
 }
 
@@ -95,7 +99,7 @@ TEST(ResultsIntegrity, DiskFullDuringAsciiPcdConversionIsAnError) {
     r = runTool("cfear_convert", cfear::test::dataPath("oxford_tiny") + " " + out.string() +
                                      " --ascii --no-gt --quiet");
   }
-  expectOneErrorLine(r, "cfear_convert", ".pcd: PCD file incomplete after writing (disk full?)");
+  expectOneErrorLine(r, "cfear_convert", ".pcd: PCD file incomplete (disk full?)");
   expectNothingLeft(out);
 }
 
