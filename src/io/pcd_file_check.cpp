@@ -102,9 +102,8 @@ PcdLayout checkPcdFile(const std::string& file, const std::string& where) {
     complete = body >= 8;  // the compressed and uncompressed sizes
   }
   if (!complete)
-    throw Error(where, "PCD file incomplete (disk full?): " + std::to_string(body) +
-                           " bytes of " + layout.data + " data for " +
-                           std::to_string(layout.points) + " points");
+    throw Error(where, "PCD file incomplete (disk full?): " + std::to_string(body) + " bytes of " +
+                           layout.data + " data for " + std::to_string(layout.points) + " points");
   return layout;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // keyframe_map.pcd written while a run goes on: surface points are appended to a binary PCD
 // file as keyframes are made, so a long run's memory does not grow with the distance driven
-// (the map of the 9 km drive held 325 MB in memory). The layout is that of cfear::PointSurface
-// (pcl_ext/include/cfear/pcl/point_types.h: x y z normal_x normal_y normal_z cov[4]
-// num_points planarity intensity, all float); PCL reads the fields by name. The point counts
-// in the header are written fixed-width and filled in by close(), so no second pass over the
-// data is needed. Every write is checked; a failure is a cfear::Error naming the file.
+// (a simulated 10 km drive peaked at 307 MB with the map kept in memory, 95 MB without). The layout
+// is that of cfear::PointSurface (pcl_ext/include/cfear/pcl/point_types.h: x y z normal_x normal_y
+// normal_z cov[4] num_points planarity intensity, all float); PCL reads the fields by name. The
+// point counts in the header are written fixed-width and filled in by close(), so no second pass
+// over the data is needed. Every write is checked; a failure is a cfear::Error naming the file.
 #include <cstdio>
 #include <string>
 #include <vector>
