@@ -49,16 +49,9 @@ Row evaluate(const cfear::TrajectoryFilePair& files, std::optional<cfear::Trajec
           cfear::pathLength_m(p.ground_truth),
           {},
           {}};
+  // A path shorter than the first segment has no drift; its ATE and RPE are still printed.
   row.drift = cfear::kittiDrift(p.ground_truth, p.estimate, step,
                                 {100, 200, 300, 400, 500, 600, 700, 800}, planar);
-  if (row.drift.segments.empty()) {
-    char msg[160];
-    std::snprintf(msg, sizeof msg,
-                  "no drift segment: the ground-truth path is %.1f m, shorter than the first "
-                  "100 m segment",
-                  row.length_m);
-    throw cfear::Error(files.ground_truth, msg);
-  }
   row.errors = cfear::trajectoryErrors(p.ground_truth, p.estimate);
   for (double v : {row.drift.translation_percent, row.drift.rotation_deg_per_100m,
                    row.errors.ate_rmse_m, row.errors.rpe_mean_m, row.errors.rpe_mean_deg})
@@ -73,13 +66,21 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows,
   cfear::writeTextFileAtomically(path, [&](std::ostream& o) {
     o << "sequence,poses,path_m,segments,translation_percent,rotation_deg_per_100m,ate_m,rpe_m,"
          "rpe_deg\n";
-    for (const auto& r : rows)
-      o << r.name << ',' << r.poses << ',' << r.length_m << ',' << r.drift.segments.size() << ','
-        << r.drift.translation_percent << ',' << r.drift.rotation_deg_per_100m << ','
-        << r.errors.ate_rmse_m << ',' << r.errors.rpe_mean_m << ',' << r.errors.rpe_mean_deg
+    for (const auto& r : rows) {  // an undefined drift is an empty field, never 0
+      o << r.name << ',' << r.poses << ',' << r.length_m << ',' << r.drift.segments.size() << ',';
+      if (!r.drift.segments.empty())
+        o << r.drift.translation_percent << ',' << r.drift.rotation_deg_per_100m;
+      else
+        o << ',';
+      o << ',' << r.errors.ate_rmse_m << ',' << r.errors.rpe_mean_m << ',' << r.errors.rpe_mean_deg
         << '\n';
-    o << "overall,,," << all.segments << ',' << all.translation_percent << ','
-      << all.rotation_deg_per_100m << ",,,\n";
+    }
+    o << "overall,,," << all.segments << ',';
+    if (all.segments > 0)
+      o << all.translation_percent << ',' << all.rotation_deg_per_100m;
+    else
+      o << ',';
+    o << ",,,\n";
   });
 }
 
@@ -99,25 +100,46 @@ int run(int argc, char** argv) {
   if (args.has("--format")) format = cfear::trajectoryFormatFromName(args.text("--format", ""));
 
   std::vector<Row> rows;
-  std::vector<cfear::DriftResult> drifts;
+  std::vector<cfear::DriftResult> drifts;  // of the sequences long enough to have one
   for (const auto& files :
        cfear::findTrajectoryPairs(args.text("--gt", ""), args.text("--est", ""))) {
     rows.push_back(evaluate(files, format, step, boreas));
-    drifts.push_back(rows.back().drift);
+    if (!rows.back().drift.segments.empty()) drifts.push_back(rows.back().drift);
   }
   const cfear::DriftSummary all = cfear::overallDrift(
       drifts, boreas ? cfear::DriftPooling::kSequences : cfear::DriftPooling::kSegments);
+  const auto drift = [](const cfear::DriftSummary& d, char* text, std::size_t size) {
+    if (d.segments == 0)
+      std::snprintf(text, size, "n/a | n/a");
+    else
+      std::snprintf(text, size, "%.4f | %.4f", d.translation_percent, d.rotation_deg_per_100m);
+    return text;
+  };
+  char cell[64];
   std::printf(
-      "| sequence | poses | path m | segments | drift %% | deg/100m | ATE m | RPE m | RPE deg |\n");
+      "| sequence | poses | path m | segments | drift %% | deg/100m | ATE RMSE m | RPE mean m | "
+      "RPE mean deg |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-  for (const auto& r : rows)
-    std::printf("| %s | %zu | %.1f | %zu | %.4f | %.4f | %.3f | %.4f | %.4f |\n", r.name.c_str(),
-                r.poses, r.length_m, r.drift.segments.size(), r.drift.translation_percent,
-                r.drift.rotation_deg_per_100m, r.errors.ate_rmse_m, r.errors.rpe_mean_m,
-                r.errors.rpe_mean_deg);
-  std::printf("| overall (%s) | | | %zu | %.4f | %.4f | | | |\n",
+  bool undefined = false;
+  for (const auto& r : rows) {
+    undefined = undefined || r.drift.segments.empty();
+    const cfear::DriftSummary d{r.drift.translation_percent, r.drift.rotation_deg_per_100m,
+                                r.drift.segments.size()};
+    std::printf("| %s | %zu | %.1f | %zu | %s | %.3f | %.4f | %.4f |\n", r.name.c_str(), r.poses,
+                r.length_m, r.drift.segments.size(), drift(d, cell, sizeof cell),
+                r.errors.ate_rmse_m, r.errors.rpe_mean_m, r.errors.rpe_mean_deg);
+  }
+  std::printf("| overall (%s) | | | %zu | %s | | | |\n",
               boreas ? "mean of sequences" : "pooled segments", all.segments,
-              all.translation_percent, all.rotation_deg_per_100m);
+              drift(all, cell, sizeof cell));
+  if (undefined)
+    std::printf(
+        "n/a: the ground-truth path is shorter than the first 100 m segment, so there is "
+        "no drift; ATE and RPE still apply\n");
+  std::printf(
+      "ATE RMSE: position error, both trajectories relative to their first pose, no "
+      "other alignment (evo_ape --align_origin); RPE: mean over consecutive frames "
+      "(evo_rpe --delta 1 --delta_unit f)\n");
   if (args.has("--csv")) writeCsv(args.text("--csv", ""), rows, all);
   return 0;
 }

@@ -86,9 +86,16 @@ TEST(EvalTool, BadInputIsOneErrorLine) {
   const std::string ta = (dir.path / "a.tum").string(), tb = (dir.path / "b.tum").string();
   cfear::writeTrajectory(ta, a, cfear::TrajectoryFormat::kTum);
   cfear::writeTrajectory(tb, b, cfear::TrajectoryFormat::kTum);
+  // A sequence shorter than the first 100 m segment has no drift, but ATE and RPE (here 0:
+  // the estimate is the ground truth); it used to be refused.
+  const Result short_one = evaluate("--gt " + tiny + " --est " + tiny);
+  EXPECT_EQ(short_one.code, 0) << short_one.err;
+  EXPECT_NE(short_one.out.find("| 0 | n/a | n/a | 0.000 | 0.0000 | 0.0000 |"), std::string::npos)
+      << short_one.out;
+  EXPECT_NE(short_one.out.find("n/a: the ground-truth path is shorter than the first 100 m"),
+            std::string::npos);
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"--gt " + gt + " --est " + shorter, "500 poses but the ground truth"},
-           {"--gt " + tiny + " --est " + tiny, "no drift segment: the ground-truth path is"},
            {"--gt " + gt + " --est " + nan, "nan.txt:1: 'nan' is not a finite number"},
            {"--gt " + gt + " --est " + (dir.path / "none.txt").string(),
             "none.txt: trajectory file not found"},
