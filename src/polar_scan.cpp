@@ -25,10 +25,11 @@ std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us)
   if (azimuth_time_us.empty()) return 0;
   const std::int64_t first = azimuth_time_us.front(), last = azimuth_time_us.back();
   if (last <= first) return first;  // refused later by validatePolarScan
-  // Halves round up, as Oxford's ground truth does (checked on all 11 real scans). The span
-  // is taken in unsigned arithmetic: stamps near the int64 limits must not overflow.
+  // Halves round up, as Oxford's ground truth does (checked on all 11 real scans). All in
+  // unsigned (modular) arithmetic, so stamps near the int64 limits cannot overflow; the result
+  // lies between first and last, so it converts back exactly.
   const std::uint64_t span = static_cast<std::uint64_t>(last) - static_cast<std::uint64_t>(first);
-  return first + static_cast<std::int64_t>(span / 2 + span % 2);
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(first) + span / 2 + span % 2);
 }
 
 void validatePolarScan(const PolarScan& scan, const std::string& source) {

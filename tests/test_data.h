@@ -8,8 +8,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
+
+#include "cfear/error.h"
 
 namespace cfear::test {
 
@@ -24,6 +27,16 @@ inline std::string dataPath(const std::string& relative) {
 
 inline bool haveData(const std::string& relative) {
   return std::filesystem::exists(dataPath(relative));
+}
+
+// The message of the cfear::Error that `f` throws, or "no error".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const cfear::Error& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 // A fresh folder per call, removed by the caller's TempFolder.

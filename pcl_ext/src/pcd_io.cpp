@@ -59,7 +59,12 @@ void savePcdAtomically(const std::string& path, const pcl::PointCloud<PointRadar
 }
 
 void loadPcd(const std::string& path, pcl::PointCloud<PointRadar>& cloud) {
-  checkPcdFile(path, path);  // PCL's reader crashes on some files that are not PCD files
+  // PCL's reader crashes on some files that are not PCD files, and binds a reference to the
+  // first point of an empty cloud (UBSan); neither reaches it.
+  if (checkPcdFile(path, path).points == 0) {
+    cloud.clear();
+    return;
+  }
   pcl::PCDReader reader;
   if (quietPcl(path, "cannot read PCD file (damaged)", [&] { return reader.read(path, cloud); }) !=
       0)
@@ -74,7 +79,7 @@ void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& 
 
 std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path) {
   pcl::PointCloud<PointSurface> cloud;
-  checkPcdFile(path, path);
+  if (checkPcdFile(path, path).points == 0) return {};  // as in loadPcd
   if (quietPcl(path, "cannot read PCD file (damaged)",
                [&] { return pcl::PCDReader().read(path, cloud); }) != 0)
     throw Error(path, "cannot read PCD file (missing, or not a PCD file of these fields)");

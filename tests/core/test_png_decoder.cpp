@@ -18,6 +18,8 @@ using cfear::test::dataPath;
 
 namespace {
 
+using cfear::test::errorOf;
+
 // Every pixel of the decoded scan against libpng's decoding of the same file.
 void expectSameAsOpenCv(const cfear::PolarScan& scan, const std::string& path) {
   const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
@@ -31,15 +33,6 @@ void expectSameAsOpenCv(const cfear::PolarScan& scan, const std::string& path) {
     ASSERT_EQ(scan.azimuth_time_us[a], static_cast<std::int64_t>(stamp)) << path << " row " << a;
     ASSERT_EQ(0, std::memcmp(scan.row(a), px + 11, scan.num_bins)) << path << " row " << a;
   }
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const cfear::Error& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 }  // namespace

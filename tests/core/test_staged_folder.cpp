@@ -15,19 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using cfear::test::errorOf;
+
 std::string hostName() {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   return host;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const cfear::Error& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 }  // namespace

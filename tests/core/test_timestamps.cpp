@@ -25,17 +25,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using cfear::test::errorOf;
+
 constexpr std::int64_t kInt64Max = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kInt64Min = std::numeric_limits<std::int64_t>::min();
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const cfear::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

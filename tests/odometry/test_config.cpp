@@ -10,17 +10,11 @@
 #include "cfear/error.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/radar_odometry.h"
+#include "test_data.h"
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const cfear::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using cfear::test::errorOf;
 
 TEST(OdometryConfig, PresetsHaveThePublishedValues) {
   const auto c2 = cfear::presetConfig("cfear-2", cfear::DatasetKind::kMulran);
