@@ -40,6 +40,7 @@ cfear_fuzzer(fuzz_mulran_ray_csv)
 cfear_fuzzer(fuzz_scan_report_csv)
 cfear_fuzzer(fuzz_trajectory_io)
 cfear_fuzzer(fuzz_config_text)
+cfear_fuzzer(fuzz_pcd_file)
 
 # The synthetic seeds and dictionaries, written by the library's own writers (no libFuzzer main).
 add_executable(cfear_fuzz_seeds fuzz_seeds.cpp)

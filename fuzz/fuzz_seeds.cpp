@@ -22,6 +22,7 @@
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/error.h"
 #include "cfear/io/scan_report_csv.h"
+#include "cfear/io/surface_pcd_stream.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/odometry_config.h"
@@ -275,6 +276,22 @@ void configSeeds() {
   writeDictionary("fuzz_config_text", tokens);
 }
 
+void pcdSeeds() {
+  const std::string dir = folder("fuzz_pcd_file");
+  std::vector<cfear::SurfaceFeature> features(3);
+  features[1].mean = {1.5, -2.0};
+  cfear::SurfacePcdStream map(dir + "/keyframe_map.pcd");
+  map.append(features);
+  map.close();
+  writeFile(dir + "/ascii.pcd",
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\n"
+            "COUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+            "1 2 0 60\n3 4 0 61\n");
+  writeDictionary("fuzz_pcd_file", {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+                                    "VIEWPOINT", "POINTS", "DATA", "ascii", "binary",
+                                    "binary_compressed", "F", "U", "I", "18446744073709551615"});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -292,6 +309,7 @@ int main(int argc, char** argv) {
     scanReportSeeds();
     trajectorySeeds(argc == 3 ? argv[2] : "");
     configSeeds();
+    pcdSeeds();
   } catch (const cfear::Error& e) {
     std::cerr << "cfear_fuzz_seeds: " << e.what() << "\n";
     return 1;
