@@ -7,7 +7,6 @@ find_package(Threads REQUIRED)
 add_library(cfear_core
   pose.cpp
   polar_scan.cpp
-  timestamp.cpp
   io/atomic_file.cpp
   io/staged_folder.cpp
   io/text_fields.cpp

@@ -4,7 +4,6 @@
 // can then be subtracted, averaged and converted to double exactly, so no arithmetic on
 // them overflows (a scan claiming azimuth stamps near the int64 limits is refused at read).
 #include <cstdint>
-#include <string>
 
 namespace cfear {
 
@@ -20,8 +19,5 @@ constexpr std::int64_t kMaxAbsTimestamp_ns = (std::int64_t{1} << 62) - 1;
 constexpr bool isPlausibleTimestamp_ns(std::int64_t t_ns) {
   return t_ns >= -kMaxAbsTimestamp_ns && t_ns <= kMaxAbsTimestamp_ns;
 }
-
-// Throws cfear::Error(where, ...) naming the stamp when it is outside that range.
-void requirePlausibleTimestamp_us(std::int64_t t_us, const std::string& where);
 
 }  // namespace cfear

@@ -73,9 +73,13 @@ StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folde
       throw Error(final_.string(), "another run (process " + pid_text +
                                        ") is writing this folder; its files are in " +
                                        stage.string());
-    leftovers_.push_back(stage.string() + " was left by a run that did not finish (process " +
-                         pid_text + " on " + stage_host +
-                         "); its files are kept there for you to read or remove");
+    if (stage_host == host)
+      leftovers_.push_back(stage.string() + " was left by a run that did not finish (process " +
+                           pid_text + " on " + stage_host +
+                           "); its files are kept there for you to read or remove");
+    else  // a shared file system: that process cannot be asked from here
+      leftovers_.push_back(stage.string() + " belongs to process " + pid_text + " on host " +
+                           stage_host + ", which may still be running; it is left as it is");
   }
   bool has_results = false;
   if (final_existed_)

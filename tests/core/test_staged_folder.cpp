@@ -83,6 +83,17 @@ TEST(StagedFolder, NamesAKilledRunsFolderAndRefusesARunningOnes) {
                   hostName() + "); its files are kept there for you to read or remove");
   }
   fs::remove_all(dead);
+  // Made on another host sharing the file system: that process cannot be asked from here.
+  const fs::path elsewhere = dir.path / "res.partial.node17.4242";
+  fs::create_directories(elsewhere);
+  {
+    cfear::StagedFolder staged(out.string(), false);
+    ASSERT_EQ(staged.leftovers().size(), 1u);
+    EXPECT_EQ(staged.leftovers()[0], elsewhere.string() +
+                                         " belongs to process 4242 on host node17, which may "
+                                         "still be running; it is left as it is");
+  }
+  fs::remove_all(elsewhere);
   // This process is alive on this host: a second writer of the same results.
   const fs::path live =
       dir.path / ("res.partial." + hostName() + "." + std::to_string(::getppid()));

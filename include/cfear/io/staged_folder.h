@@ -7,7 +7,8 @@
 //
 // A staging folder left by a run that was killed (SIGKILL, a node lost) is found and named
 // by the next run on the same destination (leftovers()); one whose process is still running
-// on this host means two runs would write the same results, and is refused.
+// on this host means two runs would write the same results, and is refused; one made on
+// another host (a shared file system) is named as possibly running, and left alone.
 //
 // commit() writes a manifest (.cfear_files, one file name per line) into the folder. When a
 // later run overwrites the folder (--force), every file the previous manifest lists that the
