@@ -108,14 +108,11 @@ int run(int argc, char** argv) {
   }
   const cfear::DriftSummary all = cfear::overallDrift(
       drifts, boreas ? cfear::DriftPooling::kSequences : cfear::DriftPooling::kSegments);
-  const auto drift = [](const cfear::DriftSummary& d, char* text, std::size_t size) {
-    if (d.segments == 0)
-      std::snprintf(text, size, "n/a | n/a");
-    else
-      std::snprintf(text, size, "%.4f | %.4f", d.translation_percent, d.rotation_deg_per_100m);
-    return text;
+  const auto drift = [](std::size_t segments, double percent, double deg_per_100m) {
+    char text[64] = "n/a | n/a";  // no segment: no drift, never 0
+    if (segments > 0) std::snprintf(text, sizeof text, "%.4f | %.4f", percent, deg_per_100m);
+    return std::string(text);
   };
-  char cell[64];
   std::printf(
       "| sequence | poses | path m | segments | drift %% | deg/100m | ATE RMSE m | RPE mean m | "
       "RPE mean deg |\n");
@@ -123,15 +120,16 @@ int run(int argc, char** argv) {
   bool undefined = false;
   for (const auto& r : rows) {
     undefined = undefined || r.drift.segments.empty();
-    const cfear::DriftSummary d{r.drift.translation_percent, r.drift.rotation_deg_per_100m,
-                                r.drift.segments.size()};
-    std::printf("| %s | %zu | %.1f | %zu | %s | %.3f | %.4f | %.4f |\n", r.name.c_str(), r.poses,
-                r.length_m, r.drift.segments.size(), drift(d, cell, sizeof cell),
-                r.errors.ate_rmse_m, r.errors.rpe_mean_m, r.errors.rpe_mean_deg);
+    std::printf(
+        "| %s | %zu | %.1f | %zu | %s | %.3f | %.4f | %.4f |\n", r.name.c_str(), r.poses,
+        r.length_m, r.drift.segments.size(),
+        drift(r.drift.segments.size(), r.drift.translation_percent, r.drift.rotation_deg_per_100m)
+            .c_str(),
+        r.errors.ate_rmse_m, r.errors.rpe_mean_m, r.errors.rpe_mean_deg);
   }
   std::printf("| overall (%s) | | | %zu | %s | | | |\n",
               boreas ? "mean of sequences" : "pooled segments", all.segments,
-              drift(all, cell, sizeof cell));
+              drift(all.segments, all.translation_percent, all.rotation_deg_per_100m).c_str());
   if (undefined)
     std::printf(
         "n/a: the ground-truth path is shorter than the first 100 m segment, so there is "

@@ -23,14 +23,14 @@ int quietPcl(const std::string& path, const char* failure, Call call) {
   const auto level = pcl::console::getVerbosityLevel();
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   int status = -1;
-  std::string problem;
+  bool threw = false;
   try {
     status = call();
-  } catch (const std::exception& e) {
-    problem = e.what();
+  } catch (const std::exception&) {
+    threw = true;  // PCL's text names no file; `failure` and the path say it all
   }
   pcl::console::setVerbosityLevel(level);
-  if (!problem.empty()) throw Error(path, failure);
+  if (threw) throw Error(path, failure);
   return status;
 }
 
@@ -51,6 +51,20 @@ void saveAtomically(const std::string& path, const pcl::PointCloud<PointT>& clou
   file.commit();
 }
 
+// PCL's reader crashes on some files that are not PCD files, and binds a reference to the
+// first point of an empty cloud (UBSan); neither reaches it.
+template <typename PointT>
+void loadChecked(const std::string& path, pcl::PointCloud<PointT>& cloud) {
+  if (checkPcdFile(path, path).points == 0) {
+    cloud.clear();
+    return;
+  }
+  pcl::PCDReader reader;
+  if (quietPcl(path, "cannot read PCD file (damaged)", [&] { return reader.read(path, cloud); }) !=
+      0)
+    throw Error(path, "cannot read PCD file (not a PCD file of these fields)");
+}
+
 }  // namespace
 
 void savePcdAtomically(const std::string& path, const pcl::PointCloud<PointRadar>& cloud,
@@ -59,16 +73,7 @@ void savePcdAtomically(const std::string& path, const pcl::PointCloud<PointRadar
 }
 
 void loadPcd(const std::string& path, pcl::PointCloud<PointRadar>& cloud) {
-  // PCL's reader crashes on some files that are not PCD files, and binds a reference to the
-  // first point of an empty cloud (UBSan); neither reaches it.
-  if (checkPcdFile(path, path).points == 0) {
-    cloud.clear();
-    return;
-  }
-  pcl::PCDReader reader;
-  if (quietPcl(path, "cannot read PCD file (damaged)", [&] { return reader.read(path, cloud); }) !=
-      0)
-    throw Error(path, "cannot read PCD file (missing, or not a PCD file of these fields)");
+  loadChecked(path, cloud);
 }
 
 void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& features) {
@@ -79,10 +84,7 @@ void saveSurfacePcd(const std::string& path, const std::vector<SurfaceFeature>& 
 
 std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path) {
   pcl::PointCloud<PointSurface> cloud;
-  if (checkPcdFile(path, path).points == 0) return {};  // as in loadPcd
-  if (quietPcl(path, "cannot read PCD file (damaged)",
-               [&] { return pcl::PCDReader().read(path, cloud); }) != 0)
-    throw Error(path, "cannot read PCD file (missing, or not a PCD file of these fields)");
+  loadChecked(path, cloud);
   return toSurfaceFeatures(cloud);
 }
 

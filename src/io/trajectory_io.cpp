@@ -213,8 +213,8 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
     if (values.size() != expected)
       throw Error(where, "expected " + std::to_string(expected) + " numbers, found " +
                              std::to_string(values.size()));
-    std::string first;  // the stamp as written, for messages
-    std::istringstream(line) >> first;
+    std::string first;  // the stamp as written (KITTI lines have none)
+    if (format != TrajectoryFormat::kKitti) std::istringstream(line) >> first;
     StampedPose p;
     switch (format) {
       case TrajectoryFormat::kKitti:
