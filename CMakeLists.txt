@@ -89,7 +89,7 @@ install(DIRECTORY include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN 
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/cfear/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
 install(EXPORT cfearTargets NAMESPACE cfear:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
-set(CFEAR_COMPONENTS core)
+set(CFEAR_COMPONENTS core study)
 if(CFEAR_BUILD_RENDER)
   list(APPEND CFEAR_COMPONENTS vtk)
 endif()

@@ -81,6 +81,7 @@ install(TARGETS cfear_core EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
+add_subdirectory(study)
 if(CFEAR_BUILD_RENDER)
   add_subdirectory(render)
 endif()

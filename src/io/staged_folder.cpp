@@ -73,6 +73,7 @@ StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folde
       throw Error(final_.string(), "another run (process " + pid_text +
                                        ") is writing this folder; its files are in " +
                                        stage.string());
+    if (stage_host == host) dead_stages_.push_back(stage);
     if (stage_host == host)
       leftovers_.push_back(stage.string() + " was left by a run that did not finish (process " +
                            pid_text + " on " + stage_host +

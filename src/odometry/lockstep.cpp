@@ -15,13 +15,21 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
     run->failure = nullptr;
   }
   if (scans == 0) return 0;
-  std::future<PolarScan> next = std::async(std::launch::async, [&] { return sequence.read(0); });
+  if (hooks.read_ms) hooks.read_ms->assign(scans, 0.0);
+  const auto read = [&](std::size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    PolarScan scan = sequence.read(i);
+    if (hooks.read_ms)  // each slot is written by one reader thread, read after its get()
+      (*hooks.read_ms)[i] =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return scan;
+  };
+  std::future<PolarScan> next = std::async(std::launch::async, [&] { return read(0); });
   std::size_t done = 0;
   for (std::size_t i = 0; i < scans; ++i) {
     if (hooks.should_stop && hooks.should_stop()) break;
     const PolarScan scan = next.get();
-    if (i + 1 < scans)
-      next = std::async(std::launch::async, [&, i] { return sequence.read(i + 1); });
+    if (i + 1 < scans) next = std::async(std::launch::async, [&, i] { return read(i + 1); });
     for (LockstepRun* run : runs) {
       if (run->failure) continue;
       try {
@@ -41,6 +49,7 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
     if (hooks.after_scan) hooks.after_scan(i, scan);
   }
   if (next.valid()) next.wait();
+  if (hooks.read_ms) hooks.read_ms->resize(done);
   return done;
 }
 

@@ -21,6 +21,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -310,6 +311,55 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
   left->SetLogScale(true);
   left->SetBehavior(vtkAxis::FIXED);
   left->SetRange(lo_e / 1.4, hi_e * 1.4);
+  c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  savePng(c.view->GetRenderWindow(), path);
+}
+
+void renderLinePlot(const std::vector<LineSeries>& series, const std::vector<std::string>& x_labels,
+                    const std::string& x_title, const std::string& y_title,
+                    const std::string& title, const std::string& path, int width, int height) {
+  static const unsigned char kPalette[][3] = {{0, 114, 178},   {213, 94, 0},   {0, 158, 115},
+                                              {204, 121, 167}, {230, 159, 0},  {86, 180, 233},
+                                              {0, 0, 0},       {120, 120, 120}};
+  Chart c(width, height, title);
+  std::vector<vtkSmartPointer<vtkTable>> keep;
+  double lo_x = 1e300, hi_x = -1e300, hi_y = 0;
+  std::size_t shown = 0;
+  for (const LineSeries& s : series) {
+    if (s.x.empty() || s.x.size() != s.y.size()) continue;
+    keep.push_back(table({{"x", s.x}, {s.name, s.y}}));
+    const unsigned char* rgb = kPalette[shown % (sizeof kPalette / sizeof kPalette[0])];
+    vtkPlot* line = c.line(keep.back(), 0, 1, rgb, 3.0f);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+      points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      points->SetMarkerSize(10);
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      lo_x = std::min(lo_x, s.x[i]), hi_x = std::max(hi_x, s.x[i]);
+      if (std::isfinite(s.y[i])) hi_y = std::max(hi_y, s.y[i]);
+    }
+    ++shown;
+  }
+  if (shown == 0) throw Error(path, "no series with points to plot");
+  vtkAxis* bottom = c.chart->GetAxis(vtkAxis::BOTTOM);
+  bottom->SetTitle(x_title);
+  bottom->SetBehavior(vtkAxis::FIXED);
+  const double pad = std::max(hi_x - lo_x, 1.0) * 0.05;
+  bottom->SetRange(lo_x - pad, hi_x + pad);
+  if (!x_labels.empty()) {
+    vtkNew<vtkDoubleArray> positions;
+    vtkNew<vtkStringArray> labels;
+    for (std::size_t i = 0; i < x_labels.size(); ++i) {
+      positions->InsertNextValue(static_cast<double>(i));
+      labels->InsertNextValue(x_labels[i]);
+    }
+    bottom->SetCustomTickPositions(positions, labels);
+  }
+  vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
+  left->SetTitle(y_title);
+  left->SetBehavior(vtkAxis::FIXED);
+  left->SetRange(0, hi_y > 0 ? 1.15 * hi_y : 1.0);  // drift from zero: differences at scale
   c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   savePng(c.view->GetRenderWindow(), path);

@@ -34,6 +34,9 @@ class StagedFolder {
   const std::filesystem::path& destination() const { return final_; }
   // One line per staging folder left by a killed run: where it is and whose it was.
   const std::vector<std::string>& leftovers() const { return leftovers_; }
+  // The staging folders among them whose process on this host is gone: a caller that owns
+  // the destination (a study's job folders) may remove them.
+  const std::vector<std::filesystem::path>& deadStages() const { return dead_stages_; }
   void commit();
 
   static constexpr const char* kManifest = ".cfear_files";
@@ -42,6 +45,7 @@ class StagedFolder {
   std::filesystem::path final_, stage_;
   bool final_existed_ = false, done_ = false;
   std::vector<std::string> leftovers_;
+  std::vector<std::filesystem::path> dead_stages_;
 };
 
 }  // namespace cfear

@@ -30,6 +30,9 @@ struct LockstepHooks {
   std::function<void(std::size_t index, const PolarScan& scan)> after_scan;
   // Polled before every scan: true ends the run early (Ctrl-C).
   std::function<bool()> should_stop;
+  // If set, receives the wall time of each scan's read() (decoding, or rendering a
+  // simulated scan), in ms: what running settings in lockstep saves.
+  std::vector<double>* read_ms = nullptr;
 };
 
 // Scans [0, scans) of `sequence`; returns how many were processed. A scan that cannot be

@@ -51,4 +51,16 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
                           const std::string& title, const std::string& path, int width = 1100,
                           int height = 700);
 
+// A measure against one parameter, one line with markers per series (a study's drift against
+// a swept parameter). `x_labels`, if not empty, names the ticks at x = 0, 1, ... (values that
+// are not numbers). Series without points are left out.
+struct LineSeries {
+  std::string name;
+  std::vector<double> x, y;
+};
+void renderLinePlot(const std::vector<LineSeries>& series, const std::vector<std::string>& x_labels,
+                    const std::string& x_title, const std::string& y_title,
+                    const std::string& title, const std::string& path, int width = 1000,
+                    int height = 650);
+
 }  // namespace cfear::render

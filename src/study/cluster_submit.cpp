@@ -1,0 +1,102 @@
+#include "cfear/study/cluster_submit.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "cfear/error.h"
+#include "cfear/io/atomic_file.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace cfear::study {
+namespace {
+
+// A word for a POSIX shell script, quoted.
+std::string quoted(const std::string& word) {
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string joined(const std::vector<std::size_t>& tasks, char separator) {
+  std::string out;
+  for (std::size_t t : tasks)
+    out += (out.empty() ? "" : std::string(1, separator)) + std::to_string(t);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::size_t> pendingTasks(const StudyPlan& plan) {
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < plan.tasks.size(); ++t)
+    for (std::size_t k : plan.tasks[t].settings)
+      if (jobState(plan, plan.tasks[t].sequence, k) != JobState::kComplete) {
+        out.push_back(t);
+        break;
+      }
+  return out;
+}
+
+std::string slurmScript(const StudyPlan& plan, const std::string& binary,
+                        const std::vector<std::size_t>& tasks) {
+  const fs::path logs = plan.output / "slurm";
+  std::ostringstream s;
+  s << "#!/bin/sh\n"
+    << "# Written by cfear_study submit --slurm: one array task per study task; each runs the\n"
+    << "# task's settings in lockstep. Resubmitting runs only what is not complete.\n"
+    << "#SBATCH --job-name=cfear-" << plan.study.name << "\n"
+    << "#SBATCH --array=" << joined(tasks, ',') << "\n"
+    << "#SBATCH --output=" << (logs / "task-%a.out").string() << "\n"
+    << "exec " << quoted(binary) << " run " << quoted(plan.study.file) << " --out "
+    << quoted(plan.output.string()) << " --task \"$SLURM_ARRAY_TASK_ID\" --quiet\n";
+  return s.str();
+}
+
+int runProgram(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int failed = posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ);
+  if (failed != 0)
+    throw Error(argv[0], std::string("cannot start it: ") + std::strerror(failed) +
+                             (failed == ENOENT ? " (is it installed and on PATH?)" : ""));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw Error(argv[0], std::string("waitpid: ") + std::strerror(errno));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int submitSlurm(const StudyPlan& plan, const std::string& binary,
+                const std::vector<std::size_t>& tasks, const std::vector<std::string>& options) {
+  const fs::path script = plan.output / "slurm" / "study.sbatch";
+  fs::create_directories(script.parent_path());
+  writeTextFileAtomically(script.string(),
+                          [&](std::ostream& o) { o << slurmScript(plan, binary, tasks); });
+  std::vector<std::string> argv{"sbatch"};
+  argv.insert(argv.end(), options.begin(), options.end());
+  argv.push_back(script.string());
+  return runProgram(argv);
+}
+
+int runGnuParallel(const StudyPlan& plan, const std::string& binary,
+                   const std::vector<std::size_t>& tasks, int jobs,
+                   const std::vector<std::string>& options) {
+  std::vector<std::string> argv{"parallel", "--will-cite", "--jobs", std::to_string(jobs)};
+  argv.insert(argv.end(), options.begin(), options.end());
+  // parallel hands the command to a shell (also over ssh): quote each word.
+  argv.insert(argv.end(), {quoted(binary), "run", quoted(plan.study.file), "--out",
+                           quoted(plan.output.string()), "--task", "{}", "--quiet", ":::"});
+  for (std::size_t t : tasks) argv.push_back(std::to_string(t));
+  return runProgram(argv);
+}
+
+}  // namespace cfear::study
