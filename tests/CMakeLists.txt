@@ -21,6 +21,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(odometry)
+add_subdirectory(study)
 if(CFEAR_BUILD_PCL)
   add_subdirectory(pcl)
 endif()

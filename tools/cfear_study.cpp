@@ -31,7 +31,8 @@ const char* kUsage = R"(usage: cfear_study plan STUDY [--out FOLDER]
        cfear_study run STUDY [--jobs N | --task I] [--out FOLDER] [--force] [--quiet]
        cfear_study submit STUDY --slurm [--wait] [--out FOLDER] [-- SBATCH OPTIONS]
        cfear_study submit STUDY --parallel [--jobs N] [--out FOLDER] [-- PARALLEL OPTIONS]
-       cfear_study report STUDY|FOLDER [--out FOLDER] [--no-timing] [--no-figures]
+       cfear_study report STUDY|FOLDER [--out FOLDER] [--report FOLDER] [--no-timing]
+                          [--no-figures]
 
 STUDY is a YAML study file (docs/study.md): sequences from dataset roots or simulations,
 presets and a parameter grid. Each (sequence, setting) is a job with its own results folder,
@@ -50,8 +51,8 @@ lockstep on the same decoded scans. A complete job is never run again; anything 
             and a pyboreas predictions folder (pyboreas/<setting>/<sequence>.txt)
 
 options:
-  --out FOLDER   the study's results folder (default: the study file's 'output'); for
-                 report, the report folder (default <results folder>/report)
+  --out FOLDER   the study's results folder (default: the study file's 'output')
+  --report DIR   where report writes (default <results folder>/report)
   --jobs N       worker threads (run) or parallel slots (submit --parallel)
   --task I       run only task I (what each Slurm array task does)
   --force        run again jobs whose complete results were made with another configuration
@@ -106,8 +107,8 @@ int runStudy(const cfear::study::StudyPlan& p, const cfear::cli::Args& args) {
                                            std::to_string(p.tasks.size()) + " tasks (0 to " +
                                            std::to_string(p.tasks.size() - 1) + ")");
     tasks.push_back(static_cast<std::size_t>(task));
-  } else {
-    tasks = cfear::study::pendingTasks(p);
+  } else {  // every task: one whose jobs are complete only counts them
+    for (std::size_t t = 0; t < p.tasks.size(); ++t) tasks.push_back(t);
   }
   const int workers = args.integer("--jobs", 1);
   if (workers < 1) throw cfear::Error("", "--jobs must be at least 1");
@@ -186,14 +187,17 @@ int report(const std::string& input, const cfear::cli::Args& args) {
   if (fs::is_directory(input)) {
     jobs = cfear::study::readResultsFolder(input, options.missing);
     options.title = "report of " + fs::path(input).lexically_normal().filename().string();
-    if (!args.has("--out") && !fs::is_directory(fs::path(input) / "jobs"))
-      throw cfear::Error(input, "not a study's results folder: name the report folder with --out");
-    out = args.text("--out", (fs::path(input) / "report").string());
+    if (!args.has("--report") && !fs::is_directory(fs::path(input) / "jobs"))
+      throw cfear::Error(input,
+                         "not a study's results folder: name the report folder with --report");
+    out = args.text("--report", (fs::path(input) / "report").string());
   } else {
-    const auto p = cfear::study::planStudy(cfear::study::readStudyFile(input));
+    const auto p = cfear::study::planStudy(
+        cfear::study::readStudyFile(input),
+        args.has("--out") ? fs::absolute(args.text("--out", "")).string() : "");
     jobs = cfear::study::readStudyResults(p, options.missing);
     options.title = "study " + p.study.name;
-    out = args.text("--out", (p.output / "report").string());
+    out = args.text("--report", (p.output / "report").string());
   }
   if (jobs.empty()) throw cfear::Error(input, "no job has complete results yet");
   cfear::StagedFolder folder(out.string(), true);  // a report is made anew from the jobs
@@ -231,7 +235,7 @@ int run(int argc, char** argv) {
       break;
     }
   const cfear::cli::Args args(
-      own, argv, kUsage, {"--out", "--jobs", "--task"},
+      own, argv, kUsage, {"--out", "--jobs", "--task", "--report"},
       {"--force", "--quiet", "--slurm", "--parallel", "--wait", "--no-timing", "--no-figures"});
   if (args.helpShown()) return 0;
   const auto& words = args.positional();

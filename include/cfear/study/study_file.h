@@ -17,7 +17,7 @@
 //   presets: [cfear-3-p2d, cfear-3]
 //   grid:                                # configuration keys (config.txt's names)
 //     max_keyframes: [1, 4, 10]
-//     k_strongest: {from: 8, to: 16, step: 4}
+//     k: {from: 8, to: 16, step: 4}
 //
 // Relative paths are taken from the study file's folder, so a study file can travel with the
 // data it names.
