@@ -20,7 +20,7 @@ add_dependencies(test_eval_tool cfear_eval)
 add_dependencies(test_results_integrity cfear_odometry cfear_convert cfear_eval)
 add_dependencies(test_compare_tool cfear_compare cfear_odometry)
 add_dependencies(test_tool_conventions cfear_convert cfear_simulate cfear_realism cfear_eval
-                 cfear_odometry cfear_compare)
+                 cfear_odometry cfear_compare cfear_study)
 if(CFEAR_BUILD_RENDER)
   cfear_test(test_render_tool cfear_core opencv_core opencv_imgcodecs)
   target_compile_definitions(test_render_tool PRIVATE CFEAR_TOOLS_DIR="${PROJECT_BINARY_DIR}/tools")

@@ -10,8 +10,8 @@
 
 namespace {
 
-const char* const kTools[] = {"cfear_convert", "cfear_simulate", "cfear_realism",
-                              "cfear_eval",    "cfear_odometry", "cfear_compare",
+const char* const kTools[] = {"cfear_convert",  "cfear_simulate", "cfear_realism", "cfear_eval",
+                              "cfear_odometry", "cfear_compare",  "cfear_study",
 #ifdef CFEAR_WITH_RENDER
                               "cfear_render"
 #endif
