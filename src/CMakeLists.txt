@@ -56,6 +56,7 @@ add_library(cfear_core
   eval/pair_accuracy.cpp
   eval/statistics.cpp
   sim/motion_profile.cpp
+  sim/route_profile.cpp
   sim/path_index.cpp
   sim/world.cpp
   sim/world_builder.cpp

@@ -25,7 +25,9 @@ dataset's pose file), readable by every cfear tool.
 options:
   --scene NAME         urban (default), suburban, highway, forest, corridor
   --length-m M         length of the generated drive (default 2000)
-  --trajectory CSV     drive along a real Oxford radar_odometry.csv instead
+  --trajectory FILE    drive along a real route instead, scan k at the route's pose k: an
+                       Oxford radar_odometry.csv, a Boreas applanix/radar_poses.csv, KITTI poses
+                       (one per 4 Hz radar frame) or a Boreas benchmark file
   --seed N             world, drive and noise seed (default 7)
   --format NAME        oxford (default), boreas or mulran
   --sensor NAME        oxford (CTS350-X), boreas (CIR304-H), boreas-rt (RAS6), mulran (CIR204-H);
@@ -63,7 +65,7 @@ int run(int argc, char** argv) {
                                cfear::datasetKindName(sensor.format) + " layout, not " +
                                cfear::datasetKindName(format));
   params.sensor = sensor.name;
-  params.trajectory_csv = args.text("--trajectory", "");
+  params.trajectory_file = args.text("--trajectory", "");
   const int max_scans = args.integer("--max-scans", 0);
   if (args.has("--max-scans") && max_scans < 1)
     throw cfear::Error("", "--max-scans must be at least 1");

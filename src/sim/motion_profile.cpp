@@ -110,14 +110,19 @@ MotionProfile profileFromOxfordOdometry(const std::string& csv_path, double scan
     if (stamps[i] <= stamps[i - 1])
       throw Error(csv_path, "radar timestamps do not increase at row " + std::to_string(i + 1));
   if (max_scans > 0 && stamps.size() > max_scans) stamps.resize(max_scans);
-  const Trajectory poses = chainOxfordRadarOdometry(rows, stamps, csv_path);
+  return profileFromPoses(chainOxfordRadarOdometry(rows, stamps, csv_path), scan_period_s);
+}
+
+MotionProfile profileFromPoses(const Trajectory& poses, double frame_period_s) {
+  if (!(frame_period_s > 0) || !std::isfinite(frame_period_s))
+    throw Error("", "the frame period of a motion profile must be a positive number of seconds");
   std::vector<ProfileSample> samples;
   double unwrapped = 0, previous = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const Se2 p = Se2::fromMatrix(poses[k].pose);
     unwrapped += k == 0 ? p.yaw_rad : std::remainder(p.yaw_rad - previous, 2 * M_PI);
     previous = p.yaw_rad;
-    samples.push_back({k * scan_period_s, p.x_m, p.y_m, unwrapped});
+    samples.push_back({k * frame_period_s, p.x_m, p.y_m, unwrapped});
   }
   return MotionProfile(std::move(samples));
 }

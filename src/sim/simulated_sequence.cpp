@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "cfear/sim/route_profile.h"
 #include "cfear/sim/sensor_preset.h"
 
 namespace cfear::sim {
@@ -11,14 +12,13 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     : ScanSequence(sensorPreset(params.sensor).format, "simulated:" + sceneName(params.scene)),
       params_(params) {
   const SensorPreset& sensor = sensorPreset(params.sensor);
-  if (params.trajectory_csv.empty()) {
+  if (params.trajectory_file.empty()) {
     if (!(params.length_m > 0) || !std::isfinite(params.length_m))
       throw Error("", "drive length must be a positive number of metres");
     profile_ =
         generateDrive({params.length_m, 15.0, params.seed, params.scene == Scene::kCorridor});
   } else {
-    profile_ =
-        profileFromOxfordOdometry(params.trajectory_csv, params.radar.sweep_s, params.max_scans);
+    profile_ = profileFromRouteFile(params.trajectory_file, params.radar.sweep_s, params.max_scans);
   }
   world_ = buildWorld(params.scene, profile_, params.seed);
   simulator_ =

@@ -32,7 +32,7 @@ void BM_SimulateScanAlongRealOxfordDrive(benchmark::State& state) {
     return;
   }
   cfear::sim::SimulationParams params;
-  params.trajectory_csv = csv;
+  params.trajectory_file = csv;
   const cfear::sim::SimulatedSequence sim(params);
   std::size_t k = 0;
   for (auto _ : state) {

@@ -151,7 +151,7 @@ TEST(Simulator, FilteredPointsLikeTheRealOxfordScans) {
 TEST(Simulator, RealMotionProfileIsReproduced) {
   CFEAR_REQUIRE_DATA(kOxfordProfile);
   SimulationParams p;
-  p.trajectory_csv = dataPath(kOxfordProfile);
+  p.trajectory_file = dataPath(kOxfordProfile);
   const SimulatedSequence sim(p);
   const auto& gt = *sim.groundTruth();
   EXPECT_EQ(gt.size(), 8866u);
@@ -219,7 +219,7 @@ TEST(Simulator, RejectsBadParameters) {
       << "source_timestamp,destination_timestamp,x,y,z,roll,pitch,yaw,source_radar_timestamp,"
          "destination_radar_timestamp\n1,0,abc,0,0,0,0,0,1,0\n";
   p.length_m = 100;
-  p.trajectory_csv = csv;
+  p.trajectory_file = csv;
   try {
     SimulatedSequence s{p};
     FAIL() << "malformed trajectory accepted";

@@ -46,4 +46,9 @@ MotionProfile generateDrive(const DriveParams& params);
 MotionProfile profileFromOxfordOdometry(const std::string& csv_path, double scan_period_s,
                                         std::size_t max_scans = 0);
 
+// A motion profile through the given poses (one per real frame, in order): pose k, projected
+// to the plane (x, y, yaw), at t = k * frame_period_s, its yaw unwrapped. Other real routes
+// (KITTI, Boreas) are read in cfear/sim/route_profile.h.
+MotionProfile profileFromPoses(const Trajectory& poses, double frame_period_s);
+
 }  // namespace cfear::sim

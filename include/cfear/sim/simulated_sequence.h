@@ -17,8 +17,11 @@ struct SimulationParams {
   double length_m = 2000.0;  // generated drive length (ignored with a trajectory)
   std::uint32_t seed = 7;
   std::string sensor = "oxford";  // sensor preset
-  std::string trajectory_csv;     // Oxford radar_odometry.csv to drive along (optional)
-  std::size_t max_scans = 0;      // > 0 stops after this many scans
+  // A real route to drive along (optional): any file of cfear/sim/route_profile.h; scan k
+  // is taken at the route's pose k.
+  std::string trajectory_file;
+  std::string route_name;     // names the route in inputLabel; empty: named after its path
+  std::size_t max_scans = 0;  // > 0 stops after this many scans
   RadarModel radar;
 };
 
