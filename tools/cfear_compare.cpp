@@ -37,7 +37,13 @@ INPUT is one of
   FOLDER              a dataset folder with ground truth (Oxford, Boreas, MulRan)
   sim:SCENE[:M]       a simulated drive: urban, suburban, highway, forest, corridor, of M
                       metres (default 2000)
-  sim-along:CSV       a simulated drive along a real Oxford radar_odometry.csv
+  sim-along:FILE[@NAME]
+                      a simulated drive along a real route, scan k at the route's pose k: an
+                      Oxford radar_odometry.csv, a Boreas applanix/radar_poses.csv, KITTI poses
+                      (12 numbers a line, one pose per 4 Hz radar frame, e.g. the seed paper's
+                      job_N/gt/01.txt) or a Boreas benchmark file (a timestamp and 12 numbers),
+                      filed as sim_along_NAME (without @NAME: the file stem; <D>/job_N/gt/01.txt
+                      gives <D>_job_N, <seq>/applanix/radar_poses.csv gives <seq>)
 
 options:
   --out FOLDER        where the tables, trajectories and plots go (required)

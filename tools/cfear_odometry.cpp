@@ -29,7 +29,7 @@ volatile std::sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
 const char* kUsage = R"(usage: cfear_odometry <dataset folder> [options]
-       cfear_odometry --simulate SCENE [--length-m M | --trajectory CSV] [options]
+       cfear_odometry --simulate SCENE [--length-m M | --trajectory FILE[@NAME]] [options]
 
 options:
   --out FOLDER        results folder (default results/<sequence>)
@@ -39,7 +39,14 @@ options:
   --dataset NAME      auto (default), oxford, boreas, mulran
   --simulate SCENE    urban, suburban, highway, forest, corridor (an Oxford CTS350-X drive)
   --length-m M        simulated drive length (default 2000)
-  --trajectory CSV    simulated drive along a real Oxford radar_odometry.csv
+  --trajectory FILE[@NAME]
+                      simulated drive along a real route, scan k at the route's pose k: an
+                      Oxford radar_odometry.csv, a Boreas applanix/radar_poses.csv, KITTI
+                      poses (12 numbers a line, one pose per 4 Hz radar frame, e.g. the seed
+                      paper's job_N/gt/01.txt) or a Boreas benchmark file (a timestamp and 12
+                      numbers); results go to results/sim_along_NAME (without @NAME: the file
+                      stem; <D>/job_N/gt/01.txt gives <D>_job_N, <seq>/applanix/radar_poses.csv
+                      gives <seq>)
   --seed N            simulation seed (default 7)
   --max-scans N       stop after N scans
   --render            also draw the figures (trajectory, drift, timing, keyframe map, one
@@ -69,7 +76,8 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
   sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
   sim.length_m = args.number("--length-m", 2000.0);
   if (!(sim.length_m > 0)) throw cfear::Error("", "--length-m must be positive");
-  sim.trajectory_csv = args.text("--trajectory", "");
+  if (args.has("--trajectory"))
+    cfear::setSimulationRoute(sim, args.text("--trajectory", ""), "--trajectory");
   sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
   return cfear::simulatedInput(sim);
 }

@@ -3,7 +3,10 @@
 // layout) or a simulated drive, written the way the tools take it on the command line:
 //   FOLDER              a dataset folder
 //   sim:SCENE[:METRES]  a simulated drive of that scene (default 2000 m)
-//   sim-along:CSV       a simulated urban drive along a real Oxford radar_odometry.csv
+//   sim-along:FILE[@NAME]  a simulated urban drive along a real route: an Oxford
+//                          radar_odometry.csv, a Boreas radar_poses.csv, KITTI poses (one
+//                          per 4 Hz radar frame) or a Boreas benchmark file
+//                          (cfear/sim/route_profile.h); NAME names its results
 // and the stable name its results are filed under.
 #include <cstdint>
 #include <memory>
@@ -28,11 +31,25 @@ InputSpec simulatedInput(const sim::SimulationParams& params);
 // The command-line form above; `seed` seeds a simulated drive. Throws cfear::Error naming the
 // spec for a malformed one (an unknown scene, a length that is not a positive number).
 InputSpec parseInputSpec(const std::string& text, std::uint32_t seed = 7);
+// "FILE" or "FILE@NAME" (sim-along:, the tools' --trajectory) into sim.trajectory_file and
+// sim.route_name. The text after the last '@' is the name unless it holds a '/' (then the
+// '@' is part of a folder's name); a name is letters, digits, '.', '_', '-'. Throws
+// cfear::Error naming `where` for an empty file or a malformed name.
+void setSimulationRoute(sim::SimulationParams& sim, const std::string& text,
+                        const std::string& where);
 
 // The name results are filed under: a dataset folder's own name (also for paths ending in
-// "/" or "/."), sim_<scene>_<metres>m, sim_along_<trajectory file stem> (another scene than
-// urban: sim_<scene>_along_<stem>); a seed other than the default 7 adds _seed<N>.
+// "/" or "/."), sim_<scene>_<metres>m, sim_along_<route name> (another scene than urban:
+// sim_<scene>_along_<route name>); a seed other than the default 7 adds _seed<N>. The route
+// name is the NAME of FILE@NAME, else routeName(FILE).
 std::string inputLabel(const InputSpec& spec);
+// A route file's name, from its path: the file's stem (2019-01-10-11-46-21_radar_odometry,
+// boreas-2020-11-26-13-5801), except for stems that say nothing alone.
+//   <D>/job_N/gt/01.txt         -> <D>_job_N     (the seed paper's runs; est/ adds _est,
+//   <D>/gt/07.txt               -> <D>_07         another sequence number than 01 adds _<NN>)
+//   <sequence>/applanix/radar_poses.csv -> <sequence>
+// Oxford's gt/radar_odometry.csv keeps its stem, as before (name it with @NAME).
+std::string routeName(const std::string& route_file);
 // The last meaningful component of a folder path ("a/b/", "a/b/." and "a/b" give "b").
 std::string sequenceName(const std::string& folder);
 
