@@ -13,6 +13,12 @@
 // replayed at the simulator's sweep rate (a 4 Hz recording simulated at 4 Hz keeps its real
 // speeds; a file recorded at another rate would be driven faster or slower). The files'
 // timestamps only order the poses. `max_scans` > 0 keeps the first max_scans poses.
+//
+// The files describe the same drive differently: for boreas-2021-09-02-11-42, pyboreas'
+// radar_poses.csv moves the radar along its x axis (0.1 degrees off on average), while the
+// seed paper's ground truth (job_22/gt, KITTI and benchmark alike) moves it 1.2 degrees to
+// the side of its x axis and is turned by 1.3 degrees about the start; lengths and heading
+// changes agree (tests/core/test_route_profile.cpp). The simulator drives what the file says.
 #include <cstddef>
 #include <string>
 
