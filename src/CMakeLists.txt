@@ -25,6 +25,7 @@ add_library(cfear_core
   datasets/oxford_sequence.cpp
   datasets/boreas_sequence.cpp
   datasets/mulran_sequence.cpp
+  datasets/radiate_sequence.cpp
   datasets/input_spec.cpp
   features/k_strongest.cpp
   features/motion_compensation.cpp

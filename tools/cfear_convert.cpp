@@ -1,4 +1,4 @@
-// cfear_convert: a radar dataset folder (Oxford, Boreas, MulRan) to one PCD file per scan,
+// cfear_convert: a radar dataset folder (Oxford, Boreas, MulRan, RADIATE) to one PCD file per scan,
 // plus the ground truth as a trajectory file. Output is staged in a hidden folder and moved
 // into place only when every scan converted, so a failure leaves no partial output.
 #include <csignal>
@@ -25,7 +25,7 @@ x y z intensity time_offset_s) and, when the dataset has ground truth,
 ground_truth.tum (TUM) and ground_truth_kitti.txt (KITTI), one pose per scan.
 
 options:
-  --dataset NAME       auto (default), oxford, boreas or mulran
+  --dataset NAME       auto (default), oxford, boreas, mulran or radiate
   --simulate SCENE     convert a simulated Oxford drive instead (urban, suburban, highway,
                        forest, corridor), rendered in memory
   --length-m M         length of the simulated drive (default 200)

@@ -1,4 +1,4 @@
-// cfear_odometry: CFEAR radar odometry on a dataset folder (Oxford, Boreas, MulRan) or a
+// cfear_odometry: CFEAR radar odometry on a dataset folder (Oxford, Boreas, MulRan, RADIATE) or a
 // simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
 // the configuration used and, with ground truth, the drift. The next scan is decoded while
 // the current one is registered; Ctrl-C stops cleanly and keeps every pose computed so far.
@@ -36,7 +36,7 @@ options:
   --preset NAME       cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf, cfear-ctf-s10 (default)
   --config FILE       'key = value' lines (as written to config.txt) applied over the preset
   --set K=V[,K=V]     parameters applied last, e.g. --set max_keyframes=4,z_min=70
-  --dataset NAME      auto (default), oxford, boreas, mulran
+  --dataset NAME      auto (default), oxford, boreas, mulran, radiate
   --simulate SCENE    urban, suburban, highway, forest, corridor (an Oxford CTS350-X drive)
   --length-m M        simulated drive length (default 2000)
   --trajectory CSV    simulated drive along a real Oxford radar_odometry.csv

@@ -54,7 +54,7 @@ int run(int argc, char** argv) {
   if (seed < 0) throw cfear::Error("", "--seed must not be negative");
   params.seed = static_cast<std::uint32_t>(seed);
   const auto format = cfear::datasetKindFromName(args.text("--format", "oxford"));
-  if (format == cfear::DatasetKind::kAuto)
+  if (format == cfear::DatasetKind::kAuto || format == cfear::DatasetKind::kRadiate)
     throw cfear::Error("", "--format must be oxford, boreas or mulran");
   const auto& sensor = args.has("--sensor") ? cfear::sim::sensorPreset(args.text("--sensor", ""))
                                             : cfear::sim::defaultSensorFor(format);

@@ -17,7 +17,9 @@ DatasetKind datasetKindFromName(const std::string& name) {
   if (name == "oxford") return DatasetKind::kOxford;
   if (name == "boreas") return DatasetKind::kBoreas;
   if (name == "mulran") return DatasetKind::kMulran;
-  throw Error("", "unknown dataset '" + name + "' (expected auto, oxford, boreas or mulran)");
+  if (name == "radiate") return DatasetKind::kRadiate;
+  throw Error("",
+              "unknown dataset '" + name + "' (expected auto, oxford, boreas, mulran or radiate)");
 }
 
 std::string datasetKindName(DatasetKind kind) {
@@ -30,6 +32,8 @@ std::string datasetKindName(DatasetKind kind) {
       return "boreas";
     case DatasetKind::kMulran:
       return "mulran";
+    case DatasetKind::kRadiate:
+      return "radiate";
   }
   return "auto";
 }
@@ -87,12 +91,15 @@ DatasetKind detectDatasetKind(const std::string& folder) {
     return DatasetKind::kOxford;
   if (isDirectory(folder + "/radar") && isDirectory(folder + "/applanix"))
     return DatasetKind::kBoreas;
+  if (isDirectory(folder + "/Navtech_Polar") && isFile(folder + "/Navtech_Polar.txt"))
+    return DatasetKind::kRadiate;
   if (isDirectory(folder + "/sensor_data/radar/polar")) return DatasetKind::kMulran;
   if (!detail::listStampedFiles(folder, ".csv", 1000).empty()) return DatasetKind::kMulran;
   if (isDirectory(folder + "/radar")) return DatasetKind::kBoreas;  // Boreas without ground truth
   throw Error(folder,
               "not a radar dataset folder (expected Oxford radar/ + radar.timestamps, Boreas "
-              "radar/ + applanix/, or MulRan sensor_data/radar/polar/)");
+              "radar/ + applanix/, MulRan sensor_data/radar/polar/, or RADIATE Navtech_Polar/ + "
+              "Navtech_Polar.txt)");
 }
 
 std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, DatasetKind kind,
@@ -108,6 +115,9 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, Datase
       break;
     case DatasetKind::kMulran:
       sequence = openMulranSequence(folder, options);
+      break;
+    case DatasetKind::kRadiate:
+      sequence = openRadiateSequence(folder, options);
       break;
     case DatasetKind::kAuto:
       break;

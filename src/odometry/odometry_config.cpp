@@ -8,6 +8,8 @@ std::vector<std::string> presetNames() {
   return {"cfear-1", "cfear-2", "cfear-3", "cfear-3-p2d", "cfear-ctf", "cfear-ctf-s10"};
 }
 
+// Only MulRan and Boreas differ from Oxford; RADIATE's CTS350-X is Oxford's sensor (the
+// header says why no RADIATE value differs, and the reader test runs this on real scans).
 OdometryConfig presetConfig(const std::string& name, DatasetKind dataset) {
   OdometryConfig c;
   c.preset = name;

@@ -105,6 +105,7 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
       });
       break;
     }
+    case DatasetKind::kRadiate:  // no simulated sensor records in this layout
     case DatasetKind::kAuto:
       break;
   }

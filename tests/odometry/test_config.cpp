@@ -32,6 +32,11 @@ TEST(OdometryConfig, PresetsHaveThePublishedValues) {
   EXPECT_EQ(s10.registration.regularization, 1.0);
   EXPECT_EQ(cfear::presetConfig("cfear-ctf-s10").registration.regularization, 0.1);
   EXPECT_THROW(cfear::presetConfig("cfear-9"), cfear::Error);
+  // RADIATE records with Oxford's sensor (CTS350-X): every preset takes Oxford's values.
+  for (const auto& name : cfear::presetNames())
+    EXPECT_EQ(cfear::configToText(cfear::presetConfig(name, cfear::DatasetKind::kRadiate)),
+              cfear::configToText(cfear::presetConfig(name, cfear::DatasetKind::kOxford)))
+        << name;
 }
 
 // Every key is a member's name, and the text reads back to exactly the same configuration.
@@ -130,8 +135,8 @@ TEST(OdometryConfig, EveryParameterIsCheckedAgainstItsRange) {
             "loss_scale must be > 0 and <= 100 (got 0)");
   // Every preset, on every dataset, is inside the ranges.
   for (const auto& name : cfear::presetNames())
-    for (auto dataset :
-         {cfear::DatasetKind::kOxford, cfear::DatasetKind::kBoreas, cfear::DatasetKind::kMulran})
+    for (auto dataset : {cfear::DatasetKind::kOxford, cfear::DatasetKind::kBoreas,
+                         cfear::DatasetKind::kMulran, cfear::DatasetKind::kRadiate})
       EXPECT_NO_THROW(cfear::validateConfig(cfear::presetConfig(name, dataset))) << name;
 }
 

@@ -15,6 +15,11 @@ constexpr double kBoreasRangeOffset_m = -0.31;  // pyboreas' range correction
 constexpr int kMulranBins = 3360;               // Navtech CIR204-H
 constexpr int kMulranAzimuths = 400;
 constexpr double kMulranResolution_m = 0.0595238;
+// RADIATE (Navtech CTS350-X, cropped to 100 m): the SDK's config.yaml radar_calib says
+// range_res 0.173611, range_cells 576, azimuth_cells 400, i.e. 576 bins cover 100.0 m.
+constexpr int kRadiateBins = 576;
+constexpr int kRadiateAzimuths = 400;
+constexpr double kRadiateResolution_m = 0.173611;
 constexpr double kNominalSweep_s = 0.25;  // 4 Hz spinning radars
 
 }  // namespace cfear

@@ -1,5 +1,5 @@
 #pragma once
-// What a run is asked to read: a dataset folder (Oxford, Boreas, MulRan, detected from the
+// What a run is asked to read: a dataset folder (Oxford, Boreas, MulRan, RADIATE, detected from the
 // layout) or a simulated drive, written the way the tools take it on the command line:
 //   FOLDER              a dataset folder
 //   sim:SCENE[:METRES]  a simulated drive of that scene (default 2000 m)

@@ -5,6 +5,7 @@
 //   Boreas : radar/ + applanix/                    (ground truth: applanix/radar_poses.csv)
 //   MulRan : sensor_data/radar/polar/ or a folder of <ns>.csv ray files
 //            (ground truth: global_pose.csv at the sequence root)
+//   RADIATE: Navtech_Polar/ + Navtech_Polar.txt   (no ground truth is read)
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,9 +17,10 @@
 
 namespace cfear {
 
-enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran };
+enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate };
 
-DatasetKind datasetKindFromName(const std::string& name);  // "auto", "oxford", "boreas", "mulran"
+DatasetKind datasetKindFromName(
+    const std::string& name);  // "auto", "oxford", "boreas", "mulran", "radiate"
 std::string datasetKindName(DatasetKind kind);
 // Throws cfear::Error naming the folder if it matches no known layout.
 DatasetKind detectDatasetKind(const std::string& folder);
@@ -67,5 +69,7 @@ std::unique_ptr<ScanSequence> openBoreasSequence(const std::string& folder,
                                                  const SequenceOptions& options);
 std::unique_ptr<ScanSequence> openMulranSequence(const std::string& folder,
                                                  const SequenceOptions& options);
+std::unique_ptr<ScanSequence> openRadiateSequence(const std::string& folder,
+                                                  const SequenceOptions& options);
 
 }  // namespace cfear

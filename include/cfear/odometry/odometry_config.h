@@ -26,7 +26,10 @@ struct OdometryConfig {
 
 // "cfear-1", "cfear-2", "cfear-3", "cfear-3-p2d", "cfear-ctf", "cfear-ctf-s10". Dataset
 // specifics: z_min 70 for CFEAR-1/2 on MulRan, regularization 1.0 on Boreas for the P2D
-// presets. Throws cfear::Error for an unknown name.
+// presets. RADIATE takes Oxford's values: the same CTS350-X, and the dataset differences (576
+// bins of 0.173611 m, 100 m) are in the scans, not the parameters; the 2.5 m minimum distance
+// also skips RADIATE's bright near field (its first 11 bins, 1.9 m). Throws cfear::Error for
+// an unknown name.
 OdometryConfig presetConfig(const std::string& name, DatasetKind dataset = DatasetKind::kOxford);
 std::vector<std::string> presetNames();
 
