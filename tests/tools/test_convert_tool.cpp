@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cfear/datasets/scan_sequence.h"
@@ -69,6 +70,36 @@ TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()),
             4);  // 1 pcd + 2 gt + the manifest
   EXPECT_TRUE(fs::exists(out / ".cfear_files"));
+}
+
+// RADIATE's 18 foggy scans: one PCD per frame, named by frame number, no ground truth; the
+// points reach at most 100 m (576 bins of 0.173611 m) and carry the azimuth time offsets of a
+// 0.25 s sweep stamped mid-sweep.
+TEST(ConvertTool, RealRadiateSequenceToPcd) {
+  CFEAR_REQUIRE_DATA("radiate_tiny_foggy");
+  cfear::test::TempFolder dir("convert_radiate");
+  const fs::path out = dir.path / "pcd";
+  const auto r = cfear::test::runTool(
+      "cfear_convert", dataPath("radiate_tiny_foggy") + " " + out.string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("18 radiate scans"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "ground_truth.tum"));
+  const auto seq = cfear::openScanSequence(dataPath("radiate_tiny_foggy"));
+  ASSERT_EQ(seq->size(), 18u);
+  for (std::size_t i = 0; i < seq->size(); ++i) {
+    pcl::PointCloud<cfear::PointRadar> cloud;
+    cfear::loadPcd((out / (seq->entry(i).name + ".pcd")).string(), cloud);
+    ASSERT_EQ(cloud.size(), cfear::kStrongestBins(seq->read(i), {}).size()) << i;
+    float max_range_m = 0, min_offset_s = 1, max_offset_s = -1;
+    for (const auto& p : cloud) {
+      max_range_m = std::max(max_range_m, std::hypot(p.x, p.y));
+      min_offset_s = std::min(min_offset_s, p.time_offset_s);
+      max_offset_s = std::max(max_offset_s, p.time_offset_s);
+    }
+    EXPECT_LT(max_range_m, 100.0f);
+    EXPECT_GE(min_offset_s, -0.125f);
+    EXPECT_LE(max_offset_s, 0.125f);
+  }
 }
 
 TEST(ConvertTool, SimulatedDemoSequence) {

@@ -58,6 +58,29 @@ TEST(OdometryTool, RealOxfordScans) {
             std::string((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>()));
 }
 
+// RADIATE has no ground truth: the run completes, writes the trajectory and says so.
+TEST(OdometryTool, RealRadiateScansWithoutGroundTruth) {
+  CFEAR_REQUIRE_DATA("radiate_tiny_foggy");
+  cfear::test::TempFolder dir("odo_radiate");
+  const fs::path out = dir.path / "res";
+  const Result r = odometry(cfear::test::dataPath("radiate_tiny_foggy") + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("radiate_tiny_foggy, cfear-ctf-s10, 18 of 18 scans"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("no ground truth"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "drift.txt"));
+  EXPECT_FALSE(fs::exists(out / "ground_truth_kitti.txt"));
+  const auto tum =
+      cfear::readTrajectory((out / "trajectory.tum").string(), cfear::TrajectoryFormat::kTum);
+  const auto boreas = cfear::readTrajectory((out / "radiate_tiny_foggy.txt").string(),
+                                            cfear::TrajectoryFormat::kBoreas);
+  ASSERT_EQ(tum.size(), 18u);
+  ASSERT_EQ(boreas.size(), 18u);
+  EXPECT_EQ(tum[0].timestamp_us, 1574859771744660 - 124687);  // mid-sweep, frame time = end
+  EXPECT_EQ(boreas[0].timestamp_us, 1574859771744660);        // the frame time
+  EXPECT_NEAR(tum[17].pose(0, 3), 42.6, 1.0);  // as measured; no ground truth to compare
+}
+
 TEST(OdometryTool, SimulatedDriveReportsDrift) {
   cfear::test::TempFolder dir("odosim");
   const Result r = odometry("--simulate urban --length-m 300 --out " + (dir.path / "res").string());
