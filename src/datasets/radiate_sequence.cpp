@@ -136,11 +136,11 @@ PolarScan decodeRadiatePolarPng(const std::string& path, std::int64_t frame_time
     for (int a = 0; a < image.width; ++a) scan.row(a)[b] = px[a];
   }
   // Evenly spaced, clockwise seen from above (the CTS350-X spins like Oxford's), column 0 at
-  // the vehicle's forward axis, each column at the centre of its 0.9 degree sector: the SDK's
-  // own Navtech_Cartesian images of these 18 frames match this projection best (correlation
-  // 0.90 with offset -0.4..-0.5 column, 0.85 at 0, 0.82 at -1; counter-clockwise fits far
-  // worse), and the README puts "index 0" at "0 degrees". The result is Oxford's radar frame
-  // (x forward, y right), so positive yaw turns right, as in Oxford.
+  // the vehicle's forward axis, each column at the centre of its 0.9 degree sector: projected
+  // so, the scans match the SDK's own Navtech_Cartesian images of these frames best
+  // (correlation 0.90 for 2 pi (a + 0.5) / 400, 0.85 for 2 pi a / 400, 0.82 for 2 pi (a + 1) /
+  // 400, at most 0.23 counter-clockwise), and its README puts "index 0" at "0 degrees". This is
+  // Oxford's radar frame (x forward, y right): positive yaw turns right.
   for (int a = 0; a < scan.num_azimuths; ++a)
     scan.azimuth_rad.push_back(2.0 * M_PI * (a + 0.5) / scan.num_azimuths);
   scan.azimuth_time_us = radiateAzimuthTimes_us(frame_time_ns);
