@@ -185,6 +185,8 @@ int report(const std::string& input, const cfear::cli::Args& args) {
   options.timing = !args.has("--no-timing");
   fs::path out;
   if (fs::is_directory(input)) {
+    if (args.has("--out"))
+      throw cfear::Error(input, "--out names a study's results folder; give the folder itself");
     jobs = cfear::study::readResultsFolder(input, options.missing);
     options.title = "report of " + fs::path(input).lexically_normal().filename().string();
     if (!args.has("--report") && !fs::is_directory(fs::path(input) / "jobs"))

@@ -127,7 +127,7 @@ std::string reportMarkdown(const std::vector<JobResult>& jobs, const ReportOptio
   md << "\n";
   for (const JobResult& j : jobs) {
     md << "| " << j.dataset << " | " << j.sequence << " | " << j.setting << " | " << j.poses
-       << " | " << format("%.1f", j.path_m) << " | ";
+       << " | " << (j.has_ground_truth ? format("%.1f", j.path_m) : "n/a") << " | ";
     if (hasDrift(j))
       md << format("%.4f", j.drift.translation_percent) << " | "
          << format("%.4f", j.drift.rotation_deg_per_100m);
@@ -182,7 +182,8 @@ std::string sequencesCsv(const std::vector<JobResult>& jobs, bool timing) {
   for (const JobResult& j : jobs) {
     const std::string folder = j.folder.substr(j.folder.find_last_of('/') + 1);
     csv << j.dataset << ',' << j.sequence << ',' << j.setting << ',' << folder << ',' << j.poses
-        << ',' << format("%.3f", j.path_m) << ',' << j.drift.segments.size() << ',';
+        << ',' << (j.has_ground_truth ? format("%.3f", j.path_m) : "") << ','
+        << j.drift.segments.size() << ',';
     if (hasDrift(j))
       csv << format("%.5f", j.drift.translation_percent) << ','
           << format("%.5f", j.drift.rotation_deg_per_100m);
