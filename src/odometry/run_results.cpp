@@ -14,24 +14,26 @@ std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
                                            const RunResults& r) {
   if (r.file_stamps_us.size() != r.estimate.size())
     throw Error(folder.string(), "one file stamp per pose is needed for the Boreas format");
-  writeTrajectory((folder / "trajectory_kitti.txt").string(), r.estimate, TrajectoryFormat::kKitti);
-  writeTrajectory((folder / "trajectory.tum").string(), r.estimate, TrajectoryFormat::kTum);
+  writeTrajectory((folder / run_files::kTrajectoryKitti).string(), r.estimate,
+                  TrajectoryFormat::kKitti);
+  writeTrajectory((folder / run_files::kTrajectoryTum).string(), r.estimate,
+                  TrajectoryFormat::kTum);
   Trajectory boreas = r.estimate;  // the Boreas benchmark names scans by their file stamps
   for (std::size_t i = 0; i < boreas.size(); ++i) boreas[i].timestamp_us = r.file_stamps_us[i];
   writeTrajectory((folder / (r.name + ".txt")).string(), boreas, TrajectoryFormat::kBoreas);
-  writeTextFileAtomically((folder / "config.txt").string(), [&](std::ostream& o) {
+  writeTextFileAtomically((folder / run_files::kConfig).string(), [&](std::ostream& o) {
     o << "# cfear_odometry configuration (read back with --config)\n" << configToText(r.config);
   });
-  writeTextFileAtomically((folder / "status.txt").string(), [&](std::ostream& o) {
+  writeTextFileAtomically((folder / run_files::kStatus).string(), [&](std::ostream& o) {
     const bool complete = !r.interrupted && r.estimate.size() == r.scans_in_input;
     o << "status " << (complete ? "complete" : "interrupted") << "\nscans " << r.estimate.size()
       << " of " << r.scans_in_input << "\n";
   });
   if (!r.ground_truth) return std::nullopt;
-  writeTrajectory((folder / "ground_truth_kitti.txt").string(), *r.ground_truth,
+  writeTrajectory((folder / run_files::kGroundTruthKitti).string(), *r.ground_truth,
                   TrajectoryFormat::kKitti);
   const DriftResult drift = kittiDrift(*r.ground_truth, r.estimate);
-  writeTextFileAtomically((folder / "drift.txt").string(), [&](std::ostream& o) {
+  writeTextFileAtomically((folder / run_files::kDrift).string(), [&](std::ostream& o) {
     o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m "
       << drift.rotation_deg_per_100m << "\nsegments " << drift.segments.size() << "\n";
   });
