@@ -53,6 +53,10 @@ add_library(cfear_core
   eval/drift_metric.cpp
   eval/trajectory_errors.cpp
   eval/trajectory_pairing.cpp
+  eval/run_results_folder.cpp
+  eval/sequence_ground_truth.cpp
+  eval/sequence_pairing.cpp
+  eval/evaluation_plan.cpp
   eval/pair_accuracy.cpp
   eval/statistics.cpp
   sim/motion_profile.cpp

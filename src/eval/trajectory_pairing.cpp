@@ -37,8 +37,6 @@ std::vector<TrajectoryFilePair> findTrajectoryPairs(const std::string& ground_tr
   return {{ground_truth, estimate}};
 }
 
-namespace {
-
 void pairByTimestamp(Trajectory& gt, const Trajectory& est, const std::string& gt_path,
                      const std::string& est_path) {
   std::vector<std::int64_t> gaps;
@@ -64,8 +62,6 @@ void pairByTimestamp(Trajectory& gt, const Trajectory& est, const std::string& g
   }
   gt = std::move(paired_gt);
 }
-
-}  // namespace
 
 PairedTrajectories readPairedTrajectories(const TrajectoryFilePair& files,
                                           std::optional<TrajectoryFormat> format) {

@@ -29,4 +29,9 @@ struct PairedTrajectories {
 PairedTrajectories readPairedTrajectories(const TrajectoryFilePair& files,
                                           std::optional<TrajectoryFormat> format = {});
 
+// Replaces `ground_truth` by its pose nearest in time to each pose of `estimate` (within a tenth
+// of its median frame interval). Throws cfear::Error naming estimate_path for a pose without one.
+void pairByTimestamp(Trajectory& ground_truth, const Trajectory& estimate,
+                     const std::string& ground_truth_path, const std::string& estimate_path);
+
 }  // namespace cfear
