@@ -1,4 +1,4 @@
 # The pipeline: cfear::core only.
-foreach(test test_odometry test_pipeline test_config)
+foreach(test test_odometry test_pipeline test_config test_boreas_prediction_file)
   cfear_test(${test} cfear_core)
 endforeach()
