@@ -1,10 +1,18 @@
 #include "cfear/eval/sequence_pairing.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "cfear/error.h"
 
 namespace cfear {
+
+namespace {
+// A file stamp written through a double can come back a microsecond off: the authors' Boreas
+// prediction files (cfear_2024_workshop, est/boreas/*.txt) stamp scan 1630597331060160 as
+// ...159. Scans are 250 ms apart, so 1 ms still names one scan and no other.
+constexpr std::int64_t kFileStampTolerance_us = 1000;
+}  // namespace
 
 PairedTrajectories pairWithSequence(const SequenceGroundTruth& gt, const std::string& est_path,
                                     std::optional<TrajectoryFormat> format) {
@@ -15,8 +23,8 @@ PairedTrajectories pairWithSequence(const SequenceGroundTruth& gt, const std::st
       const auto& stamps = gt.file_stamps_us;  // sorted: the readers list scans in time order
       for (std::size_t k = 0; k < p.estimate.size(); ++k) {
         const std::int64_t t = p.estimate[k].timestamp_us;
-        const auto it = std::lower_bound(stamps.begin(), stamps.end(), t);
-        if (it == stamps.end() || *it != t)
+        const auto it = std::lower_bound(stamps.begin(), stamps.end(), t - kFileStampTolerance_us);
+        if (it == stamps.end() || std::llabs(*it - t) > kFileStampTolerance_us)
           throw Error(est_path, "pose " + std::to_string(k + 1) + " is stamped " +
                                     std::to_string(t) + " us, which names no scan of " + gt.folder +
                                     " (Boreas-format stamps are the scans' file names)");

@@ -241,6 +241,33 @@ TEST(EvalDatasets, DatasetRootWithResultsFoldersAndPredictions) {
             numbersOf(runs.out, "boreas-2021-08-05-13-34"));
 }
 
+// The authors' own Boreas prediction file (pyboreas format) for this sequence, against the
+// sequence folder with the real radar_poses.csv: their stamps are 1 us early on many lines and
+// still pair with every scan. The figures differ from their published 0.87052 %: their ground
+// truth (gt/boreas/) is not radar_poses.csv as pyboreas reads it. In it the vehicle moves 1.17
+// deg to the left of the radar's x axis (median over steps above 5 m/s), in radar_poses.csv
+// along it (-0.14 deg), so their ground-truth file itself is 1.95 % off the dataset's.
+TEST(EvalDatasets, AuthorsBoreasPredictionAgainstTheSequenceFolder) {
+  const std::string job = "cfear_2024_all_p2d/boreas_cfear-3-p2d_2024-03-25_1229/job_22";
+  CFEAR_REQUIRE_DATA(kBoreas);
+  CFEAR_REQUIRE_DATA(job + "/est/boreas/boreas-2021-09-02-11-42.txt");
+  cfear::test::TempFolder dir("evalauthors");
+  const fs::path seq = makeBoreasSequence(dir.path, "boreas-2021-09-02-11-42", kBoreas);
+  const Result r =
+      evaluate("--gt " + seq.string() + " --est " + cfear::test::dataPath(job + "/est/boreas"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| boreas-2021-09-02-11-42 | 4134 |"), std::string::npos) << r.out;
+  EXPECT_NEAR(cell(r.out, "boreas-2021-09-02-11-42", 0), 2.45, 0.01);
+  fs::create_directories(dir.path / "authors_gt");
+  fs::copy_file(cfear::test::dataPath(job + "/gt/boreas/boreas-2021-09-02-11-4201.txt"),
+                dir.path / "authors_gt/boreas-2021-09-02-11-42.txt");
+  const Result gt =
+      evaluate("--gt " + seq.string() + " --est " + (dir.path / "authors_gt").string());
+  ASSERT_EQ(gt.code, 0) << gt.err;
+  EXPECT_NEAR(cell(gt.out, "boreas-2021-09-02-11-42", 0), 1.95, 0.01);
+  EXPECT_LT(cell(gt.out, "boreas-2021-09-02-11-42", 1), 0.03);  // deg/100m: a frame, not a drift
+}
+
 TEST(EvalDatasets, OxfordSequenceFolder) {
   CFEAR_REQUIRE_DATA(kOxfordLong + "_radar_odometry.csv");
   cfear::test::TempFolder dir("evaloxford");
@@ -290,7 +317,7 @@ TEST(EvalDatasets, BadInputIsOneErrorLine) {
   const fs::path seq = makeBoreasSequence(root, "boreas-2021-09-02-11-42", kBoreas);
   const fs::path other = makeBoreasSequence(dir.path, "boreas-2021-08-05-13-34", kBoreas);
   auto gt_other = cfear::readSequenceGroundTruth(other.string());
-  for (auto& t : gt_other.file_stamps_us) t += 1;  // stamps that name no scan of `seq`
+  for (auto& t : gt_other.file_stamps_us) t += 125000;  // mid-sweep, not file, stamps
   writeRun(dir.path / "runs/other", gt_other, 100, 100, false);
   fs::create_directories(dir.path / "empty_run");
   std::ofstream(dir.path / "empty_run/status.txt") << "status complete\nscans 0 of 0\n";

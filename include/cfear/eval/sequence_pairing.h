@@ -2,7 +2,8 @@
 // An estimate paired with a dataset sequence's ground truth scan by scan, so that a run that
 // covered only some scans (--max-scans, or stopped by a signal) pairs with exactly those:
 //   Boreas format (<sequence>.txt, pyboreas predictions): each line's stamp is a scan's file
-//     name and must name a scan of the sequence;
+//     name and must name a scan of the sequence (within 1 ms: writers that go through a
+//     double lose a microsecond);
 //   TUM: by time, nearest within a tenth of a frame interval (as readPairedTrajectories);
 //   KITTI: no stamps, so line i is scan i and the file must have one line per scan.
 #include <optional>
