@@ -1,5 +1,6 @@
 // cfear_study: an evaluation study (many sequences x many settings) as one command: plan it,
 // run it here, submit it to Slurm or GNU parallel, and report it as the seed paper does.
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -24,8 +25,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
+// Read by the worker threads: an atomic, lock-free so that the handler may set it.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+void onSignal(int) { g_stop = true; }
 
 const char* kUsage = R"(usage: cfear_study plan STUDY [--out FOLDER]
        cfear_study run STUDY [--jobs N | --task I] [--out FOLDER] [--force] [--quiet]
@@ -55,7 +58,8 @@ options:
   --report DIR   where report writes (default <results folder>/report)
   --jobs N       worker threads (run) or parallel slots (submit --parallel)
   --task I       run only task I (what each Slurm array task does)
-  --force        run again jobs whose complete results were made with another configuration
+  --force        run again jobs whose complete results were made with another configuration,
+                 or whose staging folder another host left (submit passes it on)
   --wait         submit --slurm: wait until every array task has finished
   --no-timing    report: leave out time per scan (two runs' reports then agree digit by digit)
   --no-figures   report: no figures
@@ -116,7 +120,7 @@ int runStudy(const cfear::study::StudyPlan& p, const cfear::cli::Args& args) {
   std::signal(SIGTERM, onSignal);  // what Slurm sends at a time limit or scancel
   cfear::study::RunOptions options;
   options.force = args.has("--force");
-  options.should_stop = [] { return g_stop != 0; };
+  options.should_stop = [] { return g_stop.load(); };
   const bool quiet = args.has("--quiet");
   options.say = [quiet](const std::string& line) {
     if (!quiet) cfear::cli::say(line);
@@ -147,11 +151,12 @@ int submit(const cfear::study::StudyPlan& p, const cfear::cli::Args& args,
   if (args.has("--slurm")) {
     std::vector<std::string> options = passed;
     if (args.has("--wait")) options.insert(options.begin(), "--wait");
-    return cfear::study::submitSlurm(p, binary, tasks, options);
+    return cfear::study::submitSlurm(p, binary, tasks, args.has("--force"), options);
   }
-  const int slots = args.integer("--jobs", static_cast<int>(std::thread::hardware_concurrency()));
+  const int slots =
+      args.integer("--jobs", std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   if (slots < 1) throw cfear::Error("", "--jobs must be at least 1");
-  return cfear::study::runGnuParallel(p, binary, tasks, slots, passed);
+  return cfear::study::runGnuParallel(p, binary, tasks, slots, args.has("--force"), passed);
 }
 
 void figures(const std::vector<cfear::study::JobResult>& jobs, bool timing, const fs::path& out) {
@@ -187,11 +192,11 @@ int report(const std::string& input, const cfear::cli::Args& args) {
   if (fs::is_directory(input)) {
     if (args.has("--out"))
       throw cfear::Error(input, "--out names a study's results folder; give the folder itself");
-    jobs = cfear::study::readResultsFolder(input, options.missing);
-    options.title = "report of " + fs::path(input).lexically_normal().filename().string();
     if (!args.has("--report") && !fs::is_directory(fs::path(input) / "jobs"))
       throw cfear::Error(input,
                          "not a study's results folder: name the report folder with --report");
+    jobs = cfear::study::readResultsFolder(input, options.missing);
+    options.title = "report of " + fs::path(input).lexically_normal().filename().string();
     out = args.text("--report", (fs::path(input) / "report").string());
   } else {
     const auto p = cfear::study::planStudy(

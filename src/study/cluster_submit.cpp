@@ -25,10 +25,16 @@ std::string quoted(const std::string& word) {
   return out + "'";
 }
 
-std::string joined(const std::vector<std::size_t>& tasks, char separator) {
+// 0,1,2,3,7,9,10 as 0-3,7,9-10 (tasks are in increasing order).
+std::string ranges(const std::vector<std::size_t>& tasks) {
   std::string out;
-  for (std::size_t t : tasks)
-    out += (out.empty() ? "" : std::string(1, separator)) + std::to_string(t);
+  for (std::size_t i = 0; i < tasks.size();) {
+    std::size_t j = i;
+    while (j + 1 < tasks.size() && tasks[j + 1] == tasks[j] + 1) ++j;
+    out += (out.empty() ? "" : ",") + std::to_string(tasks[i]) +
+           (j > i ? "-" + std::to_string(tasks[j]) : "");
+    i = j + 1;
+  }
   return out;
 }
 
@@ -46,17 +52,20 @@ std::vector<std::size_t> pendingTasks(const StudyPlan& plan) {
 }
 
 std::string slurmScript(const StudyPlan& plan, const std::string& binary,
-                        const std::vector<std::size_t>& tasks) {
+                        const std::vector<std::size_t>& tasks, bool force) {
   const fs::path logs = plan.output / "slurm";
+  if (logs.string().find_first_of(" \t%") != std::string::npos)
+    throw Error(logs.string(), "a Slurm output path may not hold a space or %");
   std::ostringstream s;
   s << "#!/bin/sh\n"
     << "# Written by cfear_study submit --slurm: one array task per study task; each runs the\n"
     << "# task's settings in lockstep. Resubmitting runs only what is not complete.\n"
     << "#SBATCH --job-name=cfear-" << plan.study.name << "\n"
-    << "#SBATCH --array=" << joined(tasks, ',') << "\n"
+    << "#SBATCH --array=" << ranges(tasks) << "\n"
     << "#SBATCH --output=" << (logs / "task-%a.out").string() << "\n"
     << "exec " << quoted(binary) << " run " << quoted(plan.study.file) << " --out "
-    << quoted(plan.output.string()) << " --task \"$SLURM_ARRAY_TASK_ID\" --quiet\n";
+    << quoted(plan.output.string()) << " --task \"$SLURM_ARRAY_TASK_ID\" --quiet"
+    << (force ? " --force" : "") << "\n";
   return s.str();
 }
 
@@ -76,11 +85,12 @@ int runProgram(const std::vector<std::string>& argv) {
 }
 
 int submitSlurm(const StudyPlan& plan, const std::string& binary,
-                const std::vector<std::size_t>& tasks, const std::vector<std::string>& options) {
+                const std::vector<std::size_t>& tasks, bool force,
+                const std::vector<std::string>& options) {
   const fs::path script = plan.output / "slurm" / "study.sbatch";
   fs::create_directories(script.parent_path());
   writeTextFileAtomically(script.string(),
-                          [&](std::ostream& o) { o << slurmScript(plan, binary, tasks); });
+                          [&](std::ostream& o) { o << slurmScript(plan, binary, tasks, force); });
   std::vector<std::string> argv{"sbatch"};
   argv.insert(argv.end(), options.begin(), options.end());
   argv.push_back(script.string());
@@ -88,13 +98,15 @@ int submitSlurm(const StudyPlan& plan, const std::string& binary,
 }
 
 int runGnuParallel(const StudyPlan& plan, const std::string& binary,
-                   const std::vector<std::size_t>& tasks, int jobs,
+                   const std::vector<std::size_t>& tasks, int jobs, bool force,
                    const std::vector<std::string>& options) {
   std::vector<std::string> argv{"parallel", "--will-cite", "--jobs", std::to_string(jobs)};
   argv.insert(argv.end(), options.begin(), options.end());
   // parallel hands the command to a shell (also over ssh): quote each word.
   argv.insert(argv.end(), {quoted(binary), "run", quoted(plan.study.file), "--out",
-                           quoted(plan.output.string()), "--task", "{}", "--quiet", ":::"});
+                           quoted(plan.output.string()), "--task", "{}", "--quiet"});
+  if (force) argv.push_back("--force");
+  argv.push_back(":::");
   for (std::size_t t : tasks) argv.push_back(std::to_string(t));
   return runProgram(argv);
 }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -103,9 +104,27 @@ std::vector<std::string> range(const std::string& file, const YAML::Node& node,
   if (to < from) throw Error(at(file, node), "the range of '" + key + "' ends before it starts");
   const double steps = (to - from) / step;
   if (steps > 1000) throw Error(at(file, node), "the range of '" + key + "' has over 1000 values");
+  // from + i * step in binary gives 0.30000000000000004 for 0.1 + 2 * 0.1: round each value
+  // to the decimals the range was written with, so job folders get the names users wrote.
+  const auto decimals = [&](const char* part) {
+    const std::string text = node[part].Scalar();
+    const auto dot = text.find('.');
+    return dot == std::string::npos || text.find_first_of("eE") != std::string::npos
+               ? 0
+               : static_cast<int>(text.size() - dot - 1);
+  };
+  const int places = std::max({decimals("from"), decimals("to"), decimals("step")});
   std::vector<std::string> out;
-  for (long i = 0; i <= static_cast<long>(std::floor(steps + 1e-6)); ++i)
-    out.push_back(shortest(from + static_cast<double>(i) * step));
+  for (long i = 0; i <= static_cast<long>(std::floor(steps + 1e-6)); ++i) {
+    const double v = from + static_cast<double>(i) * step;
+    if (places == 0) {
+      out.push_back(shortest(v));
+      continue;
+    }
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", places, v);
+    out.push_back(shortest(std::strtod(text, nullptr)));
+  }
   return out;
 }
 

@@ -43,6 +43,7 @@ std::vector<SettingSummary> summarise(const std::vector<JobResult>& jobs) {
       ++row.sequences;
       if (j->median_ms >= 0) ms.push_back(j->median_ms);
       if (!j->has_ground_truth) continue;
+      ++row.with_ground_truth;
       row.ate_m += j->errors.ate_rmse_m;
       if (!hasDrift(*j)) continue;
       ++row.with_drift;
@@ -50,14 +51,18 @@ std::vector<SettingSummary> summarise(const std::vector<JobResult>& jobs) {
       row.drift_deg_per_100m += j->drift.rotation_deg_per_100m;
       if (j->pyboreas && !j->pyboreas->segments.empty()) {
         row.pyboreas = true;
+        ++row.with_pyboreas;
         row.pyboreas_percent += j->pyboreas->translation_percent;
         row.pyboreas_deg_per_100m += j->pyboreas->rotation_deg_per_100m;
       }
     }
-    const double d = static_cast<double>(std::max<std::size_t>(row.with_drift, 1));
-    row.drift_percent /= d, row.drift_deg_per_100m /= d;
-    row.pyboreas_percent /= d, row.pyboreas_deg_per_100m /= d;
-    row.ate_m /= static_cast<double>(std::max<std::size_t>(row.sequences, 1));
+    const auto mean = [](double& sum, std::size_t n) {
+      sum /= static_cast<double>(std::max<std::size_t>(n, 1));
+    };
+    mean(row.drift_percent, row.with_drift), mean(row.drift_deg_per_100m, row.with_drift);
+    mean(row.pyboreas_percent, row.with_pyboreas);
+    mean(row.pyboreas_deg_per_100m, row.with_pyboreas);
+    mean(row.ate_m, row.with_ground_truth);
     if (!ms.empty()) row.median_ms = medianOf(ms);
   }
   return rows;
@@ -105,7 +110,7 @@ std::string reportMarkdown(const std::vector<JobResult>& jobs, const ReportOptio
            << (r.pyboreas ? format("%.3f", r.pyboreas_percent) + " | " +
                                 format("%.3f", r.pyboreas_deg_per_100m)
                           : "n/a | n/a");
-      md << " | " << format("%.3f", r.ate_m);
+      md << " | " << (r.with_ground_truth > 0 ? format("%.3f", r.ate_m) : "n/a");
       if (options.timing) md << " | " << (r.median_ms >= 0 ? format("%.3f", r.median_ms) : "n/a");
       md << " |\n";
       if (r.with_drift < r.sequences)
@@ -166,7 +171,7 @@ std::string summaryCsv(const std::vector<SettingSummary>& rows, bool timing) {
       csv << format("%.5f", r.pyboreas_percent) << ',' << format("%.5f", r.pyboreas_deg_per_100m);
     else
       csv << ',';
-    csv << ',' << format("%.5f", r.ate_m);
+    csv << ',' << (r.with_ground_truth > 0 ? format("%.5f", r.ate_m) : "");
     if (timing) csv << ',' << (r.median_ms >= 0 ? format("%.4f", r.median_ms) : "");
     csv << "\n";
   }

@@ -64,10 +64,12 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
       ++outcome.jobs_skipped;
       continue;
     }
-    if (state == JobState::kConflict && !options.force)
-      throw Error(folder.string(),
-                  "complete results made with another configuration (was the preset changed?); "
-                  "remove the folder or run with --force");
+    if (state == JobState::kConflict && !options.force) {  // this job only: the others run
+      outcome.failures.push_back(folder.string() +
+                                 ": complete results made with another configuration (was the "
+                                 "preset changed?); remove the folder or run with --force");
+      continue;
+    }
     if (state != JobState::kPending)
       tell(options, folder.string() + ": " +
                         (state == JobState::kPartial ? "results of a run that did not complete"
@@ -86,24 +88,41 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
   std::vector<std::unique_ptr<RunningJob>> jobs;
   std::vector<LockstepRun*> runs;
   for (std::size_t j = 0; j < pending.size(); ++j) {
-    auto job = std::make_unique<RunningJob>();
-    job->setting = pending[j];
-    job->config = settingConfig(plan.settings[job->setting], input.sequence->kind());
-    const fs::path folder = plan.jobFolder(task.sequence, job->setting);
-    fs::create_directories(folder.parent_path());
-    job->folder = std::make_unique<StagedFolder>(folder.string(), rerun[j]);
-    for (const fs::path& dead : job->folder->deadStages()) {
-      std::error_code ec;  // the study owns its job folders: a killed run's stage goes
-      fs::remove_all(dead, ec);
-      tell(options, "removed " + dead.string() + ", left by a run that was killed");
+    const fs::path folder = plan.jobFolder(task.sequence, pending[j]);
+    try {
+      auto job = std::make_unique<RunningJob>();
+      job->setting = pending[j];
+      job->config = settingConfig(plan.settings[job->setting], input.sequence->kind());
+      fs::create_directories(folder.parent_path());
+      {  // refuses a live writer on this host; names the stages of other runs
+        const StagedFolder probe(folder.string(), true);
+        if (probe.leftovers().size() > probe.deadStages().size() && !options.force) {
+          outcome.failures.push_back(folder.string() +
+                                     ": a run on another host may be writing it (its staging "
+                                     "folder is there); left alone (--force runs it here)");
+          continue;
+        }
+        for (const fs::path& dead : probe.deadStages()) {
+          std::error_code ec;  // the study owns its job folders: a killed run's stage goes
+          fs::remove_all(dead, ec);
+          tell(options, "removed " + dead.string() + ", left by a run that was killed");
+        }
+      }
+      // A rerun replaces the old results as a whole: the new folder then appears with one
+      // rename, and no kill can leave new status and config files beside an old trajectory.
+      if (rerun[j]) fs::remove_all(folder);
+      job->folder = std::make_unique<StagedFolder>(folder.string(), false);
+      const fs::path stage = job->folder->begin();
+      job->csv = std::make_unique<ScanReportCsvWriter>((stage / "scans.csv").string());
+      job->odometry = std::make_unique<RadarOdometry>(job->config);
+      job->run.odometry = job->odometry.get();
+      runs.push_back(&job->run);
+      jobs.push_back(std::move(job));
+    } catch (const std::exception& e) {
+      outcome.failures.push_back(std::string(e.what()));
     }
-    const fs::path stage = job->folder->begin();
-    job->csv = std::make_unique<ScanReportCsvWriter>((stage / "scans.csv").string());
-    job->odometry = std::make_unique<RadarOdometry>(job->config);
-    job->run.odometry = job->odometry.get();
-    runs.push_back(&job->run);
-    jobs.push_back(std::move(job));
   }
+  if (jobs.empty()) return outcome;
   tell(options,
        name + ": " + std::to_string(n) + " scans, " + std::to_string(jobs.size()) +
            " settings in lockstep" +
@@ -133,24 +152,28 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
       outcome.failures.push_back(folder.string() + ": " + job->run.error);
       continue;
     }
-    RunResults results;
-    results.name = sequence.label;
-    results.estimate = job->odometry->trajectory();
-    for (std::size_t i = 0; i < results.estimate.size(); ++i)
-      results.file_stamps_us.push_back(input.sequence->entry(i).name_stamp_us);
-    if (input.sequence->groundTruth())
-      results.ground_truth =
-          Trajectory(input.sequence->groundTruth()->begin(),
-                     input.sequence->groundTruth()->begin() + static_cast<std::ptrdiff_t>(n));
-    results.config = job->config;
-    results.scans_in_input = n;
-    job->csv->commit();
-    writeRunResults(job->folder->stage(), results);
-    writeTextFileAtomically((job->folder->stage() / "job.txt").string(), [&](std::ostream& o) {
-      o << jobDescription(plan, task.sequence, job->setting);
-    });
-    job->folder->commit();
-    ++outcome.jobs_run;
+    try {  // one job's results failing to be written fails that job, not the others
+      RunResults results;
+      results.name = sequence.label;
+      results.estimate = job->odometry->trajectory();
+      for (std::size_t i = 0; i < results.estimate.size(); ++i)
+        results.file_stamps_us.push_back(input.sequence->entry(i).name_stamp_us);
+      if (input.sequence->groundTruth())
+        results.ground_truth =
+            Trajectory(input.sequence->groundTruth()->begin(),
+                       input.sequence->groundTruth()->begin() + static_cast<std::ptrdiff_t>(n));
+      results.config = job->config;
+      results.scans_in_input = n;
+      job->csv->commit();
+      writeRunResults(job->folder->stage(), results);
+      writeTextFileAtomically((job->folder->stage() / "job.txt").string(), [&](std::ostream& o) {
+        o << jobDescription(plan, task.sequence, job->setting);
+      });
+      job->folder->commit();
+      ++outcome.jobs_run;
+    } catch (const std::exception& e) {
+      outcome.failures.push_back(folder.string() + ": " + e.what());
+    }
   }
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   tell(options, name + ": done in " + std::to_string(static_cast<long>(outcome.seconds + 0.5)) +

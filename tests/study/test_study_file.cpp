@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cfear/error.h"
+#include "cfear/study/cluster_submit.h"
 #include "cfear/study/study_plan.h"
 #include "test_data.h"
 
@@ -63,6 +64,25 @@ TEST(StudyFile, SettingsPerTaskSplitsASequencesSettings) {
   EXPECT_EQ(plan.tasks[3].sequence, 1u);
 }
 
+TEST(StudyFile, SlurmScriptIsAnArrayOfThePendingTasksAsRanges) {
+  const auto plan = cfear::study::planStudy(parseStudyText(kGrid, "/tmp/study/grid.yaml"));
+  const std::string script =
+      cfear::study::slurmScript(plan, "/opt/cfear/bin/cfear_study", {0, 1, 2, 5, 7, 8}, true);
+  EXPECT_NE(script.find("\n#SBATCH --array=0-2,5,7-8\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --output=/tmp/study/results/grid/slurm/task-%a.out\n"),
+            std::string::npos);
+  EXPECT_NE(
+      script.find("exec '/opt/cfear/bin/cfear_study' run '/tmp/study/grid.yaml' --out "
+                  "'/tmp/study/results/grid' --task \"$SLURM_ARRAY_TASK_ID\" --quiet --force\n"),
+      std::string::npos)
+      << script;
+  const auto spaced = cfear::study::planStudy(parseStudyText(kGrid, "/tmp/my study/grid.yaml"));
+  EXPECT_NE(cfear::test::errorOf([&] {
+              cfear::study::slurmScript(spaced, "/b", {0});
+            }).find("may not hold a space"),
+            std::string::npos);
+}
+
 TEST(StudyFile, RangesStepToTheirEndWithoutRoundingNoise) {
   const auto s = parseStudyText(
       "study: r\nsequences:\n  - dataset: sim\n    take: sim:urban\ngrid:\n"
@@ -71,6 +91,11 @@ TEST(StudyFile, RangesStepToTheirEndWithoutRoundingNoise) {
   ASSERT_EQ(s.grid[0].values.size(), 11u);
   EXPECT_EQ(s.grid[0].values[3], "2.8");
   EXPECT_EQ(s.grid[0].values.back(), "3.5");
+  const auto t = parseStudyText(
+      "study: r\nsequences:\n  - dataset: sim\n    take: sim:urban\ngrid:\n"
+      "  keyframe_distance_m: {from: 0.1, to: 0.5, step: 0.1}\n",
+      "/tmp/r.yaml");  // 0.1 + 2 * 0.1 is 0.30000000000000004 in binary
+  EXPECT_EQ(t.grid[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5"}));
 }
 
 TEST(StudyFile, RefusesWhatItCannotUseNamingFileAndLine) {

@@ -25,7 +25,7 @@ with_drift "$work/local_report"
   { echo "FAIL: sbatch --wait failed"; cat "$work"/cluster/slurm/*.out; exit 1; }
 logs=$(ls "$work"/cluster/slurm/task-*.out | wc -l)
 [ "$logs" = 3 ] || { echo "FAIL: expected 3 array tasks, found $logs logs"; exit 1; }
-grep -q '^#SBATCH --array=0,1,2$' "$work/cluster/slurm/study.sbatch" ||
+grep -q '^#SBATCH --array=0-2$' "$work/cluster/slurm/study.sbatch" ||
   { echo "FAIL: the script is not an array of tasks 0-2"; exit 1; }
 report_of "$work/study.yaml" "$work/cluster" "$work/cluster_report"
 same_reports "$work/local_report" "$work/cluster_report"

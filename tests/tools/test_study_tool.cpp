@@ -81,8 +81,12 @@ TEST(StudyTool, BadInputIsOneErrorLine) {
             std::string::npos);
   EXPECT_NE(errorLine(runTool("cfear_study", "report " + study)).find("no job has complete"),
             std::string::npos);
-  EXPECT_NE(errorLine(runTool("cfear_study", "report " + dir.str())).find("holds no job folder"),
-            std::string::npos);
+  EXPECT_NE(errorLine(runTool("cfear_study", "report " + dir.str())).find("--report"),
+            std::string::npos);  // not a study's results folder: where would the report go?
+  EXPECT_NE(
+      errorLine(runTool("cfear_study", "report " + dir.str() + " --report " + dir.str() + "/r"))
+          .find("holds no job folder"),
+      std::string::npos);
   write(study,
         "study: bad\nsequences:\n  - dataset: sim\n    take: [sim:urban:200]\ngrid:\n"
         "  z_min: [-5]\n");

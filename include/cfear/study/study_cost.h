@@ -1,7 +1,8 @@
 #pragma once
 // What a study will cost, from rates measured on this machine: each dataset's first sequence
-// is decoded for a few scans and every preset runs over them (the first scans of a run have
-// fewer keyframes, so the odometry rate is a lower bound; decoding is exact).
+// is decoded for a few scans and every preset, at its own values, runs over them. An estimate:
+// the grid's values are not measured (more keyframes or points cost more), and the first scans
+// of a run have fewer keyframes, so the odometry rate is a lower bound; decoding is close.
 #include <cstddef>
 #include <map>
 #include <string>

@@ -20,11 +20,12 @@ struct ReportOptions {
 struct SettingSummary {
   std::string dataset, setting, preset;
   std::vector<std::pair<std::string, std::string>> values;
-  std::size_t sequences = 0, with_drift = 0;         // sequences, and those long enough for drift
-  double drift_percent = 0, drift_deg_per_100m = 0;  // KITTI, mean over sequences
+  std::size_t sequences = 0, with_drift = 0;  // sequences, and those long enough for drift
+  std::size_t with_ground_truth = 0, with_pyboreas = 0;
+  double drift_percent = 0, drift_deg_per_100m = 0;        // KITTI, mean over sequences
   double pyboreas_percent = 0, pyboreas_deg_per_100m = 0;  // Boreas only
   bool pyboreas = false;
-  double ate_m = 0;       // mean ATE RMSE over sequences
+  double ate_m = 0;       // mean ATE RMSE over the sequences with ground truth
   double median_ms = -1;  // median over sequences of each job's median time per scan
 };
 std::vector<SettingSummary> summarise(const std::vector<JobResult>& jobs);

@@ -34,7 +34,7 @@ struct JobResult {
 std::vector<JobResult> readStudyResults(const StudyPlan& plan, std::vector<std::string>& missing);
 
 // Every job folder under `folder` (ours: holding job.txt; the authors': job_N with
-// pars.txt), searched two levels deep, sorted by path. Throws if there is none.
+// pars.txt), searched three levels deep, sorted by path. Throws if there is none.
 std::vector<JobResult> readResultsFolder(const std::string& folder,
                                          std::vector<std::string>& missing);
 

@@ -1,8 +1,11 @@
 #pragma once
 // Runs a study's tasks (study_plan.h): each task opens its sequence once and runs its
-// pending settings in lockstep on the same decoded scans; every job's results appear in its
-// folder only when complete (io/staged_folder.h), so a task killed at any moment leaves no
-// half-written job folder, and the next run redoes exactly the jobs that are not complete.
+// pending settings in lockstep on the same decoded scans; every job's results are written into
+// a staging folder beside its folder and appear, with one rename, only when complete
+// (io/staged_folder.h; a rerun first removes the incomplete old folder), so a task killed at any
+// moment leaves no half-written job folder, and the next run redoes exactly the jobs that are
+// not complete. A job that cannot run (made with another configuration, staged by another
+// host, its pipeline failing) is a failure line; the task's other jobs go on.
 #include <cstddef>
 #include <functional>
 #include <string>
