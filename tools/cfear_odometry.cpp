@@ -172,17 +172,8 @@ int run(int argc, char** argv) {
   csv.commit();
 
   // Every pose computed so far, also after Ctrl-C.
-  cfear::RunResults results;
-  results.name = input.label;
-  results.estimate = odometry.trajectory();
-  for (std::size_t i = 0; i < results.estimate.size(); ++i)
-    results.file_stamps_us.push_back(sequence.entry(i).name_stamp_us);
-  if (sequence.groundTruth())
-    results.ground_truth = cfear::Trajectory(
-        sequence.groundTruth()->begin(),
-        sequence.groundTruth()->begin() + static_cast<std::ptrdiff_t>(results.estimate.size()));
-  results.config = config;
-  results.scans_in_input = n;
+  cfear::RunResults results =
+      cfear::runResultsOf(input.label, odometry.trajectory(), sequence, config, n);
   results.interrupted = g_interrupted != 0;
   const auto drift = cfear::writeRunResults(stage, results);
   keyframe_map.close();

@@ -47,6 +47,9 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
     }
     ++done;
     if (hooks.after_scan) hooks.after_scan(i, scan);
+    bool all_failed = true;  // then decoding the rest would be work for nobody
+    for (const LockstepRun* run : runs) all_failed = all_failed && run->failure != nullptr;
+    if (all_failed) break;
   }
   if (next.valid()) next.wait();
   if (hooks.read_ms) hooks.read_ms->resize(done);

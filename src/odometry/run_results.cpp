@@ -10,6 +10,23 @@
 
 namespace cfear {
 
+RunResults runResultsOf(const std::string& name, const Trajectory& estimate,
+                        const ScanSequence& sequence, const OdometryConfig& config,
+                        std::size_t scans_in_input) {
+  RunResults r;
+  r.name = name;
+  r.estimate = estimate;
+  for (std::size_t i = 0; i < estimate.size(); ++i)
+    r.file_stamps_us.push_back(sequence.entry(i).name_stamp_us);
+  if (sequence.groundTruth())
+    r.ground_truth =
+        Trajectory(sequence.groundTruth()->begin(),
+                   sequence.groundTruth()->begin() + static_cast<std::ptrdiff_t>(estimate.size()));
+  r.config = config;
+  r.scans_in_input = scans_in_input;
+  return r;
+}
+
 std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
                                            const RunResults& r) {
   if (r.file_stamps_us.size() != r.estimate.size())

@@ -142,7 +142,9 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
   const std::size_t done = runLockstep(*input.sequence, n, runs, hooks);
   outcome.scans = done;
   outcome.read_ms_median = read_ms.empty() ? 0.0 : medianOf(read_ms);
-  if (done < n) {  // stopped: the jobs' staging folders go with their StagedFolders
+  bool all_failed = true;
+  for (const LockstepRun* run : runs) all_failed = all_failed && run->failure != nullptr;
+  if (done < n && !all_failed) {  // stopped: the jobs' staging folders go with their folders
     outcome.interrupted = true;
     return outcome;
   }
@@ -153,17 +155,8 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
       continue;
     }
     try {  // one job's results failing to be written fails that job, not the others
-      RunResults results;
-      results.name = sequence.label;
-      results.estimate = job->odometry->trajectory();
-      for (std::size_t i = 0; i < results.estimate.size(); ++i)
-        results.file_stamps_us.push_back(input.sequence->entry(i).name_stamp_us);
-      if (input.sequence->groundTruth())
-        results.ground_truth =
-            Trajectory(input.sequence->groundTruth()->begin(),
-                       input.sequence->groundTruth()->begin() + static_cast<std::ptrdiff_t>(n));
-      results.config = job->config;
-      results.scans_in_input = n;
+      const RunResults results = runResultsOf(sequence.label, job->odometry->trajectory(),
+                                              *input.sequence, job->config, n);
       job->csv->commit();
       writeRunResults(job->folder->stage(), results);
       writeTextFileAtomically((job->folder->stage() / "job.txt").string(), [&](std::ostream& o) {

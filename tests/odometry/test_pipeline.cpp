@@ -5,13 +5,16 @@
 // the pipeline applies to each scan.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <stdexcept>
 
 #include "cfear/error.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
+#include "cfear/odometry/lockstep.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
 
@@ -85,6 +88,46 @@ void expectPose(const Se2& a, const Se2& b, const std::string& what) {
   EXPECT_NEAR(a.x_m, b.x_m, 1e-12) << what;
   EXPECT_NEAR(a.y_m, b.y_m, 1e-12) << what;
   EXPECT_NEAR(a.yaw_rad, b.yaw_rad, 1e-12) << what;
+}
+
+// The scripted scans, counting how many were read.
+class CountingSequence : public cfear::ScanSequence {
+ public:
+  CountingSequence() : ScanSequence(cfear::DatasetKind::kOxford, "counting") {
+    for (std::size_t i = 0; i < scans().size(); ++i) entries_.push_back(scans().entry(i));
+  }
+  cfear::PolarScan read(std::size_t i) const override {
+    ++reads;
+    return scans().read(i);
+  }
+  mutable std::atomic<int> reads{0};
+};
+
+// Two pipelines in lockstep whose registrations throw at their 2nd and 4th match (scans 2
+// and 4): each keeps its error, the other goes on, and once both have failed no further scan
+// is decoded for nobody.
+TEST(Lockstep, EachPipelineKeepsItsErrorAndTheRunEndsWhenNoneIsLeft) {
+  const auto throwing_at = [](int failing_call) {
+    auto matcher = std::make_unique<ScriptedMatcher>();
+    matcher->answer = [failing_call](int call, const Se2& guess) {
+      if (call == failing_call) throw std::runtime_error("scripted failure");
+      return converged(guess);
+    };
+    return std::make_unique<cfear::RadarOdometry>(cfear::presetConfig("cfear-ctf-s10"),
+                                                  std::move(matcher));
+  };
+  const auto a = throwing_at(2), b = throwing_at(4);
+  cfear::LockstepRun run_a, run_b;
+  run_a.odometry = a.get();
+  run_b.odometry = b.get();
+  const CountingSequence sequence;
+  const std::size_t done = cfear::runLockstep(sequence, 12, {&run_a, &run_b});
+  EXPECT_EQ(done, 5u);                  // scans 0-4: b failed at scan 4
+  EXPECT_LE(sequence.reads.load(), 6);  // and at most the one read ahead
+  EXPECT_EQ(run_a.reports.size(), 2u);
+  EXPECT_EQ(run_b.reports.size(), 4u);
+  EXPECT_EQ(run_a.error, "stopped at scan 2: scripted failure");
+  EXPECT_EQ(run_b.error, "stopped at scan 4: scripted failure");
 }
 
 // After one registered step the registration fails on every scan: each pose is then the

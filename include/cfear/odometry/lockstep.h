@@ -2,7 +2,8 @@
 // Several odometry pipelines run in lockstep over one scan sequence: every pipeline sees the
 // identical scans, each decoded once, the next one on a second thread while the current one
 // is processed. Each process() call is timed on its own (wall time, single thread). A pipeline
-// that throws stops there and keeps its error; the others go on. One pipeline is how
+// that throws stops there and keeps its error; the others go on (when none is left, the run
+// ends after that scan: decoding the rest would be work for nobody). One pipeline is how
 // cfear_odometry runs a sequence; many are how cfear_compare compares registrations.
 #include <cstddef>
 #include <exception>

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/eval/drift_metric.h"
 #include "cfear/odometry/odometry_config.h"
 #include "cfear/pose.h"
@@ -37,6 +38,12 @@ struct RunResults {
   std::size_t scans_in_input = 0;  // scans asked for (the sequence, or --max-scans)
   bool interrupted = false;        // stopped by a signal before the last of them
 };
+
+// The results of a run over the first estimate.size() scans of `sequence`: the estimate, each
+// scan's file stamp and, if the sequence has one, the ground truth of the same scans.
+RunResults runResultsOf(const std::string& name, const Trajectory& estimate,
+                        const ScanSequence& sequence, const OdometryConfig& config,
+                        std::size_t scans_in_input);
 
 // Writes the files; returns the drift when there is ground truth.
 std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
