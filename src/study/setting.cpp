@@ -1,6 +1,5 @@
 #include "cfear/study/setting.h"
 
-#include "cfear/error.h"
 #include "cfear/odometry/config_text.h"
 
 namespace cfear::study {
@@ -35,23 +34,6 @@ OdometryConfig settingConfig(const Setting& setting, DatasetKind dataset) {
   for (const auto& [key, value] : setting.values) setConfigValue(config, key, value);
   validateConfig(config);
   return config;
-}
-
-Setting settingFromName(const std::string& name) {
-  Setting s;
-  std::size_t start = 0, plus = name.find('+');
-  s.preset = name.substr(0, plus);
-  while (plus != std::string::npos) {
-    start = plus + 1;
-    plus = name.find('+', start);
-    const std::string item = name.substr(start, plus == std::string::npos ? plus : plus - start);
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error(name, "not a setting name (expected preset+key=value+...)");
-    s.values.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-  }
-  if (s.preset.empty()) throw Error(name, "not a setting name (no preset)");
-  return s;
 }
 
 }  // namespace cfear::study

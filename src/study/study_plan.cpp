@@ -41,6 +41,10 @@ StudyPlan planStudy(const StudyDefinition& study, const std::string& output) {
   plan.settings = expandSettings(study);
   std::set<std::string> names;
   for (const Setting& s : plan.settings)
+    if (s.name().size() > 255)  // NAME_MAX: the job folder could not be made
+      throw Error(study.file, "the setting " + s.name().substr(0, 60) +
+                                  "... makes a folder name over 255 characters; sweep fewer keys");
+  for (const Setting& s : plan.settings)
     if (!names.insert(s.name()).second)
       throw Error(study.file,
                   "the setting " + s.name() + " appears twice (a preset listed twice?)");

@@ -45,10 +45,6 @@ TEST(StudyFile, GridExpandsToEveryPresetTimesEveryCombination) {
   EXPECT_EQ(plan.sequences[1].label, "sim_urban_500m_seed9");
   EXPECT_EQ(plan.jobFolder(1, 0), fs::path("/tmp/study/results/grid/jobs/sim_urban_500m_seed9/"
                                            "cfear-3-p2d+max_keyframes=1+k=8"));
-  // A setting's name reads back as the setting.
-  const auto back = cfear::study::settingFromName(plan.settings[5].name());
-  EXPECT_EQ(back.preset, plan.settings[5].preset);
-  EXPECT_EQ(back.values, plan.settings[5].values);
   // And its configuration is the preset with the grid's values.
   const auto config = cfear::study::settingConfig(plan.settings[5], cfear::DatasetKind::kOxford);
   EXPECT_EQ(config.max_keyframes, 4);

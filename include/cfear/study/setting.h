@@ -25,7 +25,4 @@ std::vector<Setting> expandSettings(const StudyDefinition& study);
 // configuration (config_text.h). Throws cfear::Error naming the key and its range.
 OdometryConfig settingConfig(const Setting& setting, DatasetKind dataset);
 
-// Parses a setting name back (the report reads job folders without the study file).
-Setting settingFromName(const std::string& name);
-
 }  // namespace cfear::study
