@@ -1,6 +1,7 @@
 #include "cfear/study/study_plan.h"
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -51,12 +52,22 @@ StudyPlan planStudy(const StudyDefinition& study, const std::string& output) {
   plan.sequences = selectSequences(study);
   std::set<DatasetKind> kinds;
   for (const auto& s : plan.sequences) kinds.insert(kindOf(s));
-  for (const Setting& s : plan.settings)
-    for (DatasetKind kind : kinds) try {
-        settingConfig(s, kind);
+  for (DatasetKind kind : kinds) {
+    std::map<std::string, std::string> made_by;  // configuration text -> the setting
+    for (const Setting& s : plan.settings) {
+      std::string text;
+      try {
+        text = configToText(settingConfig(s, kind));
       } catch (const Error& e) {
         throw Error(study.file, "setting " + s.name() + ": " + e.what());
       }
+      // "1" and "1.0", or a key and its deprecated name, would run one job twice.
+      const auto [it, fresh] = made_by.emplace(text, s.name());
+      if (!fresh)
+        throw Error(study.file,
+                    "settings " + it->second + " and " + s.name() + " are the same configuration");
+    }
+  }
   const std::size_t per_task =
       study.settings_per_task == 0 ? plan.settings.size() : study.settings_per_task;
   for (std::size_t q = 0; q < plan.sequences.size(); ++q)

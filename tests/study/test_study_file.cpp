@@ -111,6 +111,13 @@ TEST(StudyFile, RefusesWhatItCannotUseNamingFileAndLine) {
   EXPECT_NE(error(head + "grid:\n  k: {from: 16, to: 8, step: 4}\n").find("ends before"),
             std::string::npos);
   EXPECT_NE(error(head + "max_scans: -3\n").find("whole number"), std::string::npos);
+  EXPECT_NE(error(head + "grid:\n  keyframe_distance_m: [1.5, 1.50]\n")
+                .find("are the same configuration"),
+            std::string::npos);
+  EXPECT_NE(error(head + "presets: [cfear-3-p2d]\ngrid:\n  max_keyframes: [4, 5]\n  "
+                         "grid_resolution_m: [3, 3.0]\n")
+                .find("same configuration"),
+            std::string::npos);
   EXPECT_NE(error(head + "presets: [cfear-9]\n").find("cfear-9"), std::string::npos);
   EXPECT_NE(error("study: b\nsequences:\n  - dataset: boreas\n").find("needs 'root'"),
             std::string::npos);
