@@ -1,5 +1,5 @@
 # cfear::core: the radar core. No PCL in its interface, its headers or its sources; OpenCV
-# (PNG) and zlib (the PNG chunk check) are private.
+# (PNG), zlib (the PNG chunk check) and libdeflate (the PNG image data) are private.
 find_package(ZLIB REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
@@ -79,9 +79,13 @@ target_include_directories(cfear_core
          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# libdeflate inflates the scan PNGs (Debian's libdeflate-dev); by name, so that a static
+# build's exported link line says -ldeflate and no path of this machine.
+find_path(CFEAR_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
+find_library(CFEAR_LIBDEFLATE deflate REQUIRED)
 target_link_libraries(cfear_core
   PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB Threads::Threads)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB Threads::Threads deflate)
 target_compile_options(cfear_core PRIVATE ${CFEAR_WARNINGS})
 install(TARGETS cfear_core EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config ccache git clang-format clang time
-  libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev
+  libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev libdeflate-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev
   slurm-wlm munge parallel
   xvfb xauth libx11-dev

@@ -1,10 +1,12 @@
 #include "datasets/png_file.h"
 
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 
 #include "cfear/error.h"
 
@@ -61,26 +63,29 @@ Chunks readChunks(const std::vector<std::uint8_t>& bytes, const std::string& whe
   return chunks;
 }
 
-// Inflates the concatenated IDAT stream into exactly `out.size()` bytes.
+// Inflates the concatenated IDAT stream into exactly `out.size()` bytes. libdeflate, not zlib:
+// it inflates a whole buffer at once into a buffer of known size, about twice as fast on the
+// scans (README, "Performance"); scans store their image in one IDAT chunk, others are joined.
 void inflateImageData(const Chunks& chunks, std::vector<std::uint8_t>& out,
                       const std::string& where) {
-  z_stream z{};
-  if (inflateInit(&z) != Z_OK) throw Error(where, "cannot start the PNG decoder");
-  z.next_out = out.data();
-  z.avail_out = static_cast<uInt>(out.size());
-  int status = Z_OK;
-  for (const auto& [data, length] : chunks.image_data) {
-    z.next_in = const_cast<Bytef*>(data);
-    z.avail_in = length;
-    while (z.avail_in > 0 && status == Z_OK) status = inflate(&z, Z_NO_FLUSH);
-    if (status != Z_OK) break;
+  std::vector<std::uint8_t> joined;
+  const std::uint8_t* in = chunks.image_data.empty() ? nullptr : chunks.image_data[0].first;
+  std::size_t in_size = chunks.image_data.empty() ? 0 : chunks.image_data[0].second;
+  if (chunks.image_data.size() > 1) {
+    for (const auto& [data, length] : chunks.image_data)
+      joined.insert(joined.end(), data, data + length);
+    in = joined.data();
+    in_size = joined.size();
   }
-  const std::size_t produced = out.size() - z.avail_out;
-  const bool overflow = status == Z_BUF_ERROR && z.avail_out == 0;
-  inflateEnd(&z);
-  if (status == Z_DATA_ERROR || status == Z_NEED_DICT || status == Z_MEM_ERROR)
-    fail(where, "corrupt image data");
-  if (overflow) fail(where, "more image data than the header's size");
+  const std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> inflater(
+      libdeflate_alloc_decompressor(), libdeflate_free_decompressor);
+  if (!inflater) throw Error(where, "cannot start the PNG decoder");
+  std::size_t produced = 0;
+  const libdeflate_result result =
+      libdeflate_zlib_decompress(inflater.get(), in, in_size, out.data(), out.size(), &produced);
+  if (result == LIBDEFLATE_INSUFFICIENT_SPACE)
+    fail(where, "more image data than the header's size");
+  if (result != LIBDEFLATE_SUCCESS) fail(where, "corrupt image data");
   if (produced < out.size())
     fail(where, "image data too short: " + std::to_string(produced) + " of " +
                     std::to_string(out.size()) + " bytes");
