@@ -4,6 +4,7 @@
 // size, image data cut short or too long. Real encoders never write most of these.
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -19,6 +20,7 @@ struct PngSpec {
   int filter = 1;                    // 0..4 for every row, or -1 to cycle through 0..4
   std::size_t extra_bytes = 0;       // filtered bytes appended beyond the last row
   int bad_filter_row = -1;           // a row whose filter byte is 9 (no such filter)
+  int idat_chunks = 1;               // the image data split into this many IDAT chunks
 };
 
 inline std::uint8_t paethPredictor(int a, int b, int c) {
@@ -74,7 +76,12 @@ inline std::vector<std::uint8_t> buildPng(const PngSpec& spec) {
   std::vector<std::uint8_t> deflated(size);
   compress(deflated.data(), &size, raw.data(), static_cast<uLong>(raw.size()));
   deflated.resize(size);
-  putChunk(png, "IDAT", deflated);
+  const std::size_t part = deflated.size() / static_cast<std::size_t>(spec.idat_chunks) + 1;
+  for (std::size_t at = 0; at < deflated.size(); at += part)
+    putChunk(png, "IDAT",
+             std::vector<std::uint8_t>(deflated.begin() + static_cast<std::ptrdiff_t>(at),
+                                       deflated.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                              at + part, deflated.size()))));
   putChunk(png, "IEND", {});
   return png;
 }

@@ -70,6 +70,22 @@ TEST(PngDecoder, UndoesEveryRowFilter) {
   }
 }
 
+// Scans keep their image data in one IDAT chunk; other writers split it (libpng every 8 KB):
+// the chunks are joined before inflating, and the image is the same.
+TEST(PngDecoder, ImageDataSplitOverSeveralChunks) {
+  cfear::test::TempFolder dir("png_chunks");
+  cfear::test::PngSpec spec;
+  spec.width = cfear::kOxfordBins + 11;
+  spec.height = 10;
+  spec.pixels = cfear::test::navtechPixels(10, cfear::kOxfordBins, 1547131046353776, 625);
+  for (int chunks : {2, 7}) {
+    spec.idat_chunks = chunks;
+    const std::string path = (dir.path / ("c" + std::to_string(chunks) + ".png")).string();
+    cfear::test::writePng(path, spec);
+    expectSameAsOpenCv(cfear::decodeOxfordScan(path), path);
+  }
+}
+
 TEST(PngDecoder, HostileHeadersAreRefusedBeforeInflating) {
   cfear::test::TempFolder dir("png_hostile");
   const std::string path = (dir.path / "1547131046353776.png").string();
