@@ -9,7 +9,7 @@
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
-#include "datasets/png_file.h"
+#include "datasets/sequence_detail.h"
 #include "io/text_fields.h"
 
 namespace cfear {
@@ -52,22 +52,8 @@ PolarScan decodeMulranPolarPng(const std::string& path, double resolution_overri
   const std::string stem = stemOf(path);
   if (!detail::parseTimestamp_ns(stem, last_azimuth_ns) || last_azimuth_ns <= 0)
     throw Error(path, "MulRan scan files must be named by their timestamp in ns");
-  const detail::GrayImage image = detail::readGrayPng(path, [&](const detail::PngHeader& header) {
-    if (header.height != kMulranBins || header.width != kMulranAzimuths)
-      throw Error(path, "image is " + std::to_string(header.height) + " x " +
-                            std::to_string(header.width) +
-                            "; MulRan polar scans are 3360 range rows x 400 azimuth columns");
-  });
-  PolarScan scan;
-  scan.num_azimuths = image.width;
-  scan.num_bins = image.height;
+  PolarScan scan = detail::readRangeByAzimuthPng(path, kMulranBins, kMulranAzimuths, "MulRan");
   scan.name = stem;
-  scan.intensity.resize(static_cast<std::size_t>(scan.num_azimuths) * scan.num_bins);
-  // Stored range x azimuth: transpose into one row per azimuth.
-  for (int b = 0; b < image.height; ++b) {
-    const std::uint8_t* px = image.row(b);
-    for (int a = 0; a < image.width; ++a) scan.row(a)[b] = px[a];
-  }
   scan.azimuth_time_us = mulranAzimuthTimes_us(last_azimuth_ns);
   for (int a = 0; a < scan.num_azimuths; ++a)
     scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);

@@ -7,6 +7,7 @@
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "datasets/png_file.h"
+#include "datasets/sequence_detail.h"
 
 namespace cfear {
 
@@ -97,5 +98,30 @@ void encodeNavtechPng(const PolarScan& scan, const std::string& path) {
   if (!cv::imwrite(file.tempPath(), image)) throw Error(path, "cannot write PNG");
   file.commit();
 }
+
+namespace detail {
+
+PolarScan readRangeByAzimuthPng(const std::string& path, int bins, int azimuths,
+                                const std::string& dataset) {
+  const GrayImage image = readGrayPng(path, [&](const PngHeader& header) {
+    if (header.height != static_cast<std::uint32_t>(bins) ||
+        header.width != static_cast<std::uint32_t>(azimuths))
+      throw Error(path, "image is " + std::to_string(header.height) + " x " +
+                            std::to_string(header.width) + "; " + dataset + " polar scans are " +
+                            std::to_string(bins) + " range rows x " + std::to_string(azimuths) +
+                            " azimuth columns");
+  });
+  PolarScan scan;
+  scan.num_azimuths = image.width;
+  scan.num_bins = image.height;
+  scan.intensity.resize(static_cast<std::size_t>(scan.num_azimuths) * scan.num_bins);
+  for (int b = 0; b < image.height; ++b) {
+    const std::uint8_t* px = image.row(b);
+    for (int a = 0; a < image.width; ++a) scan.row(a)[b] = px[a];
+  }
+  return scan;
+}
+
+}  // namespace detail
 
 }  // namespace cfear

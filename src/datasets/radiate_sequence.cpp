@@ -7,7 +7,6 @@
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
-#include "datasets/png_file.h"
 #include "datasets/sequence_detail.h"
 #include "io/text_fields.h"
 
@@ -117,24 +116,10 @@ std::vector<std::int64_t> radiateAzimuthTimes_us(std::int64_t frame_time_ns) {
 
 PolarScan decodeRadiatePolarPng(const std::string& path, std::int64_t frame_time_ns,
                                 double resolution_override_m) {
-  const detail::GrayImage image = detail::readGrayPng(path, [&](const detail::PngHeader& header) {
-    if (header.height != kRadiateBins || header.width != kRadiateAzimuths)
-      throw Error(path, "image is " + std::to_string(header.height) + " x " +
-                            std::to_string(header.width) +
-                            "; RADIATE polar scans are 576 range rows x 400 azimuth columns");
-  });
-  PolarScan scan;
-  scan.num_azimuths = image.width;
-  scan.num_bins = image.height;
+  PolarScan scan = detail::readRangeByAzimuthPng(path, kRadiateBins, kRadiateAzimuths, "RADIATE");
   const auto slash = path.find_last_of('/');
   const std::string file = path.substr(slash == std::string::npos ? 0 : slash + 1);
   scan.name = file.substr(0, file.rfind('.'));
-  scan.intensity.resize(static_cast<std::size_t>(scan.num_azimuths) * scan.num_bins);
-  // Stored range x azimuth: transpose into one row per azimuth.
-  for (int b = 0; b < image.height; ++b) {
-    const std::uint8_t* px = image.row(b);
-    for (int a = 0; a < image.width; ++a) scan.row(a)[b] = px[a];
-  }
   // Evenly spaced, clockwise seen from above (the CTS350-X spins like Oxford's), column 0 at
   // the vehicle's forward axis, each column at the centre of its 0.9 degree sector: projected
   // so, the scans match the SDK's own Navtech_Cartesian images of these frames best

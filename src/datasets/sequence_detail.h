@@ -1,5 +1,6 @@
 #pragma once
-// Shared by the dataset readers: listing timestamp-named scan files.
+// Shared by the dataset readers: listing timestamp-named scan files, reading polar PNGs stored
+// range x azimuth.
 #include <string>
 #include <vector>
 
@@ -14,5 +15,12 @@ std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::st
                                         std::int64_t stamp_units_per_us);
 bool isDirectory(const std::string& path);
 bool isFile(const std::string& path);
+
+// A polar PNG stored range x azimuth (MulRan, RADIATE: `bins` rows, `azimuths` columns, no
+// metadata), transposed into one row per azimuth: num_azimuths, num_bins and intensity are
+// set, the rest is the caller's. Throws cfear::Error naming the file for another size, said
+// as "<dataset> polar scans are B range rows x A azimuth columns".
+PolarScan readRangeByAzimuthPng(const std::string& path, int bins, int azimuths,
+                                const std::string& dataset);
 
 }  // namespace cfear::detail
