@@ -4,11 +4,18 @@ namespace cfear {
 
 void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
   // Hash-grid cells as large as the widest association radius: a query reads 2x2 to 3x3 cells.
-  keyframes_.push_back(std::make_unique<Keyframe>(scan.features, pose, params_.first_radius_m));
+  if (spare_) {
+    spare_->rebuild(scan.features, pose, params_);
+    keyframes_.push_back(std::move(spare_));
+  } else {
+    keyframes_.push_back(std::make_unique<Keyframe>(scan.features, pose, params_));
+  }
 }
 
 void CfearMatcher::removeOldestKeyframe() {
-  if (!keyframes_.empty()) keyframes_.pop_front();
+  if (keyframes_.empty()) return;
+  spare_ = std::move(keyframes_.front());
+  keyframes_.pop_front();
 }
 
 MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
@@ -25,7 +32,7 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
   if (scan.features.empty() || target_features == 0) {
     result_.reason = StopReason::kInvalidInput;
   } else {
-    result_ = registerToKeyframes(scan.features, views_, guess, params_);
+    result_ = registerToKeyframes(scan.features, views_, guess, params_, scratch_);
     if (result_.converged) out.pose = result_.pose;
   }
   out.converged = result_.converged;

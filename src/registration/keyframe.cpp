@@ -5,15 +5,37 @@ namespace cfear {
 HashGridFeatureIndex::HashGridFeatureIndex(const std::vector<SurfaceFeature>& features,
                                            double cell_size_m)
     : grid_(cell_size_m) {
-  std::vector<HashGrid::Point> means;
-  means.reserve(features.size());
+  rebuild(features, cell_size_m);
+}
+
+void HashGridFeatureIndex::rebuild(const std::vector<SurfaceFeature>& features,
+                                   double cell_size_m) {
+  means_.clear();
   for (std::size_t i = 0; i < features.size(); ++i)
-    means.push_back({static_cast<float>(features[i].mean.x()),
-                     static_cast<float>(features[i].mean.y()), static_cast<int>(i)});
-  grid_.build(means);
+    means_.push_back({static_cast<float>(features[i].mean.x()),
+                      static_cast<float>(features[i].mean.y()), static_cast<int>(i)});
+  grid_.setCellSize(cell_size_m);
+  grid_.build(means_);
 }
 
 Keyframe::Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m)
     : features_(std::move(features)), pose_(pose), index_(features_, grid_cell_m) {}
+
+Keyframe::Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
+                   const RegistrationParams& params)
+    : features_(features), pose_(pose), index_(features_, params.first_radius_m) {
+  targetFeaturesInWorld(view(), params, targets_);
+  has_targets_ = true;
+}
+
+void Keyframe::rebuild(const std::vector<SurfaceFeature>& features, const Se2& pose,
+                       const RegistrationParams& params) {
+  features_.assign(features.begin(), features.end());
+  pose_ = pose;
+  index_.rebuild(features_, params.first_radius_m);
+  has_targets_ = false;
+  targetFeaturesInWorld(view(), params, targets_);
+  has_targets_ = true;
+}
 
 }  // namespace cfear

@@ -14,18 +14,35 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
                                        const std::vector<KeyframeView>& keyframes, const Se2& guess,
                                        const RegistrationParams& params,
                                        const IterationCallback& callback) {
+  RegistrationScratch scratch;
+  return registerToKeyframes(source, keyframes, guess, params, scratch, callback);
+}
+
+RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
+                                       const std::vector<KeyframeView>& keyframes, const Se2& guess,
+                                       const RegistrationParams& params,
+                                       RegistrationScratch& scratch,
+                                       const IterationCallback& callback) {
   RegistrationResult result;
   result.pose = guess;
   if (!guess.allFinite() || keyframes.empty()) {
     result.reason = StopReason::kInvalidInput;
     return result;
   }
-  std::vector<std::vector<TargetFeature>> targets(keyframes.size());
-  for (std::size_t k = 0; k < keyframes.size(); ++k)
-    targetFeaturesInWorld(keyframes[k], params, targets[k]);
+  std::vector<const std::vector<TargetFeature>*>& targets = scratch.targets;
+  targets.assign(keyframes.size(), nullptr);
+  if (scratch.computed.size() < keyframes.size()) scratch.computed.resize(keyframes.size());
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    if (keyframes[k].targets) {
+      targets[k] = keyframes[k].targets;
+    } else {
+      targetFeaturesInWorld(keyframes[k], params, scratch.computed[k]);
+      targets[k] = &scratch.computed[k];
+    }
+  }
 
   Eigen::Vector3d x(guess.x_m, guess.y_m, guess.yaw_rad);
-  Association association;
+  Association& association = scratch.association;
   NormalSpread spread;
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   OuterConvergence convergence(params);

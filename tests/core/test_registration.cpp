@@ -230,6 +230,41 @@ TEST(Registration, KeyframePoseDoesNotChangeTheAnswer) {
   }
 }
 
+// The odometry's keyframes keep their world-frame targets (computed once) and are recycled
+// when they leave the FIFO: the registration must give the same bits as with targets
+// computed at every call, for P2D (information matrices) and P2L, at a keyframe pose that
+// rotates the covariances, and after a keyframe was rebuilt from other features.
+TEST(Registration, CachedTargetsAndRecycledKeyframesGiveTheSameBits) {
+  const ScanPair pair = simulatedPair();
+  for (const CostType cost : {CostType::kP2D, CostType::kP2L}) {
+    RegistrationParams params;
+    params.cost = cost;
+    const Se2 P{50, -20, 1.75};
+    const Se2 guess = P * pair.motion * Se2{0.3, -0.2, 0.02};
+    const cfear::Keyframe per_call(pair.target, P, params.first_radius_m);
+    ASSERT_EQ(per_call.view().targets, nullptr);
+    const auto expected = cfear::registerToKeyframes(pair.source, {per_call.view()}, guess, params);
+    ASSERT_TRUE(expected.converged);
+
+    cfear::Keyframe cached(pair.source, Se2{3, 4, -0.5}, params);  // other features first
+    cached.rebuild(pair.target, P, params);
+    ASSERT_NE(cached.view().targets, nullptr);
+    ASSERT_EQ(cached.view().targets->size(), pair.target.size());
+    cfear::RegistrationScratch scratch;
+    for (int run = 0; run < 2; ++run) {  // the second run reuses the scratch's buffers
+      const auto got =
+          cfear::registerToKeyframes(pair.source, {cached.view()}, guess, params, scratch);
+      EXPECT_EQ(got.pose.x_m, expected.pose.x_m);
+      EXPECT_EQ(got.pose.y_m, expected.pose.y_m);
+      EXPECT_EQ(got.pose.yaw_rad, expected.pose.yaw_rad);
+      EXPECT_EQ(got.cost, expected.cost);
+      EXPECT_EQ(got.correspondences, expected.correspondences);
+      EXPECT_EQ(got.inner_iterations, expected.inner_iterations);
+      EXPECT_TRUE(got.covariance == expected.covariance);
+    }
+  }
+}
+
 // A tunnel: two walls along x, every normal across them. Along x nothing is observable; the
 // registration must say so, and its constrained pose must keep the guess along the tunnel and
 // the estimate across it (the true cross-track offset 0.2 m) and in heading.

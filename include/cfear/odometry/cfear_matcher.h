@@ -27,7 +27,9 @@ class CfearMatcher : public ScanMatcher {
  private:
   RegistrationParams params_;
   std::deque<std::unique_ptr<Keyframe>> keyframes_;
+  std::unique_ptr<Keyframe> spare_;  // the last keyframe to leave, rebuilt by the next add
   std::vector<KeyframeView> views_;
+  RegistrationScratch scratch_;
   RegistrationResult result_;
 };
 

@@ -32,11 +32,12 @@ struct Association {
   void clear();
 };
 
-// `x` = (t_x, t_y, yaw) is the current estimate of T_world_scan; `targets[k]` are keyframe
+// `x` = (t_x, t_y, yaw) is the current estimate of T_world_scan; `*targets[k]` are keyframe
 // k's surface points in the world (targetFeaturesInWorld).
 void associate(const std::vector<SurfaceFeature>& source,
                const std::vector<KeyframeView>& keyframes,
-               const std::vector<std::vector<TargetFeature>>& targets, const Eigen::Vector3d& x,
-               double radius_m, const RegistrationParams& params, Association& out);
+               const std::vector<const std::vector<TargetFeature>*>& targets,
+               const Eigen::Vector3d& x, double radius_m, const RegistrationParams& params,
+               Association& out);
 
 }  // namespace cfear

@@ -16,6 +16,8 @@ class HashGridFeatureIndex : public FeatureIndex {
   // Cells of `cell_size_m`: about the largest association radius, so a query reads 2x2 to
   // 3x3 cells.
   HashGridFeatureIndex(const std::vector<SurfaceFeature>& features, double cell_size_m);
+  // Replaces the indexed features, reusing the grid's buffers.
+  void rebuild(const std::vector<SurfaceFeature>& features, double cell_size_m);
   bool nearestWithin(float x, float y, float radius, int& index,
                      float& sqr_distance) const override {
     return grid_.nearestWithin(x, y, radius, index, sqr_distance);
@@ -23,14 +25,26 @@ class HashGridFeatureIndex : public FeatureIndex {
 
  private:
   HashGrid grid_;
+  std::vector<HashGrid::Point> means_;
 };
 
 class Keyframe {
  public:
+  // The registration computes the world-frame targets at every call.
   Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m);
+  // Also keeps the targets for `params` (KeyframeView::targets), computed here once, and a
+  // hash grid of cells params.first_radius_m.
+  Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
+           const RegistrationParams& params);
   Keyframe(const Keyframe&) = delete;  // view() points into it
   Keyframe& operator=(const Keyframe&) = delete;
-  KeyframeView view() const { return {&features_, pose_, &index_}; }
+  // Makes this the keyframe the second constructor makes, in the buffers it already has: the
+  // odometry recycles the keyframe leaving the FIFO, so a new one allocates nothing once warm.
+  void rebuild(const std::vector<SurfaceFeature>& features, const Se2& pose,
+               const RegistrationParams& params);
+  KeyframeView view() const {
+    return {&features_, pose_, &index_, has_targets_ ? &targets_ : nullptr};
+  }
   const std::vector<SurfaceFeature>& features() const { return features_; }
   const Se2& pose() const { return pose_; }
 
@@ -38,6 +52,8 @@ class Keyframe {
   std::vector<SurfaceFeature> features_;
   Se2 pose_;
   HashGridFeatureIndex index_;
+  std::vector<TargetFeature> targets_;
+  bool has_targets_ = false;
 };
 
 }  // namespace cfear

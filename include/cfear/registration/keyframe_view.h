@@ -19,12 +19,6 @@ class FeatureIndex {
                              float& sqr_distance) const = 0;
 };
 
-struct KeyframeView {
-  const std::vector<SurfaceFeature>* features;  // in the keyframe's frame
-  Se2 pose;                                     // T_world_keyframe, fixed
-  const FeatureIndex* index;                    // over the features' means
-};
-
 // A keyframe surface point moved into the world frame, with what the cost needs of it: the
 // mean and normal rotated by the keyframe pose, and the information matrix of P2D,
 // (lambda I + R_k C R_k^T)^-1 (docs/method.md, eq. M6); the identity for P2P and P2L.
@@ -32,6 +26,16 @@ struct TargetFeature {
   Eigen::Vector2d mean, normal;
   Eigen::Matrix2d information;
 };
+struct KeyframeView {
+  const std::vector<SurfaceFeature>* features;  // in the keyframe's frame
+  Se2 pose;                                     // T_world_keyframe, fixed
+  const FeatureIndex* index;                    // over the features' means
+  // The features as targetFeaturesInWorld gives them for the registration's parameters, if
+  // the owner keeps them: the keyframe pose is fixed, so the odometry computes them once when
+  // the scan becomes a keyframe instead of at every registration. Null: computed per call.
+  const std::vector<TargetFeature>* targets = nullptr;
+};
+
 void targetFeaturesInWorld(const KeyframeView& keyframe, const RegistrationParams& params,
                            std::vector<TargetFeature>& out);
 

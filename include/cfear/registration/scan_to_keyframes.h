@@ -38,9 +38,22 @@ struct RegistrationResult {
 // Called after each outer iteration with the estimate and the correspondences used.
 using IterationCallback = std::function<void(const Se2&, const std::vector<Correspondence>&)>;
 
+// The buffers one registration fills, kept by a caller that registers scan after scan so
+// that the per-scan loop allocates nothing once warm.
+struct RegistrationScratch {
+  Association association;
+  std::vector<const std::vector<TargetFeature>*> targets;  // per keyframe, cached or computed
+  std::vector<std::vector<TargetFeature>> computed;        // for keyframes without a cache
+};
+
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
                                        const std::vector<KeyframeView>& keyframes, const Se2& guess,
                                        const RegistrationParams& params,
+                                       const IterationCallback& callback = {});
+RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
+                                       const std::vector<KeyframeView>& keyframes, const Se2& guess,
+                                       const RegistrationParams& params,
+                                       RegistrationScratch& scratch,
                                        const IterationCallback& callback = {});
 
 }  // namespace cfear
