@@ -6,6 +6,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include "cfear/datasets/input_spec.h"
@@ -84,30 +85,40 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
 
 void printSummary(const std::string& name, const cfear::OdometryConfig& config,
                   const cfear::LockstepRun& run, std::size_t n, double wall_s) {
-  const auto median = [&](double cfear::ScanReport::*stage) {
+  // Zero, not NaN, before the first scan.
+  const auto column = [&](const std::function<double(const cfear::ScanReport&)>& time) {
     std::vector<double> v;
-    for (const auto& r : run.reports) v.push_back(r.*stage);
-    return v.empty() ? 0.0 : cfear::medianOf(v);  // zero, not NaN, before the first scan
+    for (const auto& r : run.reports) v.push_back(time(r));
+    return v;
   };
-  std::vector<double> total;
+  const auto row = [&](const char* stage, const std::vector<double>& v) {
+    if (v.empty()) return std::printf("| %s | 0.000 | 0.000 |\n", stage);
+    return std::printf("| %s | %.3f | %.3f |\n", stage, cfear::medianOf(v),
+                       cfear::percentileOf(v, 99));
+  };
+  const auto stage = [&](double cfear::ScanReport::*ms) {
+    return column([ms](const cfear::ScanReport& r) { return r.*ms; });
+  };
   std::size_t fallbacks = 0, degenerate = 0, keyframes = 0;
   for (const auto& r : run.reports) {
-    total.push_back(r.totalMs());
     fallbacks += r.fallback;
     degenerate += r.reason == cfear::StopReason::kDegenerate;
     keyframes += r.keyframe;
   }
+  const auto total = column([](const cfear::ScanReport& r) { return r.totalMs(); });
   const double total_ms = total.empty() ? 0.0 : cfear::medianOf(total);
   std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(),
               run.reports.size(), n, g_interrupted ? " (interrupted)" : "");
-  std::printf("| stage | median ms per scan |\n| --- | --- |\n");
-  std::printf(
-      "| k-strongest filter | %.3f |\n| motion compensation | %.3f |\n"
-      "| surface points | %.3f |\n| registration | %.3f |\n",
-      median(&cfear::ScanReport::filter_ms), median(&cfear::ScanReport::compensation_ms),
-      median(&cfear::ScanReport::features_ms), median(&cfear::ScanReport::registration_ms));
-  std::printf("| total (decoding excluded) | %.3f (%.0f Hz) |\n", total_ms,
-              total_ms > 0 ? 1000.0 / total_ms : 0.0);
+  std::printf("| stage | median ms per scan | p99 ms |\n| --- | --- | --- |\n");
+  row("decoding (reader threads)", stage(&cfear::ScanReport::decode_ms));
+  row("k-strongest filter", stage(&cfear::ScanReport::filter_ms));
+  row("motion compensation", stage(&cfear::ScanReport::compensation_ms));
+  row("surface points", stage(&cfear::ScanReport::features_ms));
+  row("registration", stage(&cfear::ScanReport::registration_ms));
+  row("keyframe update", stage(&cfear::ScanReport::keyframe_ms));
+  std::printf("| total (decoding excluded) | %.3f (%.0f Hz) | %.3f |\n", total_ms,
+              total_ms > 0 ? 1000.0 / total_ms : 0.0,
+              total.empty() ? 0.0 : cfear::percentileOf(total, 99));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);  // ru_maxrss is in KiB on Linux
   std::printf(

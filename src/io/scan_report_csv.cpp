@@ -20,6 +20,9 @@ const char* const kColumns[] = {"timestamp_us",
                                 "compensation_ms",
                                 "features_ms",
                                 "registration_ms",
+                                "keyframe_ms",
+                                "process_ms",
+                                "decode_ms",
                                 "outer_iterations",
                                 "inner_iterations",
                                 "correspondences",
@@ -30,13 +33,15 @@ const char* const kColumns[] = {"timestamp_us",
 }  // namespace
 
 std::string scanReportCsvRow(const ScanReport& r) {
-  const char* format = "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n";
+  const char* format =
+      "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n";
   const auto print = [&](char* buffer, std::size_t size) {
     return std::snprintf(buffer, size, format, static_cast<long long>(r.timestamp_us), r.pose.x_m,
                          r.pose.y_m, r.pose.yaw_rad, r.points, r.features, r.filter_ms,
-                         r.compensation_ms, r.features_ms, r.registration_ms, r.outer_iterations,
-                         r.inner_iterations, r.correspondences, stopReasonName(r.reason).c_str(),
-                         r.fallback ? 1 : 0, r.keyframe ? 1 : 0);
+                         r.compensation_ms, r.features_ms, r.registration_ms, r.keyframe_ms,
+                         r.process_ms, r.decode_ms, r.outer_iterations, r.inner_iterations,
+                         r.correspondences, stopReasonName(r.reason).c_str(), r.fallback ? 1 : 0,
+                         r.keyframe ? 1 : 0);
   };
   std::string row(static_cast<std::size_t>(print(nullptr, 0)) + 1, '\0');
   print(row.data(), row.size());
@@ -67,8 +72,14 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
   std::map<std::string, std::size_t> column;
   const auto header = detail::splitFields(lines[0], ',');
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  // Files written before keyframe_ms, process_ms and decode_ms existed are still read (those
+  // times are then 0).
+  const auto optional = [](const std::string& name) {
+    return name == "keyframe_ms" || name == "process_ms" || name == "decode_ms";
+  };
   for (const char* name : kColumns)
-    if (!column.count(name)) detail::failAt(path, 0, std::string("no column '") + name + "'");
+    if (!column.count(name) && !optional(name))
+      detail::failAt(path, 0, std::string("no column '") + name + "'");
   std::vector<ScanReport> reports;
   for (std::size_t n = 1; n < lines.size(); ++n) {
     if (lines[n].empty()) continue;
@@ -103,6 +114,12 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
     r.compensation_ms = number("compensation_ms");
     r.features_ms = number("features_ms");
     r.registration_ms = number("registration_ms");
+    const auto optional_number = [&](const char* name) {
+      return column.count(name) ? number(name) : 0.0;
+    };
+    r.keyframe_ms = optional_number("keyframe_ms");
+    r.process_ms = optional_number("process_ms");
+    r.decode_ms = optional_number("decode_ms");
     r.outer_iterations = count("outer_iterations");
     r.inner_iterations = count("inner_iterations");
     r.correspondences = count("correspondences");

@@ -29,6 +29,13 @@ RadarOdometry::RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanM
 }
 
 ScanReport RadarOdometry::process(const PolarScan& scan) {
+  const auto t0 = Clock::now();
+  ScanReport report = processTimed(scan);
+  report.process_ms = msSince(t0);
+  return report;
+}
+
+ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   ScanReport report;
   report.timestamp_us = scan.timestamp_us;
   if (!trajectory_.empty() && scan.timestamp_us <= trajectory_.back().timestamp_us)
@@ -62,7 +69,9 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
     report.pose = Se2::identity();
     report.keyframe = true;
     report.reason = StopReason::kConverged;
+    t0 = Clock::now();
     matcher_->addKeyframe(current, report.pose);
+    report.keyframe_ms = msSince(t0);
     last_keyframe_ = report.pose;
     trajectory_.push_back({scan.timestamp_us, Eigen::Matrix4d::Identity()});
     addToMap(report.pose);
@@ -111,9 +120,11 @@ ScanReport RadarOdometry::process(const PolarScan& scan) {
   const bool usable = !report.fallback || report.reason == StopReason::kDegenerate;
   if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
                  std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
+    t0 = Clock::now();
     matcher_->addKeyframe(current, pose);
     if (static_cast<int>(matcher_->keyframeCount()) > config_.max_keyframes)
       matcher_->removeOldestKeyframe();
+    report.keyframe_ms = msSince(t0);
     last_keyframe_ = pose;
     report.keyframe = true;
     addToMap(pose);

@@ -4,6 +4,7 @@
 
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/eval/statistics.h"
 #include "cfear/eval/trajectory_errors.h"
 #include "cfear/io/trajectory_io.h"
 #include "test_data.h"
@@ -66,3 +67,24 @@ TEST(DriftMetric, KnownAnswers) {
 }
 
 }  // namespace
+
+// The summaries' p99 (cfear_odometry, the benchmarks): nearest rank, so a single spike in 100
+// scans is not the p99, two are.
+TEST(Statistics, NearestRankPercentileAndMedian) {
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);  // 1..100, shuffled order does not matter
+  EXPECT_EQ(cfear::percentileOf(v, 99), 99.0);
+  EXPECT_EQ(cfear::percentileOf(v, 100), 100.0);
+  EXPECT_EQ(cfear::percentileOf(v, 50), 50.0);
+  EXPECT_EQ(cfear::percentileOf(v, 0), 1.0);
+  EXPECT_EQ(cfear::medianOf(v), 51.0);  // the upper median of an even count
+  std::vector<double> spikes(100, 1.0);
+  spikes[7] = 30;
+  EXPECT_EQ(cfear::percentileOf(spikes, 99), 1.0);
+  spikes[60] = 20;
+  EXPECT_EQ(cfear::percentileOf(spikes, 99), 20.0);
+  EXPECT_EQ(cfear::percentileOf({4.0}, 99), 4.0);
+  EXPECT_TRUE(std::isnan(cfear::percentileOf({}, 99)));
+  EXPECT_TRUE(std::isnan(cfear::percentileOf(v, 101)));
+  EXPECT_TRUE(std::isnan(cfear::percentileOf(v, std::nan(""))));
+}

@@ -154,6 +154,47 @@ TEST(FuzzFindings, SubnormalNumbersReadBackAsWritten) {
   EXPECT_EQ(again[0].pose(0, 3), t[0].pose(0, 3));
 }
 
+// Every stage time survives the file (4 decimals), the newer columns included, and a file
+// without them (written before they existed) still reads, with those times 0.
+TEST(ScanReportCsv, EveryStageTimeRoundTripsAndOldFilesStillRead) {
+  cfear::test::TempFolder dir("csv_times");
+  const fs::path path = dir.path / "scans.csv";
+  cfear::ScanReport r;
+  r.timestamp_us = 1547131046480285;
+  r.filter_ms = 0.3125;
+  r.compensation_ms = 0.0125;
+  r.features_ms = 0.25;
+  r.registration_ms = 1.375;
+  r.keyframe_ms = 0.0625;
+  r.process_ms = 2.0625;
+  r.decode_ms = 4.5;
+  r.reason = cfear::StopReason::kConverged;
+  {
+    cfear::ScanReportCsvWriter writer(path.string());
+    writer.write(r);
+    writer.commit();
+  }
+  const auto back = cfear::readScanReports(path.string());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].filter_ms, r.filter_ms);
+  EXPECT_EQ(back[0].registration_ms, r.registration_ms);
+  EXPECT_EQ(back[0].keyframe_ms, r.keyframe_ms);
+  EXPECT_EQ(back[0].process_ms, r.process_ms);
+  EXPECT_EQ(back[0].decode_ms, r.decode_ms);
+  EXPECT_EQ(back[0].totalMs(), 0.3125 + 0.0125 + 0.25 + 1.375 + 0.0625);
+
+  std::ofstream(path) << "timestamp_us,x_m,y_m,yaw_rad,points,features,filter_ms,compensation_ms,"
+                         "features_ms,registration_ms,outer_iterations,inner_iterations,"
+                         "correspondences,stop_reason,fallback,keyframe\n"
+                         "1547131046480285,0,0,0,4000,300,0.3,0.05,0.29,1.38,3,12,250,"
+                         "converged,0,1\n";
+  const auto old = cfear::readScanReports(path.string());
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].registration_ms, 1.38);
+  EXPECT_EQ(old[0].keyframe_ms, 0.0);
+  EXPECT_EQ(old[0].decode_ms, 0.0);
+}
+
 TEST(FuzzFindings, ScanReportCountsAboveInt32AreRefused) {
   cfear::test::TempFolder dir("csv_counts");
   const fs::path path = dir.path / "scans.csv";

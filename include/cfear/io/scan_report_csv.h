@@ -2,8 +2,10 @@
 // scans.csv, the per-scan record of an odometry run: a header line naming the columns, then
 // one row per scan
 //   timestamp_us, x_m, y_m, yaw_rad, points, features, filter_ms, compensation_ms,
-//   features_ms, registration_ms, outer_iterations, inner_iterations, correspondences,
-//   stop_reason, fallback, keyframe
+//   features_ms, registration_ms, keyframe_ms, process_ms, decode_ms, outer_iterations,
+//   inner_iterations, correspondences, stop_reason, fallback, keyframe
+// (the times as ScanReport defines them, so that every figure of the run's timing can be
+// recomputed from the file; files without the three newer time columns are still read)
 // The writer writes the file in place, inside a staged results folder (staged_folder.h: the
 // folder, not the file, appears when complete), and flushes and checks every row, so a long
 // run can be followed with tail -f and a full disk stops the run at the row it hit. The reader

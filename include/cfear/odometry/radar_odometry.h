@@ -49,6 +49,7 @@ class RadarOdometry {
   const OdometryConfig& config() const { return config_; }
 
  private:
+  ScanReport processTimed(const PolarScan& scan);  // process() but for process_ms
   void addToMap(const Se2& pose);
 
   OdometryConfig config_;
