@@ -3,7 +3,6 @@
 namespace cfear {
 
 void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
-  // Hash-grid cells as large as the widest association radius: a query reads 2x2 to 3x3 cells.
   if (spare_) {
     spare_->rebuild(scan.features, pose, params_);
     keyframes_.push_back(std::move(spare_));

@@ -1,5 +1,7 @@
 #include "cfear/registration/keyframe.h"
 
+#include <algorithm>
+
 namespace cfear {
 
 HashGridFeatureIndex::HashGridFeatureIndex(const std::vector<SurfaceFeature>& features,
@@ -21,9 +23,19 @@ void HashGridFeatureIndex::rebuild(const std::vector<SurfaceFeature>& features,
 Keyframe::Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m)
     : features_(std::move(features)), pose_(pose), index_(features_, grid_cell_m) {}
 
+namespace {
+
+// Cells twice the widest association radius: every query of the registration then reads the
+// 2 x 2 cells around its quarter of a cell (HashGrid::nearestWithin's fast path).
+double keyframeCell_m(const RegistrationParams& params) {
+  return 2 * std::max({params.first_radius_m, params.radius_m, params.fine_radius_m});
+}
+
+}  // namespace
+
 Keyframe::Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
                    const RegistrationParams& params)
-    : features_(features), pose_(pose), index_(features_, params.first_radius_m) {
+    : features_(features), pose_(pose), index_(features_, keyframeCell_m(params)) {
   targetFeaturesInWorld(view(), params, targets_);
   has_targets_ = true;
 }
@@ -32,7 +44,7 @@ void Keyframe::rebuild(const std::vector<SurfaceFeature>& features, const Se2& p
                        const RegistrationParams& params) {
   features_.assign(features.begin(), features.end());
   pose_ = pose;
-  index_.rebuild(features_, params.first_radius_m);
+  index_.rebuild(features_, keyframeCell_m(params));
   has_targets_ = false;
   targetFeaturesInWorld(view(), params, targets_);
   has_targets_ = true;

@@ -83,8 +83,8 @@ void BM_CoreRegisterToKeyframes(benchmark::State& state) {
   std::vector<std::unique_ptr<cfear::Keyframe>> keyframes;
   std::vector<cfear::KeyframeView> views;
   for (int k = 10 - n; k < 10; ++k) {
-    keyframes.push_back(std::make_unique<cfear::Keyframe>(
-        data().core_features[k], cfear::Se2::fromMatrix(gt[k].pose), p.first_radius_m));
+    keyframes.push_back(std::make_unique<cfear::Keyframe>(data().core_features[k],
+                                                          cfear::Se2::fromMatrix(gt[k].pose), p));
     views.push_back(keyframes.back()->view());
   }
   const cfear::Se2 guess =

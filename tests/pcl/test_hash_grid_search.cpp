@@ -176,7 +176,9 @@ TEST(HashGridSearch, AgreesWithPclBruteForce) {
 
 TEST(HashGridSearch, ClusteredCloudWithDuplicatesBreaksTiesByIndex) {
   // Points on a 1.5 m lattice (so on cell borders for 3 m cells), each repeated 1-4 times,
-  // plus tight clusters: many exactly equal distances.
+  // plus tight clusters: many exactly equal distances. Queries on cell borders and half
+  // cells; radii below half a cell take nearestWithin's 2 x 2 path (the odometry's), 1.46 m
+  // in 3 m cells just under its limit.
   std::mt19937 rng(11);
   Cloud::Ptr cloud(new Cloud);
   for (int i = -6; i <= 6; ++i)
@@ -201,7 +203,7 @@ TEST(HashGridSearch, ClusteredCloudWithDuplicatesBreaksTiesByIndex) {
         }
         ASSERT_NO_FATAL_FAILURE(expectMatchesReference(grid, *cloud, nullptr, x, y,
                                                        {1, 2, 3, 4, 5, 7, 9, 12, 16, 20},
-                                                       {0.1, 0.75, 1.5, 2.25, 3.0, 4.5}));
+                                                       {0.1, 0.75, 1.46, 1.5, 2.25, 3.0, 4.5}));
       }
   }
   EXPECT_GT(ties_at_k, 100);  // the case above really exercised ties at the k-th place

@@ -170,6 +170,35 @@ class HashGrid {
           for (std::size_t j = s->begin; j < s->end; ++j) visit(j);
   }
 
+  // The registration's case: a disc no wider than half a cell (the odometry's keyframe grids
+  // have cells twice the largest association radius) lies within the 2 x 2 cells around the
+  // query's quarter of its cell, so four probes answer it, with no window to clip and no
+  // bounds to compute. Calls consider(j) for the entries of those cells and returns true; false
+  // (nothing called) if the disc is wider, the query is not hashable or unhashable points
+  // exist: the general path then answers.
+  template <typename Consider>
+  bool nearestWithinQuadrant(float x, float y, float radius, Consider&& consider) const {
+    if (num_gridded_ == 0 || num_gridded_ != ids_.size()) return false;
+    const double reach = (radius * (1 + kRelativeSlack) + slack_m_) * inv_cell_;
+    if (!(reach < 0.49)) return false;  // the margin absorbs the rounding of x * inv_cell_
+    const double sx = x * inv_cell_, sy = y * inv_cell_;
+    const double fx = std::floor(sx), fy = std::floor(sy);
+    if (!(std::fabs(fx) < kMaxCell - 2) || !(std::fabs(fy) < kMaxCell - 2)) return false;
+    const auto cx = static_cast<std::int64_t>(fx), cy = static_cast<std::int64_t>(fy);
+    const std::int64_t ox = sx - fx < 0.5 ? cx - 1 : cx + 1;
+    const std::int64_t oy = sy - fy < 0.5 ? cy - 1 : cy + 1;
+    const auto scan = [&](std::int64_t i, std::int64_t j) {
+      if (i < min_cx_ || i > max_cx_ || j < min_cy_ || j > max_cy_) return;
+      if (const Slot* s = findCell(i, j))
+        for (std::size_t e = s->begin; e < s->end; ++e) consider(e);
+    };
+    scan(cx, cy);
+    scan(ox, cy);
+    scan(cx, oy);
+    scan(ox, oy);
+    return true;
+  }
+
   double cell_size_m_;
   double inv_cell_;
   double slack_m_ = 0;       // absolute slack for cell windows, scaled to the points' extent
@@ -206,6 +235,13 @@ inline bool HashGrid::nearestWithin(float x, float y, float radius, int& index,
     if (s)
       for (std::size_t j = s->begin; j < s->end; ++j) consider(j);
   };
+  if (nearestWithinQuadrant(x, y, radius, consider)) {
+    if (found) {
+      index = best_id;
+      sqr_distance = best_d2;
+    }
+    return found;
+  }
   std::int64_t x0, x1, y0, y1, qcx = 0, qcy = 0;
   switch (discCells(x, y, radius, x0, x1, y0, y1)) {
     case Cells::kNone:

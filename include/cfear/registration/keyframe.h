@@ -13,8 +13,8 @@ namespace cfear {
 // The FeatureIndex of the odometry: a HashGrid over the means.
 class HashGridFeatureIndex : public FeatureIndex {
  public:
-  // Cells of `cell_size_m`: about the largest association radius, so a query reads 2x2 to
-  // 3x3 cells.
+  // Cells of `cell_size_m`: at least twice the largest association radius, so that a query
+  // reads 2 x 2 cells (HashGrid::nearestWithin).
   HashGridFeatureIndex(const std::vector<SurfaceFeature>& features, double cell_size_m);
   // Replaces the indexed features, reusing the grid's buffers.
   void rebuild(const std::vector<SurfaceFeature>& features, double cell_size_m);
@@ -33,7 +33,7 @@ class Keyframe {
   // The registration computes the world-frame targets at every call.
   Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m);
   // Also keeps the targets for `params` (KeyframeView::targets), computed here once, and a
-  // hash grid of cells params.first_radius_m.
+  // hash grid of cells twice the widest association radius.
   Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
            const RegistrationParams& params);
   Keyframe(const Keyframe&) = delete;  // view() points into it
