@@ -10,37 +10,36 @@ void GridFeatureExtractor::extract(const RadarPoints& points, const SurfaceFeatu
                                    const Eigen::Vector2d& sensor) {
   features.clear();
   const double r = params.grid_resolution_m;
-  // 1. Voxel-grid centroids (unweighted, as pcl::VoxelGrid computes them): sort the finite
-  //    points by cell and average each run.
-  keyed_.clear();
+  // One hash grid of cell size r serves both steps: its cells are the voxel grid's cells, and
+  // it finds each centroid's neighbours.
   finite_.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const RadarPoint& p = points[i];
-    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) continue;
-    finite_.push_back({p.x_m, p.y_m, static_cast<int>(i)});
-    const auto cx = static_cast<std::int64_t>(std::floor(p.x_m / r));
-    const auto cy = static_cast<std::int64_t>(std::floor(p.y_m / r));
-    // Cell key: the two 32-bit cell coordinates side by side (unsigned, so no UB on negatives).
-    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
-                              static_cast<std::uint32_t>(cy);
-    keyed_.push_back({static_cast<std::int64_t>(key), p.x_m, p.y_m});
+    if (std::isfinite(p.x_m) && std::isfinite(p.y_m))
+      finite_.push_back({p.x_m, p.y_m, static_cast<int>(i)});
   }
-  std::sort(keyed_.begin(), keyed_.end(),
-            [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
-
-  // 2. For each centroid, every point within r of it, found in a hash grid of cell size r;
-  //    3. the weighted statistics of those points.
   grid_.setCellSize(static_cast<float>(r));
   grid_.build(finite_);
+  // 1. Voxel-grid centroids (unweighted, as pcl::VoxelGrid computes them), cell by cell in
+  //    the order of the cell key (the two 32-bit cell coordinates side by side, as a signed
+  //    64-bit number), so that the features come out in a fixed order.
+  grid_.cells(cells_);
+  const auto key = [](const HashGrid::Cell& c) {
+    return static_cast<std::int64_t>(
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.cx)) << 32) |
+        static_cast<std::uint32_t>(c.cy));
+  };
+  std::sort(cells_.begin(), cells_.end(),
+            [&](const HashGrid::Cell& a, const HashGrid::Cell& b) { return key(a) < key(b); });
+  // 2. For each centroid, every point within r of it; 3. the weighted statistics of those
+  //    points.
   SurfaceFeature feature;
-  for (std::size_t i = 0; i < keyed_.size();) {
+  for (const HashGrid::Cell& cell : cells_) {
     double sx = 0, sy = 0;
-    std::size_t j = i;
-    for (; j < keyed_.size() && keyed_[j].key == keyed_[i].key; ++j)
-      sx += keyed_[j].x_m, sy += keyed_[j].y_m;
-    const double n = static_cast<double>(j - i);
+    for (std::uint32_t j = cell.begin; j < cell.end; ++j)
+      sx += grid_.entryX(j), sy += grid_.entryY(j);
+    const double n = static_cast<double>(cell.end - cell.begin);
     const float cx = static_cast<float>(sx / n), cy = static_cast<float>(sy / n);
-    i = j;
     accumulator_.clear();
     grid_.forEachWithin(cx, cy, static_cast<float>(r), [&](int idx, float) {
       const RadarPoint& p = points[idx];

@@ -53,25 +53,38 @@ void HashGrid::build(const std::vector<Point>& points) {
   // Cell assignment rounds floor(x / cell) within ~1e-16 relative: this covers it.
   slack_m_ = 1e-9 * (extent_m + cell_size_m_);
 
+  // The table holds cells, not points: sized for an expected 4 points per cell at load 1/2,
+  // doubled (and the counting pass redone) if the points turn out sparser. A table sized by
+  // points would be cleared at a cost of 16 bytes per point on every build.
   std::size_t capacity = 16;
   int bits = 4;
-  while (capacity < 2 * gridded_.size()) {
+  while (capacity < gridded_.size() / 2) {
     capacity <<= 1;
     ++bits;
   }
-  slots_.assign(capacity, Slot{kEmptyKey, 0, 0});
-  slot_mask_ = capacity - 1;
-  slot_shift_ = 64 - bits;
   slot_of_.resize(gridded_.size());
-  for (std::size_t i = 0; i < gridded_.size(); ++i) {
-    std::size_t s = slotOf(keys_[i]);
-    while (slots_[s].key != keys_[i] && slots_[s].key != kEmptyKey) s = (s + 1) & slot_mask_;
-    if (slots_[s].key == kEmptyKey) {
-      slots_[s].key = keys_[i];
-      ++num_cells_;
+  for (bool fits = false; !fits;) {
+    slots_.assign(capacity, Slot{kEmptyKey, 0, 0});
+    slot_mask_ = capacity - 1;
+    slot_shift_ = 64 - bits;
+    num_cells_ = 0;
+    fits = true;
+    for (std::size_t i = 0; i < gridded_.size(); ++i) {
+      std::size_t s = slotOf(keys_[i]);
+      while (slots_[s].key != keys_[i] && slots_[s].key != kEmptyKey) s = (s + 1) & slot_mask_;
+      if (slots_[s].key == kEmptyKey) {
+        if (2 * (num_cells_ + 1) > capacity) {  // over load 1/2: a table twice as large
+          capacity <<= 1;
+          ++bits;
+          fits = false;
+          break;
+        }
+        slots_[s].key = keys_[i];
+        ++num_cells_;
+      }
+      ++slots_[s].end;  // a count until the prefix sums below
+      slot_of_[i] = static_cast<std::uint32_t>(s);
     }
-    ++slots_[s].end;  // a count until the prefix sums below
-    slot_of_[i] = static_cast<std::uint32_t>(s);
   }
   std::uint32_t offset = 0;
   for (Slot& s : slots_) {
@@ -96,6 +109,15 @@ void HashGrid::build(const std::vector<Point>& points) {
     ys_[num_gridded_ + i] = unhashable_[i].y_m;
     ids_[num_gridded_ + i] = unhashable_[i].index;
   }
+}
+
+void HashGrid::cells(std::vector<Cell>& out) const {
+  out.clear();
+  const auto offset = static_cast<std::int64_t>(kMaxCell);
+  for (const Slot& s : slots_)
+    if (s.key != kEmptyKey)
+      out.push_back({static_cast<std::int64_t>(s.key >> 32) - offset,
+                     static_cast<std::int64_t>(s.key & 0xffffffffu) - offset, s.begin, s.end});
 }
 
 void HashGrid::offer(std::size_t j, float qx, float qy, std::size_t k,

@@ -18,18 +18,15 @@ namespace cfear {
 class GridFeatureExtractor {
  public:
   // Overwrites `features` with one surface point per valid cell, in the points' frame,
-  // ordered by cell. Normals face `sensor`. Non-finite points are ignored.
+  // ordered by cell. Normals face `sensor`. Non-finite points are ignored; points too far out
+  // to hash (2^30 cells, 3.2e9 m for 3 m cells) start no cell.
   void extract(const RadarPoints& points, const SurfaceFeatureParams& params,
                std::vector<SurfaceFeature>& features,
                const Eigen::Vector2d& sensor = Eigen::Vector2d::Zero());
 
  private:
-  struct Keyed {
-    std::int64_t key;
-    float x_m, y_m;
-  };
-  std::vector<Keyed> keyed_;
   std::vector<HashGrid::Point> finite_;
+  std::vector<HashGrid::Cell> cells_;
   HashGrid grid_;
   SurfaceFeatureAccumulator accumulator_;
 };

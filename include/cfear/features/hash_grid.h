@@ -76,6 +76,18 @@ class HashGrid {
   std::size_t size() const { return ids_.size(); }  // stored points
   std::size_t numCells() const { return num_cells_; }
 
+  // The occupied cells, each with its stored entries [begin, end) (entryX/entryY/entryIndex),
+  // in table order; a cell's entries are in build order. Points too far out to hash are in no
+  // cell. For callers that work cell by cell (the grid surface points' centroids).
+  struct Cell {
+    std::int64_t cx, cy;  // floor(x / cell size), floor(y / cell size)
+    std::uint32_t begin, end;
+  };
+  void cells(std::vector<Cell>& out) const;
+  float entryX(std::size_t j) const { return xs_[j]; }
+  float entryY(std::size_t j) const { return ys_[j]; }
+  int entryIndex(std::size_t j) const { return ids_[j]; }
+
  private:
   struct Slot {
     std::uint64_t key;

@@ -21,7 +21,10 @@ struct KStrongestParams {
   double min_distance_m = 2.5;  // bins closer than this are ignored (near-range artefacts)
 };
 
-// Running top-k of (intensity, bin), kept sorted by intensity descending, bin ascending.
+// Running top-k of (intensity, bin). Bins are offered in increasing order, so the kept
+// entries are stored in bin order (a new one is appended) and the answer needs no sort; the
+// weakest entry, the one a stronger bin evicts, is found again only when the set changes
+// while full.
 template <typename Intensity>
 class TopKBins {
  public:
@@ -29,38 +32,40 @@ class TopKBins {
   void clear() { entries_.clear(); }
   bool full() const { return static_cast<int>(entries_.size()) >= k_; }
   // Smallest intensity currently kept (valid when full()).
-  Intensity weakest() const { return entries_.back().value; }
-  // Bins are offered in increasing order, so a candidate equal to the weakest kept value
-  // loses the tie: it must be strictly stronger to enter a full set.
+  Intensity weakest() const { return entries_[weakest_].value; }
+  // A candidate equal to the weakest kept value loses the tie (it is farther): it must be
+  // strictly stronger to enter a full set, and of equal weakest values the farthest leaves.
   void offer(Intensity value, int bin) {
     if (k_ <= 0) return;
     if (full()) {
-      if (!(value > entries_.back().value)) return;
-      entries_.pop_back();
+      if (!(value > entries_[weakest_].value)) return;
+      entries_.erase(entries_.begin() + static_cast<std::ptrdiff_t>(weakest_));
     }
-    auto pos = entries_.end();
-    while (pos != entries_.begin() && (pos - 1)->value < value) --pos;
-    entries_.insert(pos, {value, bin});
+    entries_.push_back({value, bin});
+    if (full()) findWeakest();
   }
   // The kept bins in increasing bin order.
-  void binsAscending(std::vector<int>& bins) const;
+  void binsAscending(std::vector<int>& bins) const {
+    bins.clear();
+    for (const auto& e : entries_) bins.push_back(e.bin);
+  }
 
  private:
   struct Entry {
     Intensity value;
     int bin;
   };
+  // The smallest value; of equal ones the last (farthest) entry.
+  void findWeakest() {
+    std::size_t w = 0;
+    for (std::size_t i = 1; i < entries_.size(); ++i)
+      if (!(entries_[w].value < entries_[i].value)) w = i;
+    weakest_ = w;
+  }
   int k_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_;  // in increasing bin order
+  std::size_t weakest_ = 0;     // index of the weakest entry when full
 };
-
-template <typename Intensity>
-void TopKBins<Intensity>::binsAscending(std::vector<int>& bins) const {
-  bins.clear();
-  for (const auto& e : entries_) bins.push_back(e.bin);
-  for (std::size_t i = 1; i < bins.size(); ++i)  // insertion sort: k is small
-    for (std::size_t j = i; j > 0 && bins[j - 1] > bins[j]; --j) std::swap(bins[j - 1], bins[j]);
-}
 
 // Generic kernel: offers every bin in [begin, end) of one azimuth whose intensity passes
 // z_min; `intensity_at(bin)` returns the bin's intensity, `usable(bin)` may veto a bin
