@@ -22,6 +22,9 @@ void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
     return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, thr), v)));
   };
   while (b + 64 <= end) {
+    // The scan streams from memory once (1.5 MB for Oxford): asking for the line 1 KB ahead
+    // keeps the loads from waiting on it.
+    __builtin_prefetch(row + b + 1024);
     const auto* p = reinterpret_cast<const __m128i*>(row + b);
     const __m128i v0 = _mm_loadu_si128(p), v1 = _mm_loadu_si128(p + 1);
     const __m128i v2 = _mm_loadu_si128(p + 2), v3 = _mm_loadu_si128(p + 3);
