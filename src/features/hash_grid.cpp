@@ -1,5 +1,6 @@
 #include "cfear/features/hash_grid.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -86,6 +87,22 @@ void HashGrid::build(const std::vector<Point>& points) {
       slot_of_[i] = static_cast<std::uint32_t>(s);
     }
   }
+  dense_.clear();
+  if (num_cells_ > 0) {
+    const double box = (static_cast<double>(max_cx_) - static_cast<double>(min_cx_) + 1) *
+                       (static_cast<double>(max_cy_) - static_cast<double>(min_cy_) + 1);
+    if (box <= std::max(4096.0, 16.0 * static_cast<double>(num_cells_))) {
+      dense_rows_ = static_cast<std::size_t>(max_cy_ - min_cy_ + 1);
+      dense_.assign(static_cast<std::size_t>(box), kNoSlot);
+      for (std::size_t i = 0; i < slots_.size(); ++i) {
+        if (slots_[i].key == kEmptyKey) continue;
+        std::int64_t cx, cy;
+        cellOfKey(slots_[i].key, cx, cy);
+        dense_[static_cast<std::size_t>(cx - min_cx_) * dense_rows_ +
+               static_cast<std::size_t>(cy - min_cy_)] = static_cast<std::uint32_t>(i);
+      }
+    }
+  }
   std::uint32_t offset = 0;
   for (Slot& s : slots_) {
     if (s.key == kEmptyKey) continue;
@@ -113,11 +130,12 @@ void HashGrid::build(const std::vector<Point>& points) {
 
 void HashGrid::cells(std::vector<Cell>& out) const {
   out.clear();
-  const auto offset = static_cast<std::int64_t>(kMaxCell);
-  for (const Slot& s : slots_)
-    if (s.key != kEmptyKey)
-      out.push_back({static_cast<std::int64_t>(s.key >> 32) - offset,
-                     static_cast<std::int64_t>(s.key & 0xffffffffu) - offset, s.begin, s.end});
+  for (const Slot& s : slots_) {
+    if (s.key == kEmptyKey) continue;
+    Cell c{0, 0, s.begin, s.end};
+    cellOfKey(s.key, c.cx, c.cy);
+    out.push_back(c);
+  }
 }
 
 void HashGrid::offer(std::size_t j, float qx, float qy, std::size_t k,

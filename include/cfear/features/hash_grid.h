@@ -118,11 +118,22 @@ class HashGrid {
     return (static_cast<std::uint64_t>(cx + offset) << 32) |
            static_cast<std::uint64_t>(cy + offset);
   }
+  static void cellOfKey(std::uint64_t key, std::int64_t& cx, std::int64_t& cy) {
+    const auto offset = static_cast<std::int64_t>(kMaxCell);
+    cx = static_cast<std::int64_t>(key >> 32) - offset;
+    cy = static_cast<std::int64_t>(key & 0xffffffffu) - offset;
+  }
   // Fibonacci hashing: the top bits of key * 2^64 / phi spread neighbouring cells apart.
   std::size_t slotOf(std::uint64_t key) const {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> slot_shift_);
   }
   const Slot* findCell(std::int64_t cx, std::int64_t cy) const {
+    if (!dense_.empty()) {
+      if (cx < min_cx_ || cx > max_cx_ || cy < min_cy_ || cy > max_cy_) return nullptr;
+      const std::uint32_t slot = dense_[static_cast<std::size_t>(cx - min_cx_) * dense_rows_ +
+                                        static_cast<std::size_t>(cy - min_cy_)];
+      return slot == kNoSlot ? nullptr : &slots_[slot];
+    }
     const std::uint64_t key = keyOf(cx, cy);
     for (std::size_t i = slotOf(key);; i = (i + 1) & slot_mask_) {
       if (slots_[i].key == key) return &slots_[i];
@@ -215,6 +226,11 @@ class HashGrid {
   double inv_cell_;
   double slack_m_ = 0;       // absolute slack for cell windows, scaled to the points' extent
   std::vector<Slot> slots_;  // open addressing, power-of-two size, load <= 1/2
+  // When the occupied box has few cells (a keyframe: ~40 x 40 cells of 8 m), every cell of
+  // the box maps straight to its slot (kNoSlot: empty), so a probe is one load, not a hash.
+  static constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
+  std::vector<std::uint32_t> dense_;  // [(cx - min_cx_) * dense_rows_ + (cy - min_cy_)]
+  std::size_t dense_rows_ = 0;
   std::size_t slot_mask_ = 0;
   int slot_shift_ = 63;
   std::vector<float> xs_, ys_;
