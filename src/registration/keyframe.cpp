@@ -25,10 +25,11 @@ Keyframe::Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double
 
 namespace {
 
-// Cells twice the widest association radius: every query of the registration then reads the
+// Cells a little over twice the widest association radius (the fast path needs the disc, with
+// its rounding slack, strictly inside half a cell): every query of the registration reads the
 // 2 x 2 cells around its quarter of a cell (HashGrid::nearestWithin's fast path).
 double keyframeCell_m(const RegistrationParams& params) {
-  return 2 * std::max({params.first_radius_m, params.radius_m, params.fine_radius_m});
+  return 2.1 * std::max({params.first_radius_m, params.radius_m, params.fine_radius_m});
 }
 
 }  // namespace
