@@ -22,6 +22,7 @@ add_library(cfear_core
   datasets/mulran_ground_truth.cpp
   datasets/mulran_scan.cpp
   datasets/scan_sequence.cpp
+  datasets/scan_prefetcher.cpp
   datasets/oxford_sequence.cpp
   datasets/boreas_sequence.cpp
   datasets/mulran_sequence.cpp

@@ -1,7 +1,8 @@
 #include "cfear/odometry/lockstep.h"
 
 #include <chrono>
-#include <future>
+
+#include "cfear/datasets/scan_prefetcher.h"
 
 namespace cfear {
 
@@ -16,20 +17,13 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
   }
   if (scans == 0) return 0;
   if (hooks.read_ms) hooks.read_ms->assign(scans, 0.0);
-  const auto read = [&](std::size_t i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    PolarScan scan = sequence.read(i);
-    if (hooks.read_ms)  // each slot is written by one reader thread, read after its get()
-      (*hooks.read_ms)[i] =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return scan;
-  };
-  std::future<PolarScan> next = std::async(std::launch::async, [&] { return read(0); });
+  // Leaving early (a stop, every pipeline failed, an exception) joins its workers on the way
+  // out without decoding the rest.
+  ScanPrefetcher prefetcher(sequence, scans, hooks.decode_threads);
   std::size_t done = 0;
   for (std::size_t i = 0; i < scans; ++i) {
     if (hooks.should_stop && hooks.should_stop()) break;
-    const PolarScan scan = next.get();
-    if (i + 1 < scans) next = std::async(std::launch::async, [&, i] { return read(i + 1); });
+    const PolarScan scan = prefetcher.next(hooks.read_ms ? &(*hooks.read_ms)[i] : nullptr);
     for (LockstepRun* run : runs) {
       if (run->failure) continue;
       try {
@@ -51,7 +45,6 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
     for (const LockstepRun* run : runs) all_failed = all_failed && run->failure != nullptr;
     if (all_failed) break;
   }
-  if (next.valid()) next.wait();
   if (hooks.read_ms) hooks.read_ms->resize(done);
   return done;
 }

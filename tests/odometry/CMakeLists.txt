@@ -1,4 +1,5 @@
 # The pipeline: cfear::core only.
-foreach(test test_odometry test_pipeline test_config test_boreas_prediction_file)
+foreach(test test_odometry test_pipeline test_config test_boreas_prediction_file
+        test_scan_prefetcher)
   cfear_test(${test} cfear_core)
 endforeach()

@@ -105,7 +105,7 @@ class CountingSequence : public cfear::ScanSequence {
 
 // Two pipelines in lockstep whose registrations throw at their 2nd and 4th match (scans 2
 // and 4): each keeps its error, the other goes on, and once both have failed no further scan
-// is decoded for nobody.
+// is decoded for nobody (beyond the decoder's window: 4 scans with one decode thread).
 TEST(Lockstep, EachPipelineKeepsItsErrorAndTheRunEndsWhenNoneIsLeft) {
   const auto throwing_at = [](int failing_call) {
     auto matcher = std::make_unique<ScriptedMatcher>();
@@ -121,9 +121,11 @@ TEST(Lockstep, EachPipelineKeepsItsErrorAndTheRunEndsWhenNoneIsLeft) {
   run_a.odometry = a.get();
   run_b.odometry = b.get();
   const CountingSequence sequence;
-  const std::size_t done = cfear::runLockstep(sequence, 12, {&run_a, &run_b});
+  cfear::LockstepHooks one_decode_thread;
+  one_decode_thread.decode_threads = 1;
+  const std::size_t done = cfear::runLockstep(sequence, 12, {&run_a, &run_b}, one_decode_thread);
   EXPECT_EQ(done, 5u);                  // scans 0-4: b failed at scan 4
-  EXPECT_LE(sequence.reads.load(), 6);  // and at most the one read ahead
+  EXPECT_LE(sequence.reads.load(), 9);  // and at most the window read ahead
   EXPECT_EQ(run_a.reports.size(), 2u);
   EXPECT_EQ(run_b.reports.size(), 4u);
   EXPECT_EQ(run_a.error, "stopped at scan 2: scripted failure");

@@ -1,10 +1,11 @@
 #pragma once
 // Several odometry pipelines run in lockstep over one scan sequence: every pipeline sees the
-// identical scans, each decoded once, the next one on a second thread while the current one
-// is processed. Each process() call is timed on its own (wall time, single thread). A pipeline
-// that throws stops there and keeps its error; the others go on (when none is left, the run
-// ends after that scan: decoding the rest would be work for nobody). One pipeline is how
-// cfear_odometry runs a sequence; many are how cfear_compare compares registrations.
+// identical scans, each decoded once, ahead of the pipelines on worker threads
+// (cfear/datasets/scan_prefetcher.h) while the current one is processed. Each process() call is
+// timed on its own (wall time, single thread). A pipeline that throws stops there and keeps its
+// error; the others go on (when none is left, the run ends after that scan: decoding the rest would
+// be work for nobody). One pipeline is how cfear_odometry runs a sequence; many are how
+// cfear_compare compares registrations.
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -34,6 +35,9 @@ struct LockstepHooks {
   // If set, receives the wall time of each scan's read() (decoding, or rendering a
   // simulated scan), in ms: what running settings in lockstep saves.
   std::vector<double>* read_ms = nullptr;
+  // Worker threads decoding scans ahead; 0: defaultDecodeThreads() (the cores but one). The
+  // results do not depend on it: the pipelines see the same scans in the same order.
+  std::size_t decode_threads = 0;
 };
 
 // Scans [0, scans) of `sequence`; returns how many were processed. A scan that cannot be
