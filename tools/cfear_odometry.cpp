@@ -1,7 +1,8 @@
 // cfear_odometry: CFEAR radar odometry on a dataset folder (Oxford, Boreas, MulRan, RADIATE) or a
 // simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
-// the configuration used and, with ground truth, the drift. The next scan is decoded while
-// the current one is registered; Ctrl-C stops cleanly and keeps every pose computed so far.
+// the configuration used and, with ground truth, the drift. Scans are decoded ahead on worker
+// threads while the current one is registered; Ctrl-C stops cleanly and keeps every pose
+// computed so far.
 #include <sys/resource.h>
 
 #include <csignal>
@@ -49,6 +50,8 @@ options:
                       gives <seq>)
   --seed N            simulation seed (default 7)
   --max-scans N       stop after N scans
+  --decode-threads N  threads decoding scans ahead of the odometry (default: the cores but
+                      one, at least 1); the results do not depend on it
   --render            also draw the figures (trajectory, drift, timing, keyframe map, one
                       scan) offscreen with VTK; a private Xvfb is started if there is no display
   --force             overwrite results in a non-empty folder
@@ -117,10 +120,11 @@ void printSummary(const std::string& name, const cfear::OdometryConfig& config,
 }
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv, kUsage,
-                              {"--out", "--preset", "--config", "--set", "--dataset", "--simulate",
-                               "--length-m", "--trajectory", "--seed", "--max-scans"},
-                              {"--force", "--quiet", "--render"});
+  const cfear::cli::Args args(
+      argc, argv, kUsage,
+      {"--out", "--preset", "--config", "--set", "--dataset", "--simulate", "--length-m",
+       "--trajectory", "--seed", "--max-scans", "--decode-threads"},
+      {"--force", "--quiet", "--render"});
   if (args.helpShown()) return 0;
 #ifndef CFEAR_WITH_RENDER
   if (args.has("--render")) throw cfear::Error("", "--render: this build has no VTK rendering");
@@ -140,6 +144,9 @@ int run(int argc, char** argv) {
     throw cfear::Error("", "--max-scans must be at least 1");
   const std::size_t n =
       max_scans > 0 ? std::min<std::size_t>(max_scans, sequence.size()) : sequence.size();
+  const int decode_threads = args.integer("--decode-threads", 0);
+  if (args.has("--decode-threads") && decode_threads < 1)
+    throw cfear::Error("", "--decode-threads must be at least 1");
 
   cfear::StagedFolder output(args.text("--out", "results/" + input.label), args.has("--force"));
   cfear::cli::noteLeftovers(output);
@@ -157,6 +164,7 @@ int run(int argc, char** argv) {
   cfear::PolarScan shown_scan;  // the scan drawn with --render: the middle one
   std::vector<cfear::SurfaceFeature> shown_features;
   cfear::LockstepHooks hooks;
+  hooks.decode_threads = static_cast<std::size_t>(decode_threads);  // 0: the default
   hooks.should_stop = [] { return g_interrupted != 0; };
   hooks.after_scan = [&](std::size_t i, const cfear::PolarScan& scan) {
     if (run.failure) std::rethrow_exception(run.failure);

@@ -58,6 +58,28 @@ TEST(OdometryTool, RealOxfordScans) {
             std::string((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>()));
 }
 
+// Decoding ahead on one or two threads hands the odometry the same scans in the same order:
+// the trajectories are identical byte for byte.
+TEST(OdometryTool, DecodeThreadsDoNotChangeTheTrajectory) {
+  CFEAR_REQUIRE_DATA("oxford_tiny");
+  cfear::test::TempFolder dir("odo_threads");
+  std::string trajectories[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    const fs::path out = dir.path / ("t" + std::to_string(threads));
+    const Result r = odometry(cfear::test::dataPath("oxford_tiny") + " --out " + out.string() +
+                              " --decode-threads " + std::to_string(threads));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("11 of 11 scans"), std::string::npos) << r.out;
+    for (const char* file : {"trajectory_kitti.txt", "trajectory.tum"}) {
+      std::ifstream in(out / file);
+      trajectories[threads - 1] +=
+          std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+  }
+  EXPECT_FALSE(trajectories[0].empty());
+  EXPECT_EQ(trajectories[0], trajectories[1]);
+}
+
 // RADIATE has no ground truth: the run completes, writes the trajectory and says so.
 TEST(OdometryTool, RealRadiateScansWithoutGroundTruth) {
   CFEAR_REQUIRE_DATA("radiate_tiny_foggy");
@@ -96,6 +118,9 @@ TEST(OdometryTool, BadInputIsOneErrorLine) {
            {"--simulate urban --preset cfear-9", "unknown preset 'cfear-9'"},
            {"--simulate urban --set bogus=1", "unknown parameter 'bogus'"},
            {"--simulate urban --set k=zero", "k needs a whole number"},
+           {"--simulate urban --decode-threads 0", "--decode-threads must be at least 1"},
+           {"--simulate urban --decode-threads two",
+            "option '--decode-threads' needs a whole number, got 'two'"},
            {"--simulate moon", "unknown scene 'moon'"},
            {"--simulate urban --config " + dir.str() + "/none.cfg", "none.cfg: cannot open"},
        }) {
