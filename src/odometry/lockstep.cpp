@@ -23,12 +23,15 @@ std::size_t runLockstep(const ScanSequence& sequence, std::size_t scans,
   std::size_t done = 0;
   for (std::size_t i = 0; i < scans; ++i) {
     if (hooks.should_stop && hooks.should_stop()) break;
-    const PolarScan scan = prefetcher.next(hooks.read_ms ? &(*hooks.read_ms)[i] : nullptr);
+    double read_ms = 0;
+    const PolarScan scan = prefetcher.next(&read_ms);
+    if (hooks.read_ms) (*hooks.read_ms)[i] = read_ms;
     for (LockstepRun* run : runs) {
       if (run->failure) continue;
       try {
         const auto t0 = std::chrono::steady_clock::now();
-        const ScanReport r = run->odometry->process(scan);
+        ScanReport r = run->odometry->process(scan);
+        r.decode_ms = read_ms;  // on a decode thread, shared by every pipeline
         run->ms_per_scan.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());

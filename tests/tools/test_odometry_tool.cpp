@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
 #include "test_data.h"
 
@@ -75,6 +76,18 @@ TEST(OdometryTool, DecodeThreadsDoNotChangeTheTrajectory) {
       trajectories[threads - 1] +=
           std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     }
+    // Every stage's time is in scans.csv: decoding (a real 1.5 MB PNG takes milliseconds, on
+    // a decode thread), the whole call at least the sum of its stages, the keyframe update
+    // exactly on the scans that became keyframes.
+    const auto reports = cfear::readScanReports((out / "scans.csv").string());
+    ASSERT_EQ(reports.size(), 11u);
+    for (const auto& s : reports) {
+      EXPECT_GT(s.decode_ms, 0.5);
+      EXPECT_GE(s.process_ms + 1e-3, s.totalMs());  // each printed to 1e-4 ms
+      EXPECT_EQ(s.keyframe_ms > 0, s.keyframe) << s.timestamp_us;
+    }
+    EXPECT_NE(r.out.find("| decoding (reader threads) |"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("| stage | median ms per scan | p99 ms |"), std::string::npos) << r.out;
   }
   EXPECT_FALSE(trajectories[0].empty());
   EXPECT_EQ(trajectories[0], trajectories[1]);
