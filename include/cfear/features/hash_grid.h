@@ -198,9 +198,11 @@ class HashGrid {
   // query's quarter of its cell, so four probes answer it, with no window to clip and no
   // bounds to compute. Calls consider(j) for the entries of those cells and returns true; false
   // (nothing called) if the disc is wider, the query is not hashable or unhashable points
-  // exist: the general path then answers.
-  template <typename Consider>
-  bool nearestWithinQuadrant(float x, float y, float radius, Consider&& consider) const {
+  // exist: the general path then answers. best_d2() is the squared distance a point must
+  // beat (the radius squared until one is found).
+  template <typename Consider, typename Best>
+  bool nearestWithinQuadrant(float x, float y, float radius, Consider&& consider,
+                             Best&& best_d2) const {
     if (num_gridded_ == 0 || num_gridded_ != ids_.size()) return false;
     const double reach = (radius * (1 + kRelativeSlack) + slack_m_) * inv_cell_;
     if (!(reach < 0.49)) return false;  // the margin absorbs the rounding of x * inv_cell_
@@ -208,17 +210,28 @@ class HashGrid {
     const double fx = std::floor(sx), fy = std::floor(sy);
     if (!(std::fabs(fx) < kMaxCell - 2) || !(std::fabs(fy) < kMaxCell - 2)) return false;
     const auto cx = static_cast<std::int64_t>(fx), cy = static_cast<std::int64_t>(fy);
-    const std::int64_t ox = sx - fx < 0.5 ? cx - 1 : cx + 1;
-    const std::int64_t oy = sy - fy < 0.5 ? cy - 1 : cy + 1;
+    const bool low_x = sx - fx < 0.5, low_y = sy - fy < 0.5;
+    const std::int64_t ox = low_x ? cx - 1 : cx + 1, oy = low_y ? cy - 1 : cy + 1;
     const auto scan = [&](std::int64_t i, std::int64_t j) {
       if (i < min_cx_ || i > max_cx_ || j < min_cy_ || j > max_cy_) return;
       if (const Slot* s = findCell(i, j))
         for (std::size_t e = s->begin; e < s->end; ++e) consider(e);
     };
+    // The own cell first; a neighbour only if the query is nearer to it than the best so far
+    // (or the radius): with cells sized for the widest radius, the small radii of the later
+    // outer iterations rarely reach past the own cell. The gaps are shrunk by the slack, so
+    // rounding never skips a cell that holds the answer.
     scan(cx, cy);
-    scan(ox, cy);
-    scan(cx, oy);
-    scan(ox, oy);
+    const double c = cell_size_m_;
+    const double gx = std::max(0.0, (low_x ? sx - fx : fx + 1 - sx) * c - slack_m_);
+    const double gy = std::max(0.0, (low_y ? sy - fy : fy + 1 - sy) * c - slack_m_);
+    const auto reachable = [&](double gap_sqr) {
+      return gap_sqr * (1 - kRelativeSlack) <= static_cast<double>(best_d2());
+    };
+    const bool near_x = reachable(gx * gx), near_y = reachable(gy * gy);
+    if (near_x) scan(ox, cy);
+    if (near_y) scan(cx, oy);
+    if (near_x && near_y && reachable(gx * gx + gy * gy)) scan(ox, oy);
     return true;
   }
 
@@ -263,7 +276,7 @@ inline bool HashGrid::nearestWithin(float x, float y, float radius, int& index,
     if (s)
       for (std::size_t j = s->begin; j < s->end; ++j) consider(j);
   };
-  if (nearestWithinQuadrant(x, y, radius, consider)) {
+  if (nearestWithinQuadrant(x, y, radius, consider, [&] { return best_d2; })) {
     if (found) {
       index = best_id;
       sqr_distance = best_d2;
