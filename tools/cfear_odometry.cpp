@@ -52,7 +52,7 @@ options:
   --seed N            simulation seed (default 7)
   --max-scans N       stop after N scans
   --decode-threads N  threads decoding scans ahead of the odometry (default: the cores but
-                      one, at least 1); the results do not depend on it
+                      one, within 2-8); the results do not depend on it
   --render            also draw the figures (trajectory, drift, timing, keyframe map, one
                       scan) offscreen with VTK; a private Xvfb is started if there is no display
   --force             overwrite results in a non-empty folder

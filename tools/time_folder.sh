@@ -15,7 +15,7 @@
 #   --scans N        scans in the folder (default 2000)
 #   --runs N         runs per row (default 3)
 #   --threads LIST   decode threads per row; "default" passes no --decode-threads (the
-#                    machine's cores minus one, or a binary that predates the option)
+#                    machine's cores minus one within 2-8, or a binary that predates the option)
 #   --presets LIST   presets per row (default "cfear-ctf-s10 cfear-3-p2d")
 #   --odometry BIN   time this cfear_odometry instead of the build's (e.g. an older build)
 set -euo pipefail

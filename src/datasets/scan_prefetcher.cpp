@@ -9,7 +9,12 @@ namespace cfear {
 
 std::size_t defaultDecodeThreads() {
   const unsigned cores = std::thread::hardware_concurrency();  // 0 if unknown
-  return cores > 1 ? cores - 1 : 1;
+  // The cores but one, and at least two: decoding (about 5 ms per Oxford scan) costs four to
+  // eight times the odometry, so on two cores the odometry thread mostly waits, and a second
+  // decoder uses that time (2,000 scans: 294-340 scans/s against 148-209 with one,
+  // tools/time_folder.sh). At most eight: from about 4-6 cores the odometry is the limit.
+  const std::size_t spare = cores > 1 ? cores - 1 : 1;
+  return std::clamp<std::size_t>(spare, 2, 8);
 }
 
 ScanPrefetcher::ScanPrefetcher(const ScanSequence& sequence, std::size_t count, std::size_t threads,

@@ -21,7 +21,8 @@
 namespace cfear {
 
 // The decode threads used when none are asked for: the machine's cores minus one for the
-// consumer (the odometry), at least one.
+// consumer (the odometry), at least two (the consumer mostly waits for the decoders) and at
+// most eight (beyond, the odometry is the limit).
 std::size_t defaultDecodeThreads();
 
 class ScanPrefetcher {

@@ -35,7 +35,7 @@ struct LockstepHooks {
   // If set, receives the wall time of each scan's read() (decoding, or rendering a
   // simulated scan), in ms: what running settings in lockstep saves.
   std::vector<double>* read_ms = nullptr;
-  // Worker threads decoding scans ahead; 0: defaultDecodeThreads() (the cores but one). The
+  // Worker threads decoding scans ahead; 0: defaultDecodeThreads() (the cores but one, 2-8). The
   // results do not depend on it: the pipelines see the same scans in the same order.
   std::size_t decode_threads = 0;
 };
