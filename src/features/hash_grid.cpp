@@ -7,6 +7,17 @@
 
 namespace cfear {
 
+namespace {
+
+// Grows a buffer by half again when it must grow, as push_back does: grids rebuilt scan after
+// scan with slightly different sizes then stop allocating once warm.
+template <typename Vector>
+void reserveGrowing(Vector& v, std::size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 2);
+}
+
+}  // namespace
+
 HashGrid::HashGrid(double cell_size_m) { setCellSize(cell_size_m); }
 
 void HashGrid::setCellSize(double cell_size_m) {
@@ -63,8 +74,10 @@ void HashGrid::build(const std::vector<Point>& points) {
     capacity <<= 1;
     ++bits;
   }
+  reserveGrowing(slot_of_, gridded_.size());
   slot_of_.resize(gridded_.size());
   for (bool fits = false; !fits;) {
+    reserveGrowing(slots_, capacity);
     slots_.assign(capacity, Slot{kEmptyKey, 0, 0});
     slot_mask_ = capacity - 1;
     slot_shift_ = 64 - bits;
@@ -93,6 +106,7 @@ void HashGrid::build(const std::vector<Point>& points) {
                        (static_cast<double>(max_cy_) - static_cast<double>(min_cy_) + 1);
     if (box <= std::max(4096.0, 16.0 * static_cast<double>(num_cells_))) {
       dense_rows_ = static_cast<std::size_t>(max_cy_ - min_cy_ + 1);
+      reserveGrowing(dense_, static_cast<std::size_t>(box));
       dense_.assign(static_cast<std::size_t>(box), kNoSlot);
       for (std::size_t i = 0; i < slots_.size(); ++i) {
         if (slots_[i].key == kEmptyKey) continue;
@@ -112,6 +126,9 @@ void HashGrid::build(const std::vector<Point>& points) {
   }
   num_gridded_ = gridded_.size();
   const std::size_t total = num_gridded_ + unhashable_.size();
+  reserveGrowing(xs_, total);
+  reserveGrowing(ys_, total);
+  reserveGrowing(ids_, total);
   xs_.resize(total);
   ys_.resize(total);
   ids_.resize(total);

@@ -78,12 +78,19 @@ std::vector<PolarBin> kStrongestBins(const PolarScan& scan, const KStrongestPara
 }
 
 void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points) {
+  KStrongestScratch scratch;
+  kStrongestPoints(scan, params, points, scratch);
+}
+
+void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points,
+                      KStrongestScratch& scratch) {
   points.clear();
   if (params.k <= 0 || scan.num_azimuths <= 0) return;
   const int begin = scan.firstBinAtRange(params.min_distance_m);
   const int z_min = static_cast<int>(std::ceil(params.z_min));
-  TopKBins<std::uint8_t> top(params.k);
-  std::vector<int> bins;
+  TopKBins<std::uint8_t>& top = scratch.top;
+  top.reset(params.k);
+  std::vector<int>& bins = scratch.bins;
   bins.reserve(params.k);
   for (int a = 0; a < scan.num_azimuths; ++a) {
     kStrongestInRowU8(scan.row(a), begin, scan.num_bins, z_min, top);

@@ -47,7 +47,7 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
 
   // Step 1: the k-strongest bins of every azimuth as points.
   auto t0 = Clock::now();
-  kStrongestPoints(scan, config_.filter, points_);
+  kStrongestPoints(scan, config_.filter, points_, filter_scratch_);
   report.points = static_cast<int>(points_.size());
   report.filter_ms = msSince(t0);
 

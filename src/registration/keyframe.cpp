@@ -43,6 +43,8 @@ Keyframe::Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
 
 void Keyframe::rebuild(const std::vector<SurfaceFeature>& features, const Se2& pose,
                        const RegistrationParams& params) {
+  // Half again as much room when it must grow: recycled keyframes then stop allocating.
+  if (features_.capacity() < features.size()) features_.reserve(features.size() * 3 / 2);
   features_.assign(features.begin(), features.end());
   pose_ = pose;
   index_.rebuild(features_, keyframeCell_m(params));

@@ -28,7 +28,13 @@ struct KStrongestParams {
 template <typename Intensity>
 class TopKBins {
  public:
-  explicit TopKBins(int k) : k_(k) { entries_.reserve(k > 0 ? k : 0); }
+  explicit TopKBins(int k) { reset(k); }
+  // Keeps k bins from now on (emptied; the capacity of earlier ones is reused).
+  void reset(int k) {
+    k_ = k;
+    entries_.clear();
+    entries_.reserve(k > 0 ? k : 0);
+  }
   void clear() { entries_.clear(); }
   bool full() const { return static_cast<int>(entries_.size()) >= k_; }
   // Smallest intensity currently kept (valid when full()).
@@ -95,5 +101,14 @@ std::vector<PolarBin> kStrongestBins(const PolarScan& scan, const KStrongestPara
 // raw intensity and the azimuth's time offset), in the same order. `points` is overwritten;
 // its capacity is reused.
 void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points);
+
+// The buffers of the filter, kept by a caller that filters scan after scan (the odometry), so
+// that the per-scan loop allocates nothing once warm.
+struct KStrongestScratch {
+  TopKBins<std::uint8_t> top{0};
+  std::vector<int> bins;
+};
+void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points,
+                      KStrongestScratch& scratch);
 
 }  // namespace cfear

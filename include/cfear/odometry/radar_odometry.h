@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cfear/features/grid_features.h"
+#include "cfear/features/k_strongest.h"
 #include "cfear/features/radar_point.h"
 #include "cfear/features/surface_feature.h"
 #include "cfear/odometry/odometry_config.h"
@@ -56,6 +57,7 @@ class RadarOdometry {
   std::unique_ptr<ScanMatcher> matcher_;
   GridFeatureExtractor extractor_;
   RadarPoints points_;
+  KStrongestScratch filter_scratch_;  // the filter's buffers, kept between scans
   std::vector<SurfaceFeature> features_;
   Trajectory trajectory_;
   std::vector<SurfaceFeature> keyframe_map_, new_keyframe_;
