@@ -19,6 +19,19 @@ option(CFEAR_BUILD_EXAMPLES "Build the PCL usage examples" ON)
 option(CFEAR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CFEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFEAR_BUILD_FUZZERS "Build the libFuzzer harnesses of the core's parsers (clang only)" OFF)
+# The Python module `cfear` over cfear::core (python/): on by default when pybind11 and a
+# Python 3 with its development files and NumPy are found. Debian's /usr/bin/python3 has
+# NumPy (python3-numpy); another interpreter first on PATH may not: pick one with
+# -DPython3_EXECUTABLE=/usr/bin/python3 (tools/build.sh does when it finds it).
+find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module NumPy)
+set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the interpreter found above
+find_package(pybind11 2.6 CONFIG QUIET)
+set(CFEAR_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND Python3_FOUND)
+  set(CFEAR_PYTHON_DEFAULT ON)
+endif()
+option(CFEAR_PYTHON "Build the Python module cfear (needs pybind11, Python 3 development files, NumPy)"
+       ${CFEAR_PYTHON_DEFAULT})
 if(CFEAR_BUILD_TOOLS AND NOT CFEAR_BUILD_PCL)
   message(FATAL_ERROR "CFEAR_BUILD_TOOLS needs CFEAR_BUILD_PCL (the tools read and write PCD files)")
 endif()
@@ -75,6 +88,12 @@ endif()
 if(CFEAR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/benchmarks)
+endif()
+if(CFEAR_PYTHON)
+  add_subdirectory(python)
+elseif(NOT CFEAR_PYTHON_DEFAULT)
+  message(STATUS "cfear: no Python module (pybind11 found: ${pybind11_FOUND}; Python 3 with "
+                 "Development.Module and NumPy found: ${Python3_FOUND}, ${Python3_EXECUTABLE})")
 endif()
 if(CFEAR_BUILD_FUZZERS)  # tools/fuzz.sh configures this build
   add_subdirectory(fuzz)

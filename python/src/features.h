@@ -1,0 +1,22 @@
+#pragma once
+// Points and surface features as numpy arrays (features.cpp), shared with the odometry's
+// last-scan accessors.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <vector>
+
+#include "cfear/features/radar_point.h"
+#include "cfear/features/surface_feature.h"
+
+namespace cfear::python {
+
+namespace py = pybind11;
+
+// float32 (N, 4): x_m, y_m, intensity, time_offset_s; the points' own buffer (no copy).
+py::array pointsToArray(RadarPoints&& points);
+// {"means": (M,2), "normals": (M,2), "covariances": (M,2,2), "num_points": (M,) int32,
+//  "planarity": (M,), "mean_intensity": (M,)}, float64 unless said.
+py::dict featuresToDict(const std::vector<SurfaceFeature>& features);
+
+}  // namespace cfear::python

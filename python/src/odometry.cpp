@@ -1,0 +1,154 @@
+// cfear.RadarOdometry: the pipeline of cfear_odometry, scan by scan, configured as the tools
+// configure it (preset for the dataset, then a config file, then key=value overrides with the
+// --set names). process() releases the GIL; a mutex keeps two Python threads from running one
+// pipeline at once.
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <mutex>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "cfear/error.h"
+#include "cfear/odometry/config_text.h"
+#include "cfear/odometry/radar_odometry.h"
+#include "features.h"
+
+namespace cfear::python {
+
+namespace {
+
+// A Python value as the text of a --set value: bools as true/false, numbers as Python prints
+// them (repr round-trips a float exactly), strings as they are.
+std::string overrideText(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  return py::repr(value).cast<std::string>();
+}
+
+class Odometry {
+ public:
+  Odometry(const std::string& preset, const std::string& dataset, const std::string& config_file,
+           const py::kwargs& overrides) {
+    ConfigSources sources;
+    sources.preset = preset;
+    sources.dataset = datasetKindFromName(dataset);
+    sources.config_file = config_file;
+    std::vector<std::string> notices;
+    config_ = layeredConfig(sources, &notices);
+    // Applied one by one rather than joined into "k=v,k=v": a value may hold a comma.
+    for (const auto& [key, value] : overrides)
+      for (const auto& notice :
+           setConfigValue(config_, key.cast<std::string>(), overrideText(value)))
+        notices.push_back(notice);
+    validateConfig(config_);
+    for (const auto& notice : notices) PyErr_WarnEx(PyExc_DeprecationWarning, notice.c_str(), 1);
+    odometry_ = std::make_unique<RadarOdometry>(config_);
+  }
+
+  ScanReport process(const PolarScan& scan) {
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odometry_->process(scan);
+  }
+  // The accessors copy under the lock, so they never see a scan half processed.
+  Trajectory trajectory() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odometry_->trajectory();
+  }
+  RadarPoints lastScanPoints() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odometry_->lastScanPoints();
+  }
+  std::vector<SurfaceFeature> lastScanFeatures() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odometry_->lastScanFeatures();
+  }
+  const OdometryConfig& config() const { return config_; }
+
+ private:
+  OdometryConfig config_;
+  std::unique_ptr<RadarOdometry> odometry_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+void bindOdometry(py::module_& m) {
+  py::class_<ScanReport>(m, "ScanReport",
+                         "What the odometry reports for one scan (a row of cfear_odometry's "
+                         "scans.csv): the pose T_world_scan, stage times in ms, counts, the "
+                         "registration's stop reason.")
+      .def_readonly("timestamp_us", &ScanReport::timestamp_us)
+      .def_property_readonly(
+          "x", [](const ScanReport& r) { return r.pose.x_m; }, "m")
+      .def_property_readonly(
+          "y", [](const ScanReport& r) { return r.pose.y_m; }, "m")
+      .def_property_readonly(
+          "yaw", [](const ScanReport& r) { return r.pose.yaw_rad; }, "rad")
+      .def_property_readonly(
+          "pose", [](const ScanReport& r) { return matrixToArray(r.pose.matrix()); },
+          "float64 (4, 4), T_world_scan")
+      .def_property_readonly(
+          "guess",
+          [](const ScanReport& r) {
+            return py::make_tuple(r.guess.x_m, r.guess.y_m, r.guess.yaw_rad);
+          },
+          "(x, y, yaw) of the constant-velocity guess the registration started from")
+      .def_readonly("points", &ScanReport::points, "k-strongest points kept")
+      .def_readonly("features", &ScanReport::features, "surface points")
+      .def_readonly("filter_ms", &ScanReport::filter_ms)
+      .def_readonly("compensation_ms", &ScanReport::compensation_ms)
+      .def_readonly("features_ms", &ScanReport::features_ms)
+      .def_readonly("registration_ms", &ScanReport::registration_ms)
+      .def_readonly("keyframe_ms", &ScanReport::keyframe_ms)
+      .def_readonly("process_ms", &ScanReport::process_ms, "the whole process() call")
+      .def_property_readonly("total_ms", &ScanReport::totalMs, "the stages' sum")
+      .def_readonly("outer_iterations", &ScanReport::outer_iterations)
+      .def_readonly("inner_iterations", &ScanReport::inner_iterations)
+      .def_readonly("correspondences", &ScanReport::correspondences)
+      .def_property_readonly(
+          "stop_reason", [](const ScanReport& r) { return stopReasonName(r.reason); },
+          "why the registration stopped, as scans.csv names it")
+      .def_readonly("fallback", &ScanReport::fallback, "the registration was rejected: guess used")
+      .def_readonly("keyframe", &ScanReport::keyframe, "this scan became a keyframe")
+      .def("__repr__", [](const ScanReport& r) {
+        return "<cfear.ScanReport t=" + std::to_string(r.timestamp_us) +
+               " x=" + std::to_string(r.pose.x_m) + " y=" + std::to_string(r.pose.y_m) +
+               " yaw=" + std::to_string(r.pose.yaw_rad) + " " + stopReasonName(r.reason) +
+               (r.fallback ? " fallback" : "") + (r.keyframe ? " keyframe" : "") + ">";
+      });
+
+  py::class_<Odometry>(m, "RadarOdometry",
+                       "CFEAR radar odometry, as cfear_odometry runs it. preset: cfear-1, "
+                       "cfear-2, cfear-3, cfear-3-p2d, cfear-ctf, cfear-ctf-s10; dataset: the "
+                       "preset's dataset variant; config_file: 'key = value' lines; keyword "
+                       "overrides: the --set keys (k=12, cost='p2l', ...). Raises cfear.Error "
+                       "with the tools' message for an unknown key or a value out of range.")
+      .def(
+          py::init<const std::string&, const std::string&, const std::string&, const py::kwargs&>(),
+          py::arg("preset") = "cfear-ctf-s10", py::kw_only(), py::arg("dataset") = "oxford",
+          py::arg("config_file") = "")
+      .def("process", &Odometry::process, py::arg("scan"),
+           "Processes the next scan (timestamps must increase) and returns its ScanReport. "
+           "Releases the GIL.")
+      .def(
+          "trajectory", [](Odometry& o) { return trajectoryToArrays(o.trajectory()); },
+          "(timestamps int64 (N,), poses float64 (N, 4, 4)): one pose T_world_scan per scan")
+      .def(
+          "last_scan_points", [](Odometry& o) { return pointsToArray(o.lastScanPoints()); },
+          "float32 (N, 4) x, y, intensity, time offset: the last scan's k-strongest points "
+          "after motion compensation, in its own frame")
+      .def(
+          "last_scan_features", [](Odometry& o) { return featuresToDict(o.lastScanFeatures()); },
+          "the last scan's surface points, as surface_features returns them")
+      .def_property_readonly(
+          "config_text", [](const Odometry& o) { return configToText(o.config()); },
+          "the configuration as config.txt holds it")
+      .def_property_readonly("preset", [](const Odometry& o) { return o.config().preset; });
+
+  m.def("config_keys", &configKeys, "every configuration key, in config.txt's order");
+  m.def("preset_names", &presetNames, "the published presets");
+}
+
+}  // namespace cfear::python

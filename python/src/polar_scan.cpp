@@ -1,0 +1,142 @@
+// cfear.PolarScan: one sweep from numpy arrays, checked as the readers check a file, and back as
+// read-only views of the scan's own buffers (zero copy: each view keeps the scan alive).
+#include "cfear/polar_scan.h"
+
+#include <pybind11/stl.h>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "cfear/error.h"
+
+namespace cfear::python {
+
+namespace {
+
+// The sweep's arrays into a PolarScan (one copy into its vectors: a PolarScan owns them), then
+// the library's own consistency check, whose cfear::Error becomes a ValueError here: at this
+// point the caller's arrays, not a file, are at fault.
+PolarScan scanFromArrays(const py::handle& intensity_object, const py::handle& time_object,
+                         const py::handle& angle_object, double range_resolution_m,
+                         double range_offset_m, const py::handle& valid_object,
+                         const std::string& spin, const py::handle& timestamp_us,
+                         const std::string& name, const std::string& sensor) {
+  const auto intensity = checkedArray<std::uint8_t>(intensity_object, "intensity", 2);
+  const py::ssize_t azimuths = intensity.shape(0), bins = intensity.shape(1);
+  const auto per_azimuth = [&](const char* what, py::ssize_t count) {
+    if (count != azimuths)
+      throw py::value_error(std::string(what) + ": " + std::to_string(count) + " values for " +
+                            std::to_string(azimuths) + " azimuths (rows of intensity)");
+  };
+  const auto times = checkedArray<std::int64_t>(time_object, "azimuth_time_us", 1);
+  per_azimuth("azimuth_time_us", times.shape(0));
+  const auto angles = checkedArray<double>(angle_object, "azimuth_rad", 1);
+  per_azimuth("azimuth_rad", angles.shape(0));
+
+  PolarScan scan;
+  scan.num_azimuths = static_cast<int>(azimuths);
+  scan.num_bins = static_cast<int>(bins);
+  scan.intensity.assign(intensity.data(), intensity.data() + intensity.size());
+  scan.azimuth_time_us.assign(times.data(), times.data() + times.size());
+  scan.azimuth_rad.assign(angles.data(), angles.data() + angles.size());
+  if (valid_object.is_none()) {
+    scan.valid.assign(static_cast<std::size_t>(azimuths), 1);
+  } else {
+    const auto valid = checkedArray<std::uint8_t>(valid_object, "valid", 1);
+    per_azimuth("valid", valid.shape(0));
+    scan.valid.assign(valid.data(), valid.data() + valid.size());
+  }
+  scan.range_resolution_m = range_resolution_m;
+  scan.range_offset_m = range_offset_m;
+  if (spin == "clockwise")
+    scan.spin = SpinDirection::kClockwise;
+  else if (spin == "counterclockwise")
+    scan.spin = SpinDirection::kCounterClockwise;
+  else
+    throw py::value_error("spin: '" + spin + "', expected 'clockwise' or 'counterclockwise'");
+  scan.name = name;
+  scan.sensor = sensor;
+  try {
+    validatePolarScan(scan, "PolarScan");
+  } catch (const Error& e) {
+    throw py::value_error(e.what());
+  }
+  scan.timestamp_us = timestamp_us.is_none() ? midSweepTimestamp(scan.azimuth_time_us)
+                                             : timestamp_us.cast<std::int64_t>();
+  return scan;
+}
+
+}  // namespace
+
+void bindPolarScan(py::module_& m) {
+  py::class_<PolarScan>(m, "PolarScan",
+                        "One 360-degree sweep of a spinning radar: azimuths x range bins of "
+                        "uint8 intensity, each azimuth's time (us) and angle (rad).")
+      .def(py::init(&scanFromArrays), py::arg("intensity"), py::arg("azimuth_time_us"),
+           py::arg("azimuth_rad"), py::arg("range_resolution_m"), py::kw_only(),
+           py::arg("range_offset_m") = 0.0, py::arg("valid") = py::none(),
+           py::arg("spin") = "clockwise", py::arg("timestamp_us") = py::none(),
+           py::arg("name") = "", py::arg("sensor") = "",
+           "A scan from C-contiguous arrays: intensity uint8 (azimuths, bins), azimuth_time_us "
+           "int64 (azimuths,) strictly increasing, azimuth_rad float64 (azimuths,) in [0, 2pi), "
+           "valid uint8 (azimuths,) (default all 1). timestamp_us defaults to mid-sweep. The "
+           "arrays are copied once; TypeError for a wrong dtype, ValueError for a wrong shape, a "
+           "non-contiguous array or inconsistent values.")
+      .def_property_readonly(
+          "intensity",
+          [](py::object self) {
+            const auto& s = self.cast<const PolarScan&>();
+            return readOnlyView(s.intensity.data(), {s.num_azimuths, s.num_bins}, self);
+          },
+          "uint8 (azimuths, bins), a read-only view of the scan (no copy)")
+      .def_property_readonly(
+          "azimuth_time_us",
+          [](py::object self) {
+            const auto& s = self.cast<const PolarScan&>();
+            return readOnlyView(s.azimuth_time_us.data(), {s.num_azimuths}, self);
+          },
+          "int64 (azimuths,), each azimuth's acquisition time in us (read-only view)")
+      .def_property_readonly(
+          "azimuth_rad",
+          [](py::object self) {
+            const auto& s = self.cast<const PolarScan&>();
+            return readOnlyView(s.azimuth_rad.data(), {s.num_azimuths}, self);
+          },
+          "float64 (azimuths,), each azimuth's angle in rad (read-only view)")
+      .def_property_readonly(
+          "valid",
+          [](py::object self) {
+            const auto& s = self.cast<const PolarScan&>();
+            return readOnlyView(s.valid.data(), {s.num_azimuths}, self);
+          },
+          "uint8 (azimuths,), 1 where measured, 0 where the sensor interpolated (read-only view)")
+      .def_readonly("num_azimuths", &PolarScan::num_azimuths)
+      .def_readonly("num_bins", &PolarScan::num_bins)
+      .def_readonly("range_resolution_m", &PolarScan::range_resolution_m)
+      .def_readonly("range_offset_m", &PolarScan::range_offset_m)
+      .def_readonly("timestamp_us", &PolarScan::timestamp_us, "mid-sweep time in us")
+      .def_readonly("name", &PolarScan::name, "the dataset's own name for the scan (file stem)")
+      .def_readonly("sensor", &PolarScan::sensor)
+      .def_property_readonly("spin",
+                             [](const PolarScan& s) {
+                               return s.spin == SpinDirection::kClockwise ? "clockwise"
+                                                                          : "counterclockwise";
+                             })
+      .def_property_readonly("sweep_duration_s", &PolarScan::sweepDuration_s)
+      .def_property_readonly(
+          "ranges_m",
+          [](const PolarScan& s) {
+            py::array_t<double> ranges(s.num_bins);
+            auto out = ranges.mutable_unchecked<1>();
+            for (int b = 0; b < s.num_bins; ++b) out(b) = s.binRange_m(b);
+            return ranges;
+          },
+          "float64 (bins,), the range of each bin centre in m (a new array)")
+      .def("__repr__", [](const PolarScan& s) {
+        return "<cfear.PolarScan " + (s.name.empty() ? std::string() : s.name + " ") +
+               std::to_string(s.num_azimuths) + " x " + std::to_string(s.num_bins) + ", " +
+               std::to_string(s.range_resolution_m) +
+               " m/bin, t=" + std::to_string(s.timestamp_us) + " us>";
+      });
+}
+
+}  // namespace cfear::python

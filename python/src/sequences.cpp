@@ -1,0 +1,146 @@
+// cfear.open_dataset and cfear.simulate: a dataset folder or a simulated drive as a Python
+// sequence of PolarScan, read lazily (decoding a scan releases the GIL), with its ground truth.
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "cfear/datasets/input_spec.h"
+#include "cfear/error.h"
+#include "cfear/sim/simulated_sequence.h"
+#include "cfear/sim/world.h"
+
+namespace cfear::python {
+
+namespace {
+
+// What openInput opened, shared so that iterators outlive nothing they read from.
+struct Sequence {
+  std::string label, description;
+  std::shared_ptr<const ScanSequence> scans;
+
+  std::size_t index(py::ssize_t i) const {
+    const auto n = static_cast<py::ssize_t>(scans->size());
+    if (i < 0) i += n;
+    if (i < 0 || i >= n)
+      throw py::index_error("scan index " + std::to_string(i) + " out of range for " +
+                            std::to_string(n) + " scans");
+    return static_cast<std::size_t>(i);
+  }
+  PolarScan read(std::size_t i) const {
+    py::gil_scoped_release nogil;
+    return scans->read(i);
+  }
+};
+
+Sequence sequenceOf(OpenedInput input) {
+  return {input.label, input.description, std::move(input.sequence)};
+}
+
+struct SequenceIterator {
+  Sequence sequence;
+  std::size_t next = 0;
+};
+
+}  // namespace
+
+void bindSequences(py::module_& m) {
+  py::class_<Sequence>(m, "Sequence",
+                       "The scans of a dataset folder or a simulated drive, read on demand: "
+                       "len(), [i] (negative from the end), iteration; each item a PolarScan.")
+      .def("__len__", [](const Sequence& s) { return s.scans->size(); })
+      .def(
+          "__getitem__", [](const Sequence& s, py::ssize_t i) { return s.read(s.index(i)); },
+          py::arg("index"))
+      .def("__iter__", [](const Sequence& s) { return SequenceIterator{s}; })
+      .def_readonly("name", &Sequence::label,
+                    "the name results are filed under (the folder's name, sim_urban_200m, ...)")
+      .def_readonly("description", &Sequence::description)
+      .def_property_readonly(
+          "kind", [](const Sequence& s) { return datasetKindName(s.scans->kind()); },
+          "'oxford', 'boreas', 'mulran' or 'radiate' (a simulated drive reads as oxford)")
+      .def_property_readonly("folder", [](const Sequence& s) { return s.scans->folder(); })
+      .def_property_readonly(
+          "scan_names",
+          [](const Sequence& s) {
+            std::vector<std::string> names;
+            for (std::size_t i = 0; i < s.scans->size(); ++i)
+              names.push_back(s.scans->entry(i).name);
+            return names;
+          },
+          "each scan's file stem: the dataset's own stamp")
+      .def_property_readonly("scan_paths",
+                             [](const Sequence& s) {
+                               std::vector<std::string> paths;
+                               for (std::size_t i = 0; i < s.scans->size(); ++i)
+                                 paths.push_back(s.scans->entry(i).path);
+                               return paths;
+                             })
+      .def_property_readonly("has_ground_truth",
+                             [](const Sequence& s) { return s.scans->groundTruth().has_value(); })
+      .def_property_readonly(
+          "ground_truth",
+          [](const Sequence& s) -> py::object {
+            if (!s.scans->groundTruth()) return py::none();
+            return posesToArray(*s.scans->groundTruth());
+          },
+          "float64 (N, 4, 4), one pose per scan relative to the first (T_first_scan), or None")
+      .def_property_readonly(
+          "ground_truth_timestamps_us",
+          [](const Sequence& s) -> py::object {
+            if (!s.scans->groundTruth()) return py::none();
+            return timestampsToArray(*s.scans->groundTruth());
+          },
+          "int64 (N,), the scan timestamps (mid-sweep, us) of the ground-truth poses, or None")
+      .def_property_readonly("ground_truth_path",
+                             [](const Sequence& s) { return s.scans->groundTruthPath(); })
+      .def("__repr__", [](const Sequence& s) {
+        return "<cfear.Sequence " + s.label + ": " + std::to_string(s.scans->size()) + " scans, " +
+               s.description + ">";
+      });
+
+  py::class_<SequenceIterator>(m, "SequenceIterator")
+      .def("__iter__", [](SequenceIterator& it) -> SequenceIterator& { return it; })
+      .def("__next__", [](SequenceIterator& it) {
+        if (it.next >= it.sequence.scans->size()) throw py::stop_iteration();
+        return it.sequence.read(it.next++);
+      });
+
+  m.def(
+      "open_dataset",
+      [](const std::string& path, const std::string& dataset, bool load_ground_truth,
+         double range_resolution_m) {
+        SequenceOptions options;
+        options.load_ground_truth = load_ground_truth;
+        options.range_resolution_m = range_resolution_m;
+        py::gil_scoped_release nogil;  // listing a folder of thousands of scans
+        return sequenceOf(openInput(folderInput(path, datasetKindFromName(dataset), options)));
+      },
+      py::arg("path"), py::arg("dataset") = "auto", py::kw_only(),
+      py::arg("load_ground_truth") = true, py::arg("range_resolution_m") = 0.0,
+      "A dataset folder (Oxford, Boreas, MulRan, RADIATE; 'auto' detects the layout as the "
+      "tools do) as a Sequence. Raises cfear.Error naming the folder for an unknown layout.");
+
+  m.def(
+      "simulate",
+      [](const std::string& scene, double length_m, std::uint32_t seed, const std::string& sensor,
+         std::size_t max_scans) {
+        if (!(length_m > 0)) throw py::value_error("length_m must be positive");
+        sim::SimulationParams params;
+        params.scene = sim::sceneFromName(scene);
+        params.length_m = length_m;
+        params.seed = seed;
+        params.sensor = sensor;
+        params.max_scans = max_scans;
+        py::gil_scoped_release nogil;
+        return sequenceOf(openInput(simulatedInput(params)));
+      },
+      py::arg("scene") = "urban", py::arg("length_m") = 2000.0, py::arg("seed") = 7, py::kw_only(),
+      py::arg("sensor") = "oxford", py::arg("max_scans") = 0,
+      "A simulated drive (scenes urban, suburban, highway, forest, corridor) as a Sequence: the "
+      "scans of cfear_odometry --simulate SCENE --length-m L --seed S, rendered on demand, with "
+      "the exact ground truth.");
+}
+
+}  // namespace cfear::python
