@@ -11,6 +11,13 @@ else
   build=${CFEAR_BUILD_DIR:-$root/build}
   flags=(-DCMAKE_BUILD_TYPE=Release)
 fi
+# The Python module needs an interpreter with NumPy: CFEAR_PYTHON_EXECUTABLE, else Debian's
+# /usr/bin/python3 (python3-numpy) when it has it, ahead of whatever python3 is first on PATH.
+python=${CFEAR_PYTHON_EXECUTABLE:-}
+if [ -z "$python" ] && /usr/bin/python3 -c "import numpy" 2>/dev/null; then
+  python=/usr/bin/python3
+fi
+[ -n "$python" ] && flags+=(-DPython3_EXECUTABLE="$python")
 cmake -S "$root" -B "$build" "${flags[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)" >&2
 echo "$build"

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libbenchmark-dev libyaml-cpp-dev
   slurm-wlm munge parallel
   xvfb xauth libx11-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -70,6 +70,17 @@ void bindSequences(py::module_& m) {
             return names;
           },
           "each scan's file stem: the dataset's own stamp")
+      .def_property_readonly(
+          "scan_stamps_us",
+          [](const Sequence& s) {
+            py::array_t<std::int64_t> stamps(static_cast<py::ssize_t>(s.scans->size()));
+            auto out = stamps.mutable_unchecked<1>();
+            for (std::size_t i = 0; i < s.scans->size(); ++i)
+              out(static_cast<py::ssize_t>(i)) = s.scans->entry(i).name_stamp_us;
+            return stamps;
+          },
+          "int64 (N,), each scan's file stamp in us: what the Boreas benchmark format names scans "
+          "by (Oxford: first azimuth, Boreas: azimuth 199, MulRan: last azimuth)")
       .def_property_readonly("scan_paths",
                              [](const Sequence& s) {
                                std::vector<std::string> paths;
