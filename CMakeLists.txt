@@ -27,7 +27,9 @@ find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module NumPy)
 set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the interpreter found above
 find_package(pybind11 2.6 CONFIG QUIET)
 set(CFEAR_PYTHON_DEFAULT OFF)
-if(pybind11_FOUND AND Python3_FOUND)
+# Not under the sanitizers: an ASan-instrumented extension does not load into an interpreter
+# built without ASan ("ASan runtime does not come first").
+if(pybind11_FOUND AND Python3_FOUND AND NOT CFEAR_SANITIZE)
   set(CFEAR_PYTHON_DEFAULT ON)
 endif()
 option(CFEAR_PYTHON "Build the Python module cfear (needs pybind11, Python 3 development files, NumPy)"
@@ -91,9 +93,10 @@ if(CFEAR_BUILD_BENCHMARKS)
 endif()
 if(CFEAR_PYTHON)
   add_subdirectory(python)
-elseif(NOT CFEAR_PYTHON_DEFAULT)
+else()
   message(STATUS "cfear: no Python module (pybind11 found: ${pybind11_FOUND}; Python 3 with "
-                 "Development.Module and NumPy found: ${Python3_FOUND}, ${Python3_EXECUTABLE})")
+                 "Development.Module and NumPy found: ${Python3_FOUND}, ${Python3_EXECUTABLE}; "
+                 "CFEAR_SANITIZE ${CFEAR_SANITIZE})")
 endif()
 if(CFEAR_BUILD_FUZZERS)  # tools/fuzz.sh configures this build
   add_subdirectory(fuzz)

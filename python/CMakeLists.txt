@@ -74,6 +74,7 @@ if(CFEAR_BUILD_TESTS)
     file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
     foreach(test_file ${python_tests})
       get_filename_component(test_name ${test_file} NAME_WE)
+      string(REGEX REPLACE "^test_" "" test_name ${test_name})
       add_test(NAME python_${test_name}
                COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${test_file})
       set_tests_properties(python_${test_name} PROPERTIES ENVIRONMENT

@@ -37,5 +37,6 @@ add_test(NAME install_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
     -DSANITIZE=${CFEAR_SANITIZE} -DWITH_PCL=${CFEAR_BUILD_PCL}
     -DDATA_DIR=${CFEAR_SHARED_DATA_DIR}
+    "-DPYTHON=$<$<BOOL:${CFEAR_PYTHON}>:${Python3_EXECUTABLE}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

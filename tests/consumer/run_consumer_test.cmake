@@ -1,8 +1,8 @@
 # Installs the built project into a scratch prefix, moves the prefix elsewhere (an installed
 # package must not depend on where it was installed), checks that the exported targets name
 # no file of this machine, then configures, builds and runs two consumer projects against
-# the moved prefix: one of cfear::core alone (no PCL anywhere), one of cfear::pcl. Any
-# failing step fails the test.
+# the moved prefix: one of cfear::core alone (no PCL anywhere), one of cfear::pcl; the Python
+# package, if built, imports from there. Any failing step fails the test.
 file(REMOVE_RECURSE "${WORK_DIR}")
 function(step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -50,5 +50,16 @@ endforeach()
 # The installed tools find their libraries in the moved prefix too.
 if(EXISTS "${prefix}/bin/cfear_eval")
   step("${prefix}/bin/cfear_eval" --version)
+endif()
+# The installed Python package (CFEAR_PYTHON) imports from the moved prefix, its extension
+# finding libcfear_core there, and runs the odometry.
+if(PYTHON)
+  file(GLOB python_dirs "${prefix}/lib*/python3*/*-packages")
+  if(NOT python_dirs)
+    message(FATAL_ERROR "no Python package installed under ${prefix}")
+  endif()
+  list(GET python_dirs 0 python_dir)
+  step(${CMAKE_COMMAND} -E env PYTHONPATH=${python_dir} ${PYTHON} -c
+       "import cfear; s = cfear.simulate(length_m=20.0); o = cfear.RadarOdometry(); [o.process(x) for x in s]; assert cfear.__file__.startswith('${python_dir}'); print('cfear', cfear.__version__, 'from', cfear.__file__, len(o.trajectory()[0]), 'poses')")
 endif()
 message(STATUS "consumers built and ran against the moved cfear package")
