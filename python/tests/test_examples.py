@@ -62,3 +62,12 @@ def test_evaluate_against_a_dataset(tmp_path):
     out = example("evaluate.py", "--dataset", folder, "--est",
                   tmp_path / "run" / "trajectory_kitti.txt")
     assert "no segment" in out and "11 poses" in out  # 19 m: shorter than the first 100 m
+
+
+def test_overhead_benchmark_runs():
+    # Timing is not asserted here (a busy CI machine); the figures are in the script's output.
+    script = SOURCE_DIR / "python" / "benchmarks" / "bench_overhead.py"
+    result = subprocess.run([sys.executable, str(script), "--scans", "45", "--repetitions", "1"],
+                            capture_output=True, text=True, env=os.environ.copy())
+    assert result.returncode == 0, result.stderr
+    assert "5 timed scans" in result.stdout and "% of the C++ time" in result.stdout
