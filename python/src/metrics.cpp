@@ -103,9 +103,14 @@ void bindMetrics(py::module_& m) {
   m.def(
       "read_trajectory",
       [](const std::string& path, const std::string& format) {
-        const TrajectoryFormat f =
-            format == "auto" ? detectTrajectoryFormat(path) : trajectoryFormatFromName(format);
-        return trajectoryToArrays(readTrajectory(path, f));
+        Trajectory trajectory;
+        {
+          py::gil_scoped_release nogil;  // thousands of lines
+          const TrajectoryFormat f =
+              format == "auto" ? detectTrajectoryFormat(path) : trajectoryFormatFromName(format);
+          trajectory = readTrajectory(path, f);
+        }
+        return trajectoryToArrays(trajectory);
       },
       py::arg("path"), py::arg("format") = "auto",
       "(timestamps int64 (N,), poses float64 (N, 4, 4)) from a KITTI, TUM or Boreas benchmark "
@@ -115,8 +120,9 @@ void bindMetrics(py::module_& m) {
       "write_trajectory",
       [](const std::string& path, const py::handle& timestamps_us, const py::handle& poses,
          const std::string& format) {
-        writeTrajectory(path, trajectoryFromArrays(poses, timestamps_us, "poses"),
-                        trajectoryFormatFromName(format));
+        const Trajectory trajectory = trajectoryFromArrays(poses, timestamps_us, "poses");
+        py::gil_scoped_release nogil;
+        writeTrajectory(path, trajectory, trajectoryFormatFromName(format));
       },
       py::arg("path"), py::arg("timestamps_us"), py::arg("poses"), py::arg("format") = "kitti",
       "Writes poses T_world_scan (N, 4, 4) with their times (int64 us, or None) as cfear_odometry "
