@@ -59,7 +59,13 @@ if(PYTHON)
     message(FATAL_ERROR "no Python package installed under ${prefix}")
   endif()
   list(GET python_dirs 0 python_dir)
-  step(${CMAKE_COMMAND} -E env PYTHONPATH=${python_dir} ${PYTHON} -c
-       "import cfear; s = cfear.simulate(length_m=20.0); o = cfear.RadarOdometry(); [o.process(x) for x in s]; assert cfear.__file__.startswith('${python_dir}'); print('cfear', cfear.__version__, 'from', cfear.__file__, len(o.trajectory()[0]), 'poses')")
+  # Lines, not ';': a ';' would split the argument as a CMake list.
+  string(CONCAT python_check "import cfear\n"
+         "assert cfear.__file__.startswith('${python_dir}/'), cfear.__file__\n"
+         "odometry = cfear.RadarOdometry()\n"
+         "for scan in cfear.simulate(length_m=20.0): odometry.process(scan)\n"
+         "print('python: cfear', cfear.__version__, 'from', cfear.__file__, "
+         "len(odometry.trajectory()[0]), 'poses')\n")
+  step(${CMAKE_COMMAND} -E env PYTHONPATH=${python_dir} ${PYTHON} -c "${python_check}")
 endif()
 message(STATUS "consumers built and ran against the moved cfear package")
