@@ -19,6 +19,7 @@ pybind11_add_module(cfear_python
   src/odometry.cpp
   src/features.cpp
   src/metrics.cpp
+  src/registration.cpp
 )
 target_link_libraries(cfear_python PRIVATE cfear_core)
 target_compile_options(cfear_python PRIVATE ${CFEAR_WARNINGS})

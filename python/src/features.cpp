@@ -52,6 +52,53 @@ py::dict featuresToDict(const std::vector<SurfaceFeature>& features) {
   return out;
 }
 
+std::vector<SurfaceFeature> featuresFromDict(const py::handle& object, const std::string& what) {
+  if (!py::isinstance<py::dict>(object))
+    throw py::type_error(what + ": expected a dict of arrays as surface_features returns");
+  const auto dict = py::reinterpret_borrow<py::dict>(object);
+  const auto field = [&](const char* key, int ndim) {
+    if (!dict.contains(key)) throw py::value_error(what + ": no '" + key + "' array");
+    return checkedArray<double>(dict[key], what + "['" + key + "']", ndim);
+  };
+  const auto means = field("means", 2), normals = field("normals", 2),
+             covariances = field("covariances", 3);
+  const py::ssize_t n = means.shape(0);
+  if (means.shape(1) != 2 || normals.shape(0) != n || normals.shape(1) != 2 ||
+      covariances.shape(0) != n || covariances.shape(1) != 2 || covariances.shape(2) != 2)
+    throw py::value_error(what +
+                          ": expected means (M, 2), normals (M, 2), covariances (M, 2, 2)"
+                          ", got " +
+                          shapeText(means) + ", " + shapeText(normals) + ", " +
+                          shapeText(covariances));
+  std::vector<SurfaceFeature> features(static_cast<std::size_t>(n));
+  const auto m = means.unchecked<2>();
+  const auto nr = normals.unchecked<2>();
+  const auto c = covariances.unchecked<3>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    auto& f = features[static_cast<std::size_t>(i)];
+    f.mean = {m(i, 0), m(i, 1)};
+    f.normal = {nr(i, 0), nr(i, 1)};
+    f.covariance << c(i, 0, 0), c(i, 0, 1), c(i, 1, 0), c(i, 1, 1);
+  }
+  if (dict.contains("planarity")) {
+    const auto p = checkedArray<double>(dict["planarity"], what + "['planarity']", 1);
+    if (p.shape(0) != n) throw py::value_error(what + "['planarity']: one value per feature");
+    for (py::ssize_t i = 0; i < n; ++i) features[static_cast<std::size_t>(i)].planarity = p.at(i);
+  }
+  if (dict.contains("num_points")) {
+    const auto k = checkedArray<std::int32_t>(dict["num_points"], what + "['num_points']", 1);
+    if (k.shape(0) != n) throw py::value_error(what + "['num_points']: one value per feature");
+    for (py::ssize_t i = 0; i < n; ++i) features[static_cast<std::size_t>(i)].num_points = k.at(i);
+  }
+  if (dict.contains("mean_intensity")) {
+    const auto v = checkedArray<double>(dict["mean_intensity"], what + "['mean_intensity']", 1);
+    if (v.shape(0) != n) throw py::value_error(what + "['mean_intensity']: one value per feature");
+    for (py::ssize_t i = 0; i < n; ++i)
+      features[static_cast<std::size_t>(i)].mean_intensity = v.at(i);
+  }
+  return features;
+}
+
 namespace {
 
 // (N, 3) or (N, 4) float32/float64 points: x, y, intensity (time offset, if any, unused).

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <string>
 #include <vector>
 
 #include "cfear/features/radar_point.h"
@@ -18,5 +19,8 @@ py::array pointsToArray(RadarPoints&& points);
 // {"means": (M,2), "normals": (M,2), "covariances": (M,2,2), "num_points": (M,) int32,
 //  "planarity": (M,), "mean_intensity": (M,)}, float64 unless said.
 py::dict featuresToDict(const std::vector<SurfaceFeature>& features);
+// Such a dict back into features ("means", "normals", "covariances" needed; the rest default);
+// `what` names it in errors.
+std::vector<SurfaceFeature> featuresFromDict(const py::handle& object, const std::string& what);
 
 }  // namespace cfear::python

@@ -42,4 +42,5 @@ PYBIND11_MODULE(_cfear, m) {
   cfear::python::bindOdometry(m);
   cfear::python::bindFeatures(m);
   cfear::python::bindMetrics(m);
+  cfear::python::bindRegistration(m);
 }
