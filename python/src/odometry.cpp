@@ -90,6 +90,17 @@ void bindOdometry(py::module_& m) {
           "pose", [](const ScanReport& r) { return matrixToArray(r.pose.matrix()); },
           "float64 (4, 4), T_world_scan")
       .def_property_readonly(
+          "covariance",
+          [](const ScanReport& r) {
+            py::array_t<double> out({3, 3});
+            auto m = out.mutable_unchecked<2>();
+            for (int i = 0; i < 3; ++i)
+              for (int j = 0; j < 3; ++j) m(i, j) = r.covariance(i, j);
+            return out;
+          },
+          "float64 (3, 3), the registration's covariance of (x, y, yaw); zeros for the first "
+          "scan")
+      .def_property_readonly(
           "guess",
           [](const ScanReport& r) {
             return py::make_tuple(r.guess.x_m, r.guess.y_m, r.guess.yaw_rad);

@@ -58,6 +58,15 @@ def test_report_fields():
         stages = [r.filter_ms, r.compensation_ms, r.features_ms, r.registration_ms, r.keyframe_ms]
         assert min(stages) >= 0 and r.total_ms == pytest.approx(sum(stages))
         assert r.process_ms >= r.total_ms * 0.999
+    # The registration's covariance: none for the first scan; for the others symmetric and
+    # positive definite (symmetric to rounding: the inverse of the Hessian), centimetres and
+    # fractions of a degree on real scans.
+    assert not first.covariance.any()
+    for r in reports[1:]:
+        c = r.covariance
+        assert c.shape == (3, 3) and np.allclose(c, c.T, rtol=1e-9, atol=0)
+        assert np.linalg.eigvalsh(c).min() > 0
+        assert np.sqrt(c[0, 0]) < 0.1 and np.sqrt(c[2, 2]) < np.radians(1)
     # The estimate follows Oxford's ground truth over the 11 scans (some 19 m) within 0.5 m.
     assert np.hypot(last.x - scans.ground_truth[-1][0, 3],
                     last.y - scans.ground_truth[-1][1, 3]) < 0.5

@@ -40,6 +40,7 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
   out.outer_iterations = result_.outer_iterations;
   out.inner_iterations = result_.inner_iterations;
   out.correspondences = result_.correspondences;
+  out.covariance = result_.covariance;
   return out;
 }
 

@@ -90,6 +90,7 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   report.outer_iterations = r.outer_iterations;
   report.inner_iterations = r.inner_iterations;
   report.correspondences = r.correspondences;
+  report.covariance = r.covariance;
   Se2 pose = guess;
   if (r.converged) {
     pose = r.pose;

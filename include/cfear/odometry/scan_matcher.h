@@ -37,6 +37,9 @@ struct MatchResult {
   // The pairs used; the PCL matchers give the number of source points registered instead,
   // since pcl::Registration does not expose its correspondences.
   int correspondences = 0;
+  // Of (t_x, t_y, yaw) at the estimate (docs/method.md, eq. M10); zero from matchers that do
+  // not estimate one (the PCL baselines).
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 class ScanMatcher {

@@ -23,6 +23,9 @@ struct ScanReport {
   StopReason reason = StopReason::kNotRun;
   bool fallback = false;  // the registration was rejected and the guess used
   bool keyframe = false;  // this scan became a keyframe
+  // The registration's covariance of (t_x, t_y, yaw) (m^2, m rad, rad^2); zero for the first
+  // scan and from matchers without one. Not in scans.csv.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   // The odometry's stages (decoding excluded).
   double totalMs() const {
     return filter_ms + compensation_ms + features_ms + registration_ms + keyframe_ms;
