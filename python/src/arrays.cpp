@@ -40,6 +40,20 @@ py::array_t<double> matrixToArray(const Eigen::Matrix4d& pose) {
   return matrix;
 }
 
+py::array_t<double> covarianceToArray(const Eigen::Matrix3d& covariance) {
+  py::array_t<double> matrix({py::ssize_t{3}, py::ssize_t{3}});
+  auto out = matrix.mutable_unchecked<2>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = covariance(r, c);
+  return matrix;
+}
+
+std::string configValueText(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  return py::repr(value).cast<std::string>();
+}
+
 py::array_t<double> posesToArray(const Trajectory& trajectory) {
   const auto n = static_cast<py::ssize_t>(trajectory.size());
   py::array_t<double> poses({n, py::ssize_t{4}, py::ssize_t{4}});

@@ -47,7 +47,11 @@ py::array_t<T> readOnlyView(const T* data, std::vector<py::ssize_t> shape, py::h
 
 // A trajectory as (timestamps int64 (N,), poses float64 (N,4,4)).
 py::tuple trajectoryToArrays(const Trajectory& trajectory);
-py::array_t<double> matrixToArray(const Eigen::Matrix4d& pose);  // (4, 4)
+py::array_t<double> matrixToArray(const Eigen::Matrix4d& pose);            // (4, 4)
+py::array_t<double> covarianceToArray(const Eigen::Matrix3d& covariance);  // (3, 3)
+// A Python keyword value as the text of a --set value: bools as true/false, numbers as
+// Python prints them (repr round-trips a float exactly), strings as they are.
+std::string configValueText(const py::handle& value);
 py::array_t<double> posesToArray(const Trajectory& trajectory);
 py::array_t<std::int64_t> timestampsToArray(const Trajectory& trajectory);
 // Poses (N,4,4) or (N,3,4) (KITTI rows; the last row is taken as 0 0 0 1) float64 and optional

@@ -18,14 +18,6 @@ namespace cfear::python {
 
 namespace {
 
-// A Python value as the text of a --set value: bools as true/false, numbers as Python prints
-// them (repr round-trips a float exactly), strings as they are.
-std::string overrideText(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  return py::repr(value).cast<std::string>();
-}
-
 class Odometry {
  public:
   Odometry(const std::string& preset, const std::string& dataset, const std::string& config_file,
@@ -39,7 +31,7 @@ class Odometry {
     // Applied one by one rather than joined into "k=v,k=v": a value may hold a comma.
     for (const auto& [key, value] : overrides)
       for (const auto& notice :
-           setConfigValue(config_, key.cast<std::string>(), overrideText(value)))
+           setConfigValue(config_, key.cast<std::string>(), configValueText(value)))
         notices.push_back(notice);
     validateConfig(config_);
     for (const auto& notice : notices) PyErr_WarnEx(PyExc_DeprecationWarning, notice.c_str(), 1);
@@ -90,14 +82,7 @@ void bindOdometry(py::module_& m) {
           "pose", [](const ScanReport& r) { return matrixToArray(r.pose.matrix()); },
           "float64 (4, 4), T_world_scan")
       .def_property_readonly(
-          "covariance",
-          [](const ScanReport& r) {
-            py::array_t<double> out({3, 3});
-            auto m = out.mutable_unchecked<2>();
-            for (int i = 0; i < 3; ++i)
-              for (int j = 0; j < 3; ++j) m(i, j) = r.covariance(i, j);
-            return out;
-          },
+          "covariance", [](const ScanReport& r) { return covarianceToArray(r.covariance); },
           "float64 (3, 3), the registration's covariance of (x, y, yaw); zeros for the first "
           "scan")
       .def_property_readonly(

@@ -12,25 +12,6 @@
 
 namespace cfear::python {
 
-namespace {
-
-// As RadarOdometry's keywords (odometry.cpp): bools true/false, numbers by repr, strings as is.
-std::string valueText(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  return py::repr(value).cast<std::string>();
-}
-
-py::array_t<double> covarianceToArray(const Eigen::Matrix3d& covariance) {
-  py::array_t<double> out({py::ssize_t{3}, py::ssize_t{3}});
-  auto o = out.mutable_unchecked<2>();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) o(r, c) = covariance(r, c);
-  return out;
-}
-
-}  // namespace
-
 void bindRegistration(py::module_& m) {
   py::class_<RegistrationResult>(m, "RegistrationResult",
                                  "The pose of the source in the target's frame and how the "
@@ -64,7 +45,7 @@ void bindRegistration(py::module_& m) {
          const std::string& dataset, const py::kwargs& overrides) {
         OdometryConfig config = presetConfig(preset, datasetKindFromName(dataset));
         for (const auto& [key, value] : overrides)
-          setConfigValue(config, key.cast<std::string>(), valueText(value));
+          setConfigValue(config, key.cast<std::string>(), configValueText(value));
         validateConfig(config);
         const auto source = featuresFromDict(source_object, "source");
         const auto target = featuresFromDict(target_object, "target");
