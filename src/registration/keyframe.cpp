@@ -1,6 +1,7 @@
 #include "cfear/registration/keyframe.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cfear {
 
@@ -18,6 +19,36 @@ void HashGridFeatureIndex::rebuild(const std::vector<SurfaceFeature>& features,
                       static_cast<float>(features[i].mean.y()), static_cast<int>(i)});
   grid_.setCellSize(cell_size_m);
   grid_.build(means_);
+  // Each mean's neighbours within half a cell, nearest first (ties by index). Distances are
+  // in double from the float positions, stored 1e-6 low: lower bounds, as the association's
+  // test needs (association.cpp).
+  reach_m_ = static_cast<float>(0.5 * cell_size_m);
+  x_m_.resize(means_.size());
+  y_m_.resize(means_.size());
+  begin_.resize(means_.size() + 1);
+  others_.clear();
+  distance_m_.clear();
+  for (const HashGrid::Point& p : means_) {
+    x_m_[p.index] = p.x_m;
+    y_m_[p.index] = p.y_m;
+  }
+  for (std::size_t j = 0; j < means_.size(); ++j) {
+    begin_[j] = static_cast<std::uint32_t>(others_.size());
+    const HashGrid::Point& p = means_[j];
+    list_.clear();
+    grid_.forEachWithin(p.x_m, p.y_m, reach_m_, [&](int other, float) {
+      if (other == p.index) return;
+      const double dx = static_cast<double>(means_[other].x_m) - p.x_m;
+      const double dy = static_cast<double>(means_[other].y_m) - p.y_m;
+      list_.push_back({static_cast<float>(std::sqrt(dx * dx + dy * dy) * (1 - 1e-6)), other});
+    });
+    std::sort(list_.begin(), list_.end());
+    for (const auto& [distance_m, other] : list_) {
+      others_.push_back(other);
+      distance_m_.push_back(distance_m);
+    }
+  }
+  begin_[means_.size()] = static_cast<std::uint32_t>(others_.size());
 }
 
 Keyframe::Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m)

@@ -46,10 +46,11 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
   NormalSpread spread;
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   OuterConvergence convergence(params);
+  scratch.memory.forget();  // a new source or new keyframes: nothing carries over
   result.reason = StopReason::kIterationLimit;
   for (int outer = 0; outer < params.max_outer_iterations; ++outer) {
     const OuterStage stage = outerStage(outer, params);
-    associate(source, keyframes, targets, x, stage.radius_m, params, association);
+    associate(source, keyframes, targets, x, stage.radius_m, params, association, &scratch.memory);
     result.correspondences = static_cast<int>(association.terms.size());
     if (result.correspondences < params.min_correspondences) {
       result.reason = StopReason::kTooFewCorrespondences;

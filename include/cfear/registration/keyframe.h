@@ -3,6 +3,8 @@
 // frame, its fixed pose, and a hash grid over the surface points' means for the association
 // (the 2024 paper's hash table in place of the k-d tree). Built once when the scan becomes a
 // keyframe; every later registration only reads it through view().
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cfear/features/hash_grid.h"
@@ -22,10 +24,21 @@ class HashGridFeatureIndex : public FeatureIndex {
                      float& sqr_distance) const override {
     return grid_.nearestWithin(x, y, radius, index, sqr_distance);
   }
+  // Neighbours within half a cell (about the widest association radius): enough for the
+  // matches of the later, narrower association stages.
+  NeighbourLists neighbourLists() const override {
+    return {x_m_.data(), y_m_.data(), begin_.data(), others_.data(), distance_m_.data(), reach_m_};
+  }
 
  private:
   HashGrid grid_;
   std::vector<HashGrid::Point> means_;
+  std::vector<float> x_m_, y_m_;      // by feature
+  std::vector<std::uint32_t> begin_;  // by feature, and one past the last
+  std::vector<int> others_;           // the neighbour lists, one after the other
+  std::vector<float> distance_m_;     // beside others_
+  float reach_m_ = 0;
+  std::vector<std::pair<float, int>> list_;  // one list while it is sorted
 };
 
 class Keyframe {

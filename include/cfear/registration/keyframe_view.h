@@ -2,6 +2,7 @@
 // A keyframe as the registration sees it (docs/method.md, step 4): its surface points in its
 // own frame, its fixed pose in the world, and an index over the surface points' means. The
 // keyframe's owner keeps all three; the registration only reads them.
+#include <cstdint>
 #include <vector>
 
 #include "cfear/features/surface_feature.h"
@@ -17,6 +18,22 @@ class FeatureIndex {
   virtual ~FeatureIndex() = default;
   virtual bool nearestWithin(float x, float y, float radius, int& index,
                              float& sqr_distance) const = 0;
+
+  // For an index that can tell: each indexed point's position as the index compares it (float,
+  // the keyframe's frame) and every other point within reach_m of it, nearest first, with
+  // lower bounds of their distances. A point j is a query's nearest when no listed neighbour
+  // within twice the query's distance to j is nearer (and twice that distance is within
+  // reach), so the association answers a query near its last answer with a few distance
+  // computations instead of a search (association.h). begin null: every query searches.
+  struct NeighbourLists {
+    const float* x_m = nullptr;
+    const float* y_m = nullptr;
+    const std::uint32_t* begin = nullptr;  // point j's neighbours: [begin[j], begin[j + 1])
+    const int* neighbour = nullptr;
+    const float* distance_m = nullptr;
+    float reach_m = 0;
+  };
+  virtual NeighbourLists neighbourLists() const { return {}; }
 };
 
 // A keyframe surface point moved into the world frame, with what the cost needs of it: the

@@ -42,6 +42,7 @@ using IterationCallback = std::function<void(const Se2&, const std::vector<Corre
 // that the per-scan loop allocates nothing once warm.
 struct RegistrationScratch {
   Association association;
+  AssociationMemory memory;  // what the outer iterations' associations share
   std::vector<const std::vector<TargetFeature>*> targets;  // per keyframe, cached or computed
   std::vector<std::vector<TargetFeature>> computed;        // for keyframes without a cache
 };
