@@ -35,8 +35,8 @@ const char* kUsage = R"(usage: cfear_compare INPUT [INPUT ...] --out FOLDER [opt
 
 INPUT is one of
   FOLDER              a dataset folder with ground truth (Oxford, Boreas, MulRan)
-  sim:SCENE[:M]       a simulated drive: urban, suburban, highway, forest, corridor, of M
-                      metres (default 2000)
+  sim:SCENE[:M]       a simulated drive: urban, suburban, highway (the stress test), forest,
+                      corridor, motorway (a realistic one), of M metres (default 2000)
   sim-along:FILE[@NAME]
                       a simulated drive along a real route, scan k at the route's pose k: an
                       Oxford radar_odometry.csv, a Boreas applanix/radar_poses.csv, KITTI poses

@@ -27,7 +27,7 @@ ground_truth.tum (TUM) and ground_truth_kitti.txt (KITTI), one pose per scan.
 options:
   --dataset NAME       auto (default), oxford, boreas, mulran or radiate
   --simulate SCENE     convert a simulated Oxford drive instead (urban, suburban, highway,
-                       forest, corridor), rendered in memory
+                       forest, corridor, motorway), rendered in memory
   --length-m M         length of the simulated drive (default 200)
   --seed N             seed of the simulated drive (default 7)
   --dense              save the whole polar scan as an organized cloud (azimuths x bins)

@@ -39,7 +39,8 @@ options:
   --config FILE       'key = value' lines (as written to config.txt) applied over the preset
   --set K=V[,K=V]     parameters applied last, e.g. --set max_keyframes=4,z_min=70
   --dataset NAME      auto (default), oxford, boreas, mulran, radiate
-  --simulate SCENE    urban, suburban, highway, forest, corridor (an Oxford CTS350-X drive)
+  --simulate SCENE    urban, suburban, highway (the stress test), forest, corridor, motorway
+                      (a realistic one) (an Oxford CTS350-X drive)
   --length-m M        simulated drive length (default 2000)
   --trajectory FILE[@NAME]
                       simulated drive along a real route, scan k at the route's pose k: an

@@ -16,7 +16,8 @@ namespace {
 
 const char* kUsage =
     "usage: cfear_realism <real Oxford dataset folder> <output folder> [--scans 11] "
-    "[--scene urban] [--seed 7]\n";
+    "[--scene urban] [--seed 7]\n"
+    "  --scene: urban, suburban, highway, forest, corridor or motorway\n";
 
 void row(const char* label, double real, double simulated, const char* format) {
   std::printf("| %s | ", label);

@@ -23,7 +23,8 @@ Simulates a drive and writes it as a dataset folder (scans as PNG, ground truth 
 dataset's pose file), readable by every cfear tool.
 
 options:
-  --scene NAME         urban (default), suburban, highway, forest, corridor
+  --scene NAME         urban (default), suburban, highway (the stress test), forest, corridor,
+                       motorway (a realistic one, with its own traffic)
   --length-m M         length of the generated drive (default 2000)
   --trajectory FILE    drive along a real route instead, scan k at the route's pose k: an
                        Oxford radar_odometry.csv, a Boreas applanix/radar_poses.csv, KITTI poses
@@ -33,7 +34,8 @@ options:
   --sensor NAME        oxford (CTS350-X), boreas (CIR304-H), boreas-rt (RAS6), mulran (CIR204-H);
                        default: the format's own sensor
   --max-scans N        stop after N scans
-  --moving-vehicles N  vehicles driving in the other lane (default 0)
+  --moving-vehicles N  vehicles driving in the other lane (default 0; the motorway scene
+                       has its own traffic in both carriageways)
   --force              write into an output folder that already has files
   --quiet              no progress output
   --help, -h           this text

@@ -149,7 +149,8 @@ void bindSequences(py::module_& m) {
       },
       py::arg("scene") = "urban", py::arg("length_m") = 2000.0, py::arg("seed") = 7, py::kw_only(),
       py::arg("sensor") = "oxford", py::arg("max_scans") = 0,
-      "A simulated drive (scenes urban, suburban, highway, forest, corridor) as a Sequence: the "
+      "A simulated drive (scenes urban, suburban, highway, forest, corridor, motorway) as a "
+      "Sequence: the "
       "scans of cfear_odometry --simulate SCENE --length-m L --seed S, rendered on demand, with "
       "the exact ground truth.");
 }

@@ -74,13 +74,16 @@ MotionProfile generateDrive(const DriveParams& params) {
   };
   while (travelled < params.length_m) {
     const double r = uni(rng);
-    if (params.straight || r < 0.55) {  // a straight at a cruising speed
-      const double target_v = params.max_speed_mps * (0.5 + 0.5 * uni(rng));
-      for (double done = 0, len = 60 + 240 * uni(rng); done < len && travelled < params.length_m;)
+    if (params.straight || r < 0.55 || (r >= 0.9 && !params.stops)) {  // a straight
+      const double f = params.min_cruise_fraction;
+      const double target_v = params.max_speed_mps * (f + (1 - f) * uni(rng));
+      for (double done = 0, len = params.min_straight_m + params.straight_span_m * uni(rng);
+           done < len && travelled < params.length_m;)
         done += step(target_v, 0);
     } else if (r < 0.9) {  // a turn: brake before it, then steer in, hold, steer out
-      const double radius = 8 + 52 * uni(rng) * uni(rng);  // more sharp turns than wide ones
-      const double angle = M_PI / 6 + uni(rng) * M_PI / 3;
+      const double radius = params.min_turn_radius_m +
+                            params.turn_radius_span_m * uni(rng) * uni(rng);  // more sharp ones
+      const double angle = params.min_turn_angle_rad + uni(rng) * params.turn_angle_span_rad;
       const double sign = uni(rng) < 0.5 ? -1 : 1;
       const double turn_v = std::min(params.max_speed_mps, std::sqrt(kLateral * radius));
       while (v > turn_v + 1e-6 && travelled < params.length_m) step(turn_v, 0);

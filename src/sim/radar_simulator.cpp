@@ -54,6 +54,8 @@ RadarSimulator::RadarSimulator(const World& world, const MotionProfile& profile,
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   for (int i = 0; i < model.moving_vehicles; ++i)
     vehicles_.push_back({-3.2, path_length_m_ * uni(rng), -(6 + 8 * uni(rng))});  // oncoming lane
+  if (model.scene_traffic)
+    vehicles_.insert(vehicles_.end(), world.traffic().begin(), world.traffic().end());
 }
 
 std::int64_t RadarSimulator::scanTimestamp_us(std::size_t k) const {
@@ -123,8 +125,10 @@ PolarScan RadarSimulator::render(std::size_t k) const {
         const Se2 p = path->at(s);
         const Eigen::Vector2d tan(std::cos(p.yaw_rad), std::sin(p.yaw_rad)), nor(-tan.y(), tan.x());
         const Eigen::Vector2d c = Eigen::Vector2d(p.x_m, p.y_m) + v.lateral_offset_m * nor;
-        const Eigen::Vector2d q[4] = {c - 2.25 * tan - 0.9 * nor, c + 2.25 * tan - 0.9 * nor,
-                                      c + 2.25 * tan + 0.9 * nor, c - 2.25 * tan + 0.9 * nor};
+        // A motorway's traffic is mostly out of range; the rays need test only what is in.
+        if ((c - origin).norm() > max_range + v.length_m) continue;
+        const Eigen::Vector2d l = 0.5 * v.length_m * tan, w = 0.5 * v.width_m * nor;
+        const Eigen::Vector2d q[4] = {c - l - w, c + l - w, c + l + w, c - l + w};
         for (int i = 0; i < 4; ++i)
           dynamic.push_back(
               {Reflector::Shape::kSegment, MaterialId::kCar, q[i], q[(i + 1) % 4], 0});

@@ -15,8 +15,7 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
   if (params.trajectory_file.empty()) {
     if (!(params.length_m > 0) || !std::isfinite(params.length_m))
       throw Error("", "drive length must be a positive number of metres");
-    profile_ =
-        generateDrive({params.length_m, 15.0, params.seed, params.scene == Scene::kCorridor});
+    profile_ = generateDrive(driveParamsFor(params.scene, params.length_m, params.seed));
   } else {
     profile_ = profileFromRouteFile(params.trajectory_file, params.radar.sweep_s, params.max_scans);
   }

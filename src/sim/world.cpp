@@ -22,6 +22,8 @@ const Material& material(MaterialId id) {
       {96, 0.1, 0.0},   // tree trunk
       {125, 0.0, 0.8},  // sign: flat metal plate
       {86, 0.85, 0.0},  // clutter: kerbs, bins, bushes, bollards; small and mostly see-through
+      {104, 0.5, 0.4},  // concrete barrier: a solid face, but the radar sees over half of it
+      {96, 0.5, 0.0},   // rail post: 0.75 m of steel, half hidden behind the rail's beam
   };
   return kMaterials[static_cast<int>(id)];
 }
@@ -169,8 +171,31 @@ Scene sceneFromName(const std::string& name) {
   if (name == "highway") return Scene::kHighway;
   if (name == "forest") return Scene::kForest;
   if (name == "corridor") return Scene::kCorridor;
-  throw Error(
-      "", "unknown scene '" + name + "' (expected urban, suburban, highway, forest or corridor)");
+  if (name == "motorway") return Scene::kMotorway;
+  throw Error("", "unknown scene '" + name + "' (expected one of " + sceneNames() + ")");
+}
+
+const char* sceneNames() { return "urban, suburban, highway, forest, corridor, motorway"; }
+
+DriveParams driveParamsFor(Scene scene, double length_m, std::uint32_t seed) {
+  DriveParams d;
+  d.length_m = length_m;
+  d.seed = seed;
+  d.straight = scene == Scene::kCorridor;
+  if (scene == Scene::kMotorway) {
+    // Motorway design: curves of 800-3000 m radius turning 10-40 degrees, straights of
+    // 300 m-1.5 km, cruising at 75-100 % of 31 m/s (70 mph), never stopping.
+    d.max_speed_mps = 31.0;
+    d.min_cruise_fraction = 0.75;
+    d.min_turn_radius_m = 800;
+    d.turn_radius_span_m = 2200;
+    d.min_turn_angle_rad = 10 * M_PI / 180;
+    d.turn_angle_span_rad = 30 * M_PI / 180;
+    d.min_straight_m = 300;
+    d.straight_span_m = 1200;
+    d.stops = false;
+  }
+  return d;
 }
 
 std::string sceneName(Scene scene) {
@@ -185,6 +210,8 @@ std::string sceneName(Scene scene) {
       return "forest";
     case Scene::kCorridor:
       return "corridor";
+    case Scene::kMotorway:
+      return "motorway";
   }
   return "urban";
 }

@@ -98,6 +98,28 @@ TEST(SimulatedDrive, UrbanTwoKilometresDriftWithinBound) {
   EXPECT_EQ(fallbacks, 0u);
 }
 
+// The realistic motorway (traffic in both carriageways, 23-31 m/s) runs through the
+// odometry: every scan processed, a finite trajectory, and a drift far below the highway
+// stress test's (29 % on 2 km).
+TEST(SimulatedDrive, MotorwayRunsThroughTheOdometry) {
+  cfear::sim::SimulationParams params;
+  params.scene = cfear::sim::Scene::kMotorway;
+  params.length_m = 800;
+  const cfear::sim::SimulatedSequence sim(params);
+  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
+  std::size_t fallbacks = 0;
+  for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
+  ASSERT_EQ(odometry.trajectory().size(), sim.size());
+  for (const auto& p : odometry.trajectory()) ASSERT_TRUE(p.pose.allFinite());
+  const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
+  std::printf(
+      "simulated 800 m motorway, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks of %zu "
+      "scans\n",
+      drift.translation_percent, drift.rotation_deg_per_100m, fallbacks, sim.size());
+  ASSERT_FALSE(drift.segments.empty());
+  EXPECT_LT(drift.translation_percent, 1.4);  // measured 1.109 %, 37 fallbacks of 155
+}
+
 // A 400 m tunnel along x. Across it and in heading the estimate must hold (bounds 25 % above
 // the measured worst errors); along it nothing is observable, so on every degenerate scan the
 // along-track step must be the constant-velocity guess's, and the cross-track and heading the

@@ -3,6 +3,7 @@
 // linearly in (x, y) and yaw between samples. The simulator renders each azimuth at the pose
 // this profile gives for the azimuth's time, and the ground truth is read from the same
 // function, so the ground truth is exact by construction.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ struct DriveParams {
   double max_speed_mps = 15.0;
   std::uint32_t seed = 1;
   bool straight = false;  // a straight drive (the corridor scene's tunnel)
+  // The shape of the drive; the defaults are a city's (the motorway's: driveParamsFor).
+  double min_cruise_fraction = 0.5;  // straights are driven at this to 1 x max_speed
+  double min_turn_radius_m = 8, turn_radius_span_m = 52;                 // more sharp than wide
+  double min_turn_angle_rad = M_PI / 6, turn_angle_span_rad = M_PI / 3;  // heading change
+  double min_straight_m = 60, straight_span_m = 240;
+  bool stops = true;  // a tenth of the segments are stops of 2-8 s
 };
 
 // A generated drive: straights, turns of different sharpness (radius 8-60 m), stops of a few

@@ -28,7 +28,8 @@ struct RadarModel {
   double range_loss_per_decade = 14;  // units of return loss per tenfold range
   double sidelobe_level = 30;         // units below a strong return, in neighbouring azimuths
   double ghost_probability = 0.15;    // chance a strong return has a double-bounce ghost
-  int moving_vehicles = 0;            // vehicles in the other lane
+  int moving_vehicles = 0;            // vehicles in the other lane (3.2 m right), oncoming
+  bool scene_traffic = true;          // the scene's own traffic (World::traffic) drives too
 };
 
 class RadarSimulator {
