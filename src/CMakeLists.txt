@@ -36,6 +36,7 @@ add_library(cfear_core
   registration/registration_params.cpp
   registration/correspondence_weight.cpp
   registration/schedule.cpp
+  registration/slide_along.cpp
   registration/keyframe_view.cpp
   registration/keyframe.cpp
   registration/association.cpp

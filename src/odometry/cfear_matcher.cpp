@@ -3,6 +3,11 @@
 namespace cfear {
 
 void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
+  if (params_.slide_along_points) {
+    newest_points_.assign(scan.points.begin(), scan.points.end());
+    newest_pose_ = pose;
+    occupancy_stale_ = true;
+  }
   if (spare_) {
     spare_->rebuild(scan.features, pose, params_);
     keyframes_.push_back(std::move(spare_));
@@ -33,6 +38,23 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
   } else {
     result_ = registerToKeyframes(scan.features, views_, guess, params_, scratch_);
     if (result_.converged) out.pose = result_.pose;
+    if (result_.reason == StopReason::kDegenerate && params_.slide_along_points &&
+        !newest_points_.empty()) {
+      // Against the newest keyframe only: summing the oldest in too (static structure agrees
+      // on both, traffic does not) blurred the peaks on the simulated highway.
+      if (occupancy_stale_) newest_occupancy_.build(newest_points_, slide_);
+      occupancy_stale_ = false;
+      slide_targets_.assign(1, {&newest_occupancy_, newest_pose_});
+      const SlideResult slid = slideAlong(scan.points, slide_targets_, result_.constrained_pose,
+                                          result_.weak_direction, slide_);
+      if (slid.found) {
+        const Eigen::Vector2d t =
+            result_.constrained_pose.translation() + slid.shift_m * result_.weak_direction;
+        result_.pose = {t.x(), t.y(), result_.constrained_pose.yaw_rad};
+        result_.converged = true;
+        out.pose = result_.pose;
+      }
+    }
   }
   out.converged = result_.converged;
   out.reason = result_.reason;

@@ -84,6 +84,7 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
   result.covariance = poseCovariance(hessian, result.cost, result.correspondences);
   if (result.normal_spread < params.min_normal_spread) {
     result.constrained_pose = constrainedPose(result.pose, guess, spread.weak_direction);
+    result.weak_direction = spread.weak_direction;
     result.reason = StopReason::kDegenerate;
     result.converged = false;
     result.pose = guess;

@@ -3,7 +3,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 foreach(test test_pose test_trajectory_io test_ground_truth test_polar_scan test_dataset_readers
         test_drift_metric test_simulator test_k_strongest test_motion_compensation test_registration
         test_png_decoder test_timestamps test_staged_folder test_route_profile
-        test_radiate_reader test_association_memory test_motorway_scene)
+        test_radiate_reader test_association_memory test_motorway_scene
+        test_slide_along)
   cfear_test(${test} cfear_core opencv_core opencv_imgcodecs)
 endforeach()
 find_package(ZLIB REQUIRED)

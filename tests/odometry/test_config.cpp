@@ -44,6 +44,8 @@ TEST(OdometryConfig, TextRoundTripIsExact) {
   cfear::OdometryConfig c = cfear::presetConfig("cfear-2", cfear::DatasetKind::kMulran);
   c.registration.regularization = 0.1 + 1e-13;  // needs 17 digits
   c.features.min_eigen_product = 3e-7;
+  c.registration.slide_along_points = true;
+  c.registration.slide_min_prominence = 0.15;
   cfear::OdometryConfig d = cfear::presetConfig("cfear-ctf-s10");
   EXPECT_TRUE(cfear::applyConfigText(cfear::configToText(c), "c.txt", d).empty());
   EXPECT_EQ(cfear::configToText(c), cfear::configToText(d));
@@ -51,9 +53,10 @@ TEST(OdometryConfig, TextRoundTripIsExact) {
   const std::string text = cfear::configToText(c);
   for (const char* key :
        {"grid_resolution_m = 3.5", "min_points_per_cell = 6", "max_outer_iterations = 8",
-        "max_inner_iterations = 20", "min_outer_iterations = 2", "max_keyframes = 3", "z_min = 70"})
+        "max_inner_iterations = 20", "min_outer_iterations = 2", "max_keyframes = 3", "z_min = 70",
+        "slide_along_points = true", "slide_min_prominence = 0.15"})
     EXPECT_NE(text.find(std::string(key) + "\n"), std::string::npos) << key << " in\n" << text;
-  EXPECT_EQ(cfear::configKeys().size(), 34u);  // every member of OdometryConfig and its parts
+  EXPECT_EQ(cfear::configKeys().size(), 36u);  // every member of OdometryConfig and its parts
 }
 
 // Layers apply in order and each changes only the keys it names; a deprecated key still

@@ -8,12 +8,15 @@
 #include "cfear/odometry/scan_matcher.h"
 #include "cfear/registration/keyframe.h"
 #include "cfear/registration/scan_to_keyframes.h"
+#include "cfear/registration/slide_along.h"
 
 namespace cfear {
 
 class CfearMatcher : public ScanMatcher {
  public:
-  explicit CfearMatcher(const RegistrationParams& params) : params_(params) {}
+  explicit CfearMatcher(const RegistrationParams& params) : params_(params) {
+    slide_.min_prominence = params.slide_min_prominence;
+  }
   std::string name() const override { return "cfear"; }
   bool usesSurfacePoints() const override { return true; }
   void addKeyframe(const MatcherScan& scan, const Se2& pose) override;
@@ -31,6 +34,14 @@ class CfearMatcher : public ScanMatcher {
   std::vector<KeyframeView> views_;
   RegistrationScratch scratch_;
   RegistrationResult result_;
+  // The newest keyframe's k-strongest points, for degenerate scans (slide_along.h); the
+  // bitmap is drawn only when a degenerate scan first needs it.
+  RadarPoints newest_points_;
+  Se2 newest_pose_;
+  PointOccupancy newest_occupancy_;
+  bool occupancy_stale_ = true;
+  std::vector<SlideTarget> slide_targets_;
+  SlideParams slide_;
 };
 
 }  // namespace cfear

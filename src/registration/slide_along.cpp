@@ -1,0 +1,110 @@
+#include "cfear/registration/slide_along.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cfear {
+
+void PointOccupancy::build(const RadarPoints& points, const SlideParams& params) {
+  // The keyframe's points reach further than the scan's (by the margin): a scan point within
+  // its reach is then never unmatched only because the keyframe, a few metres back, did not
+  // keep the point it would land on (that would pull the shift towards the keyframe).
+  const double keep_m = params.reach_m + params.keyframe_margin_m;
+  reach_m_ = keep_m + params.inlier_m;
+  inv_cell_ = 1.0 / params.cell_m;
+  size_ = static_cast<std::size_t>(std::ceil(2 * reach_m_ * inv_cell_));
+  bits_.assign((size_ * size_ + 63) / 64, 0);
+  // Each point's disc of cells whose centre lies within inlier_m.
+  const int r_cells = static_cast<int>(std::ceil(params.inlier_m * inv_cell_));
+  const double r2_cells = params.inlier_m * inv_cell_ * params.inlier_m * inv_cell_;
+  for (const RadarPoint& p : points) {
+    if (!(std::hypot(p.x_m, p.y_m) <= keep_m)) continue;  // also NaN
+    const double cx = (p.x_m + reach_m_) * inv_cell_, cy = (p.y_m + reach_m_) * inv_cell_;
+    const auto ix = static_cast<long>(cx), iy = static_cast<long>(cy);
+    for (long dy = -r_cells; dy <= r_cells; ++dy)
+      for (long dx = -r_cells; dx <= r_cells; ++dx) {
+        const long x = ix + dx, y = iy + dy;
+        if (x < 0 || y < 0 || x >= static_cast<long>(size_) || y >= static_cast<long>(size_))
+          continue;
+        const double ex = x + 0.5 - cx, ey = y + 0.5 - cy;
+        if (ex * ex + ey * ey > r2_cells) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x);
+        bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
+      }
+  }
+}
+
+SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTarget>& targets,
+                       const Se2& start, const Eigen::Vector2d& direction,
+                       const SlideParams& params) {
+  SlideResult result;
+  if (targets.empty() || scan_points.empty() || !(params.step_m > 0)) return result;
+  for (const SlideTarget& target : targets)
+    if (!target.points || target.points->empty()) return result;
+  // The scan's points in each target's frame at the start, and the direction there.
+  struct Frame {
+    Eigen::Matrix2d R;
+    Eigen::Vector2d t, u;
+  };
+  std::vector<Frame> frames;
+  for (const SlideTarget& target : targets) {
+    const Se2 relative = between(target.pose, start);
+    frames.push_back({relative.rotation(), relative.translation(),
+                      target.pose.rotation().transpose() * direction.normalized()});
+  }
+  const std::size_t stride = std::max<std::size_t>(1, scan_points.size() / params.max_points);
+  const int steps = static_cast<int>(std::floor(params.window_m / params.step_m));
+  std::vector<Eigen::Vector2d> informative;  // in the scan's frame
+  const PointOccupancy& newest = *targets.front().points;
+  const Frame& f0 = frames.front();
+  for (std::size_t i = 0; i < scan_points.size(); i += stride) {
+    const RadarPoint& p = scan_points[i];
+    if (!(std::hypot(p.x_m, p.y_m) <= params.reach_m)) continue;
+    const Eigen::Vector2d ps(p.x_m, p.y_m);
+    const Eigen::Vector2d q = f0.R * ps + f0.t;
+    const Eigen::Vector2d a = q - params.window_m * f0.u, b = q + params.window_m * f0.u;
+    if (newest.occupied(a.x(), a.y()) && newest.occupied(q.x(), q.y()) &&
+        newest.occupied(b.x(), b.y()))
+      continue;  // on structure along the direction: lands anywhere
+    informative.push_back(ps);
+  }
+  result.informative = static_cast<int>(informative.size());
+  if (informative.empty()) return result;
+  // Static points land at the same shift on every target; a moving car's points land on
+  // each at another shift, so summing over targets taken at different times favours the
+  // static world.
+  std::vector<int> landed(2 * steps + 1, 0);
+  std::vector<Eigen::Vector2d> moved(informative.size());
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const Frame& f = frames[k];
+    for (std::size_t i = 0; i < informative.size(); ++i) moved[i] = f.R * informative[i] + f.t;
+    for (int s = -steps; s <= steps; ++s) {
+      const Eigen::Vector2d shift = s * params.step_m * f.u;
+      int n = 0;
+      for (const Eigen::Vector2d& q : moved)
+        n += targets[k].points->occupied(q.x() + shift.x(), q.y() + shift.y());
+      landed[s + steps] += n;
+    }
+  }
+  // max_element: the first of equal best shifts (minmax_element would give the last).
+  const auto best = std::max_element(landed.begin(), landed.end());
+  const auto worst = std::min_element(landed.begin(), landed.end());
+  result.gain = *best - *worst;
+  const int first = static_cast<int>(best - landed.begin());
+  int last = first;  // the run of best shifts (a plateau as wide as the inlier disc allows)
+  while (last + 1 < static_cast<int>(landed.size()) && landed[last + 1] == *best) ++last;
+  // The best shift away from this peak (farther than two inlier radii): moving traffic,
+  // vegetation and structure that is only roughly along the direction give broad or
+  // several peaks, and then the points do not fix the shift.
+  const int apart = static_cast<int>(std::ceil(2 * params.inlier_m / params.step_m));
+  int rival = 0;
+  for (int i = 0; i < static_cast<int>(landed.size()); ++i)
+    if (i < first - apart || i > last + apart) rival = std::max(rival, landed[i]);
+  result.prominence = *best > 0 ? static_cast<double>(*best - rival) / *best : 0.0;
+  if (result.gain < params.min_gain || result.prominence < params.min_prominence) return result;
+  result.shift_m = (0.5 * (first + last) - steps) * params.step_m;
+  result.found = true;
+  return result;
+}
+
+}  // namespace cfear
