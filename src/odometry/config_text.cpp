@@ -154,6 +154,7 @@ const std::vector<Field>& fields() {
       number("min_normal_spread", CFEAR_MEMBER(registration.min_normal_spread), within(0, 1)),
       flag("slide_along_points", CFEAR_MEMBER(registration.slide_along_points)),
       number("slide_min_prominence", CFEAR_MEMBER(registration.slide_min_prominence), within(0, 1)),
+      number("slide_max_spread", CFEAR_MEMBER(registration.slide_max_spread), within(0, 1)),
       // docs/method.md, steps 5 and 6
       count("max_keyframes", CFEAR_MEMBER(max_keyframes), within(1, 1000)),
       number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m), within(0, 1000)),

@@ -82,9 +82,9 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
 
   result.pose = {x(0), x(1), std::remainder(x(2), 2 * M_PI)};
   result.covariance = poseCovariance(hessian, result.cost, result.correspondences);
+  result.weak_direction = spread.weak_direction;
   if (result.normal_spread < params.min_normal_spread) {
     result.constrained_pose = constrainedPose(result.pose, guess, spread.weak_direction);
-    result.weak_direction = spread.weak_direction;
     result.reason = StopReason::kDegenerate;
     result.converged = false;
     result.pose = guess;

@@ -14,23 +14,44 @@ void PointOccupancy::build(const RadarPoints& points, const SlideParams& params)
   inv_cell_ = 1.0 / params.cell_m;
   size_ = static_cast<std::size_t>(std::ceil(2 * reach_m_ * inv_cell_));
   bits_.assign((size_ * size_ + 63) / 64, 0);
-  // Each point's disc of cells whose centre lies within inlier_m.
-  const int r_cells = static_cast<int>(std::ceil(params.inlier_m * inv_cell_));
+  // Each point's disc of cells whose centre lies within inlier_m, as one run of cells per row
+  // of the disc: a run is at most 2 r + 1 < 64 cells, so it sets bits in one or two words.
+  const long r_cells = static_cast<long>(std::ceil(params.inlier_m * inv_cell_));
   const double r2_cells = params.inlier_m * inv_cell_ * params.inlier_m * inv_cell_;
+  const long last = static_cast<long>(size_) - 1;
+  long previous_ix = -1, previous_iy = -1;
   for (const RadarPoint& p : points) {
-    if (!(std::hypot(p.x_m, p.y_m) <= keep_m)) continue;  // also NaN
+    if (!(p.x_m * p.x_m + p.y_m * p.y_m <= keep_m * keep_m)) continue;  // also NaN
     const double cx = (p.x_m + reach_m_) * inv_cell_, cy = (p.y_m + reach_m_) * inv_cell_;
     const auto ix = static_cast<long>(cx), iy = static_cast<long>(cy);
-    for (long dy = -r_cells; dy <= r_cells; ++dy)
-      for (long dx = -r_cells; dx <= r_cells; ++dx) {
-        const long x = ix + dx, y = iy + dy;
-        if (x < 0 || y < 0 || x >= static_cast<long>(size_) || y >= static_cast<long>(size_))
-          continue;
-        const double ex = x + 0.5 - cx, ey = y + 0.5 - cy;
-        if (ex * ex + ey * ey > r2_cells) continue;
-        const std::size_t i = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x);
-        bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
+    // Neighbouring bins of one azimuth often share a cell: their discs differ by less than a
+    // cell, which the inlier radius does not resolve anyway.
+    if (ix == previous_ix && iy == previous_iy) continue;
+    previous_ix = ix;
+    previous_iy = iy;
+    for (long dy = -r_cells; dy <= r_cells; ++dy) {
+      const long y = iy + dy;
+      if (y < 0 || y > last) continue;
+      const double ey = y + 0.5 - cy;
+      const double half = r2_cells - ey * ey;
+      if (half < 0) continue;
+      // Cells x with (x + 0.5 - cx)^2 <= half.
+      const double reach = std::sqrt(half);
+      const long x0 = std::max(0L, static_cast<long>(std::ceil(cx - 0.5 - reach)));
+      const long x1 = std::min(last, static_cast<long>(std::floor(cx - 0.5 + reach)));
+      if (x0 > x1) continue;
+      const std::size_t i0 = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x0);
+      const std::size_t i1 = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x1);
+      const std::size_t w0 = i0 >> 6, w1 = i1 >> 6;
+      const std::uint64_t from = ~std::uint64_t{0} << (i0 & 63);
+      const std::uint64_t to = ~std::uint64_t{0} >> (63 - (i1 & 63));
+      if (w0 == w1) {
+        bits_[w0] |= from & to;
+      } else {
+        bits_[w0] |= from;
+        bits_[w1] |= to;
       }
+    }
   }
 }
 
@@ -59,7 +80,7 @@ SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTa
   const Frame& f0 = frames.front();
   for (std::size_t i = 0; i < scan_points.size(); i += stride) {
     const RadarPoint& p = scan_points[i];
-    if (!(std::hypot(p.x_m, p.y_m) <= params.reach_m)) continue;
+    if (!(p.x_m * p.x_m + p.y_m * p.y_m <= params.reach_m * params.reach_m)) continue;
     const Eigen::Vector2d ps(p.x_m, p.y_m);
     const Eigen::Vector2d q = f0.R * ps + f0.t;
     const Eigen::Vector2d a = q - params.window_m * f0.u, b = q + params.window_m * f0.u;
@@ -101,7 +122,9 @@ SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTa
   for (int i = 0; i < static_cast<int>(landed.size()); ++i)
     if (i < first - apart || i > last + apart) rival = std::max(rival, landed[i]);
   result.prominence = *best > 0 ? static_cast<double>(*best - rival) / *best : 0.0;
-  if (result.gain < params.min_gain || result.prominence < params.min_prominence) return result;
+  if (result.gain < params.min_gain || result.prominence < params.min_prominence ||
+      result.gain < params.min_gain_share * result.informative)
+    return result;
   result.shift_m = (0.5 * (first + last) - steps) * params.step_m;
   result.found = true;
   return result;

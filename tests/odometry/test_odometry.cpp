@@ -120,40 +120,79 @@ TEST(SimulatedDrive, MotorwayRunsThroughTheOdometry) {
   EXPECT_LT(drift.translation_percent, 1.4);  // measured 1.109 %, 37 fallbacks of 155
 }
 
+// The highway stress test (guard rails with posts every 4 m, the city drive's turns and
+// stops): CFEAR's surface points lose the motion along the rails (28.8 % drift on 2 km, 447
+// scans falling back to the guess); with the weak direction taken from the k-strongest
+// points (slide_along.h, on by default) it drifts below the 1.5 %.
+TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
+  cfear::sim::SimulationParams params;
+  params.scene = cfear::sim::Scene::kHighway;
+  params.length_m = 2000;
+  const cfear::sim::SimulatedSequence sim(params);
+  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
+  std::size_t fallbacks = 0;
+  for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
+  const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
+  std::printf("simulated 2 km highway, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks\n",
+              drift.translation_percent, drift.rotation_deg_per_100m, fallbacks);
+  ASSERT_FALSE(drift.segments.empty());
+  EXPECT_LT(drift.translation_percent, 1.5);    // measured 0.80 %
+  EXPECT_LT(drift.rotation_deg_per_100m, 0.2);  // measured 0.13
+  EXPECT_LT(fallbacks, sim.size() / 10);        // measured 35 of 893
+}
+
 // A 400 m tunnel along x. Across it and in heading the estimate must hold (bounds 25 % above
-// the measured worst errors); along it nothing is observable, so on every degenerate scan the
-// along-track step must be the constant-velocity guess's, and the cross-track and heading the
-// registration's.
+// the measured worst errors); along it nothing is observable, so on a degenerate scan the
+// along-track step is the constant-velocity guess's, and the cross-track and heading the
+// registration's. The k-strongest points may slide it along the tunnel (slide_along.h) only
+// where they show a clear peak; in a smooth tunnel the only points off the walls are noise
+// bins, whose rare peaks are let through on few scans (measured 8 of 164 degenerate scans)
+// and move the pose along the tunnel by at most the slide's window; the lateral error grows
+// with them (0.057 m without, 0.076 m with).
 TEST(SimulatedDrive, TunnelTakesOnlyTheAlongTrackMotionFromTheGuess) {
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::Scene::kCorridor;
   params.length_m = 400;
   const cfear::sim::SimulatedSequence sim(params);
-  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
-  std::size_t degenerate = 0;
-  double worst_along_vs_guess = 0, worst_lateral = 0, worst_heading = 0;
-  const auto& gt = *sim.groundTruth();
-  for (std::size_t i = 0; i < sim.size(); ++i) {
-    const cfear::ScanReport r = odometry.process(sim.read(i));
-    const cfear::Se2 g = cfear::Se2::fromMatrix(gt[i].pose);
-    worst_lateral = std::max(worst_lateral, std::abs(r.pose.y_m - g.y_m));
-    worst_heading = std::max(worst_heading, std::abs(r.pose.yaw_rad - g.yaw_rad) * 180 / M_PI);
-    if (r.reason != cfear::StopReason::kDegenerate) continue;
-    ++degenerate;
-    EXPECT_TRUE(r.fallback);
-    worst_along_vs_guess = std::max(worst_along_vs_guess, std::abs(r.pose.x_m - r.guess.x_m));
+  const cfear::OdometryConfig config = cfear::presetConfig("cfear-ctf-s10");
+  for (const bool slide : {false, true}) {
+    cfear::OdometryConfig c = config;
+    c.registration.slide_along_points = slide;
+    cfear::RadarOdometry odometry(c);
+    std::size_t degenerate = 0, slid = 0;
+    double worst_along_vs_guess = 0, worst_lateral = 0, worst_heading = 0;
+    const auto& gt = *sim.groundTruth();
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+      const cfear::ScanReport r = odometry.process(sim.read(i));
+      const cfear::Se2 g = cfear::Se2::fromMatrix(gt[i].pose);
+      worst_lateral = std::max(worst_lateral, std::abs(r.pose.y_m - g.y_m));
+      worst_heading = std::max(worst_heading, std::abs(r.pose.yaw_rad - g.yaw_rad) * 180 / M_PI);
+      if (r.reason != cfear::StopReason::kDegenerate) continue;
+      ++degenerate;
+      const double along = std::abs(r.pose.x_m - r.guess.x_m);
+      if (!r.fallback) {  // slid: within the window of the guess
+        ++slid;
+        EXPECT_LE(along, 1.5 + 1e-3);
+        continue;
+      }
+      worst_along_vs_guess = std::max(worst_along_vs_guess, along);
+    }
+    std::printf(
+        "tunnel 400 m, slide %d: %zu of %zu scans degenerate, %zu slid; along-track off the guess "
+        "by at most %.2e m where not; worst lateral error %.3f m, heading %.3f deg\n",
+        slide, degenerate, sim.size(), slid, worst_along_vs_guess, worst_lateral, worst_heading);
+    EXPECT_GT(degenerate, sim.size() / 2);
+    if (!slide) {
+      EXPECT_EQ(slid, 0u);
+    }
+    EXPECT_LE(slid, degenerate / 10);
+    // The unconstrained direction is the tunnel's axis to within the tilt of the matched
+    // normals: along x the pose equals the guess to a few millimetres (measured 3.3 mm) where
+    // the registration moves it across by centimetres.
+    EXPECT_LT(worst_along_vs_guess, 4e-3);
+    EXPECT_LT(worst_lateral, slide ? 0.095 : 0.072);  // measured 0.076 and 0.057 m
+    EXPECT_LT(worst_heading, 0.68);                   // measured 0.542 deg
   }
-  std::printf(
-      "tunnel 400 m: %zu of %zu scans degenerate; along-track off the guess by at most %.2e m; "
-      "worst lateral error %.3f m, heading %.3f deg\n",
-      degenerate, sim.size(), worst_along_vs_guess, worst_lateral, worst_heading);
-  EXPECT_GT(degenerate, sim.size() / 2);
-  // The unconstrained direction is the tunnel's axis to within the tilt of the matched
-  // normals: along x the pose equals the guess to a few millimetres (measured 3.3 mm) where
-  // the registration moves it across by centimetres.
-  EXPECT_LT(worst_along_vs_guess, 4e-3);
-  EXPECT_LT(worst_lateral, 0.072);  // measured 0.057 m
-  EXPECT_LT(worst_heading, 0.68);   // measured 0.542 deg
 }
 
 }  // namespace

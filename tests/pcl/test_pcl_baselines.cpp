@@ -3,8 +3,9 @@
 // PCL's default Newton step diverges even on a scan registered to itself (the finding the
 // README reports), a damped step keeps it near; the keyframe FIFO and bad input behave; and
 // the odometry pipeline runs with a PCL matcher in place of CFEAR's. On the simulated
-// highway, CFEAR's estimate snaps to multiples of its 3 m grid where ICP does not (the
-// reading of cfear_compare's highway table in the README).
+// highway, CFEAR's estimate snaps to multiples of its 3 m grid where ICP does not, and the
+// slide along the k-strongest points undoes it (the reading of cfear_compare's highway table
+// in the README).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -146,7 +147,14 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
 // 3 m grid, so registering one highway scan to the previous one, started from the true
 // motion, pulls the along-track estimate to a multiple of 3 m. ICP on the filtered points
 // stays with the truth.
-TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
+// On the simulated highway CFEAR's 3 m grid cells merge posts and rail, and one scan
+// registered to the one before from the true motion snaps towards a multiple of 3 m where ICP
+// on the filtered points does not. Scan 21 is weakly constrained (the matched normals'
+// spread below slide_max_spread): the k-strongest points slide it back to the truth
+// (slide_along.h), and without the slide it still snaps. Scan 401 is constrained enough not
+// to be slid and still snaps pairwise (3.36 m to 3.00 m); against the odometry's ten
+// keyframes the highway no longer drifts (test_odometry.cpp, SimulatedDrive.Highway*).
+TEST(PclBaselines, OnTheSimulatedHighwayThePointsUndoCfearsSnapToItsGrid) {
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::Scene::kHighway;
   params.length_m = 2000;
@@ -161,25 +169,30 @@ TEST(PclBaselines, OnTheSimulatedHighwayCfearSnapsToItsGridWhereIcpDoesNot) {
     return d;
   };
   const auto& gt = *sim.groundTruth();
-  for (const std::size_t i : {21u, 401u}) {  // 2.11 m and 3.36 m per scan
-    const cfear::Se2 motion =
-        cfear::Se2::fromMatrix(cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose);
-    const cfear::test::ScanData previous_scan = scanAt(i - 1), current_scan = scanAt(i);
-    const cfear::MatcherScan previous = previous_scan.view(), current = current_scan.view();
-    const auto cfear_matcher = cfear::makeCfearMatcher(config.registration);
+  const std::size_t i = 21;  // 2.11 m per scan
+  const cfear::Se2 motion =
+      cfear::Se2::fromMatrix(cfear::rigidInverse(gt[i - 1].pose) * gt[i].pose);
+  const cfear::test::ScanData previous_scan = scanAt(i - 1), current_scan = scanAt(i);
+  const cfear::MatcherScan previous = previous_scan.view(), current = current_scan.view();
+  double ends_at[2];
+  for (const bool slide : {false, true}) {
+    cfear::RegistrationParams registration = config.registration;
+    registration.slide_along_points = slide;
+    const auto cfear_matcher = cfear::makeCfearMatcher(registration);
     cfear_matcher->addKeyframe(previous, {0, 0, 0});
-    const cfear::MatchResult ours = cfear_matcher->match(current, motion);
-    const auto icp =
-        cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
-    icp->addKeyframe(previous, {0, 0, 0});
-    const cfear::MatchResult theirs = icp->match(current, motion);
-    std::printf(
-        "highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m, ICP at %.2f m\n", i,
-        motion.x_m, ours.pose.x_m, theirs.pose.x_m);
-    EXPECT_LT(std::abs(theirs.pose.x_m - motion.x_m), 0.2);
-    EXPECT_LT(std::abs(ours.pose.x_m - 3.0),
-              std::abs(motion.x_m - 3.0) * 0.6);  // pulled towards 3 m
+    ends_at[slide] = cfear_matcher->match(current, motion).pose.x_m;
   }
+  const auto icp =
+      cfear::makePclMatcher(cfear::pclSetting(PclMethod::kIcp, PclInput::kFilteredPoints, 2));
+  icp->addKeyframe(previous, {0, 0, 0});
+  const cfear::MatchResult theirs = icp->match(current, motion);
+  std::printf(
+      "highway scan %zu: moved %.2f m; from the truth CFEAR ends at %.2f m without the slide, "
+      "%.2f m with it, ICP at %.2f m\n",
+      i, motion.x_m, ends_at[0], ends_at[1], theirs.pose.x_m);
+  EXPECT_LT(std::abs(theirs.pose.x_m - motion.x_m), 0.2);
+  EXPECT_LT(std::abs(ends_at[0] - 3.0), std::abs(motion.x_m - 3.0) * 0.6);  // pulled towards 3 m
+  EXPECT_LT(std::abs(ends_at[1] - motion.x_m), 0.1);                        // measured 0.02 m off
 }
 
 }  // namespace

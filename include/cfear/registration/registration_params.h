@@ -46,11 +46,14 @@ struct RegistrationParams {
   // Degenerate geometry: the matched normals must span the plane. Their scatter matrix's
   // eigenvalue ratio below this means one direction is unconstrained (a corridor).
   double min_normal_spread = 0.05;  // real Oxford scans: 0.43-0.71; a simulated tunnel: 0.02
-  // Degenerate scans: the unconstrained direction from the k-strongest points (slide_along.h)
-  // before the guess. An option, off: it helps on some simulated roads and ruins others
-  // (README, "Beyond CFEAR").
-  bool slide_along_points = false;
-  double slide_min_prominence = 0.25;  // SlideParams::min_prominence
+  // Weakly constrained scans: the weak direction from the k-strongest points (slide_along.h),
+  // for degenerate scans before the guess, for registered scans whose matched normals'
+  // spread is below slide_max_spread (their estimate along it may have snapped to the grid)
+  // in place of it. The defaults are the middle of the range that worked on the simulated
+  // highway and motorway (README, "Beyond CFEAR").
+  bool slide_along_points = true;
+  double slide_min_prominence = 0.3;  // SlideParams::min_prominence
+  double slide_max_spread = 0.1;
 };
 
 }  // namespace cfear

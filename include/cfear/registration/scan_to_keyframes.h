@@ -33,7 +33,8 @@ struct RegistrationResult {
   // With degenerate geometry: the estimate in the directions the scene constrains (yaw and
   // the translation along the dominant normal), the guess along the unconstrained one.
   Se2 constrained_pose;
-  Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();  // the unconstrained one (world)
+  // The matched normals' weakest direction (world frame): the unconstrained one when degenerate.
+  Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();
 };
 
 // Called after each outer iteration with the estimate and the correspondences used.

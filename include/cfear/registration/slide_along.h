@@ -33,7 +33,11 @@ struct SlideParams {
   std::size_t max_points = 2000;    // the scan's points used, evenly thinned
   int min_gain = 10;                // the best shift must land this many more points than the worst
   // and this fraction more than any shift more than two inlier radii from it
-  double min_prominence = 0.25;
+  double min_prominence = 0.3;
+  // and the gain must be this share of the informative points at least: the noise bins a
+  // featureless tunnel's scans hold give peaks too, but few of their points land on them
+  // (0.10-0.21 of them in the simulated tunnel, 0.22-0.36 on the highway)
+  double min_gain_share = 0.2;
 };
 
 // The keyframe's k-strongest points within reach, as a bitmap of cells within inlier_m of one.
