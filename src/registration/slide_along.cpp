@@ -20,7 +20,9 @@ void PointOccupancy::build(const RadarPoints& points, const SlideParams& params)
   const double r2_cells = params.inlier_m * inv_cell_ * params.inlier_m * inv_cell_;
   const long last = static_cast<long>(size_) - 1;
   long previous_ix = -1, previous_iy = -1;
-  for (const RadarPoint& p : points) {
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / params.max_keyframe_points);
+  for (std::size_t n = 0; n < points.size(); n += stride) {
+    const RadarPoint& p = points[n];
     if (!(p.x_m * p.x_m + p.y_m * p.y_m <= keep_m * keep_m)) continue;  // also NaN
     const double cx = (p.x_m + reach_m_) * inv_cell_, cy = (p.y_m + reach_m_) * inv_cell_;
     const auto ix = static_cast<long>(cx), iy = static_cast<long>(cy);
@@ -35,10 +37,19 @@ void PointOccupancy::build(const RadarPoints& points, const SlideParams& params)
       const double ey = y + 0.5 - cy;
       const double half = r2_cells - ey * ey;
       if (half < 0) continue;
-      // Cells x with (x + 0.5 - cx)^2 <= half.
+      // Cells x with (x + 0.5 - cx)^2 <= half: from ceil(lo) to floor(hi), clipped to the
+      // bitmap. Both are taken by truncation, which equals floor for the non-negative values
+      // left after the clipping (std::ceil and std::floor are library calls here).
       const double reach = std::sqrt(half);
-      const long x0 = std::max(0L, static_cast<long>(std::ceil(cx - 0.5 - reach)));
-      const long x1 = std::min(last, static_cast<long>(std::floor(cx - 0.5 + reach)));
+      const double lo = cx - 0.5 - reach, hi = cx - 0.5 + reach;
+      if (hi < 0) continue;
+      const auto hi_cell = static_cast<long>(hi);
+      long lo_cell = 0;
+      if (lo > 0) {
+        lo_cell = static_cast<long>(lo);
+        lo_cell += static_cast<double>(lo_cell) < lo;
+      }
+      const long x0 = lo_cell, x1 = std::min(last, hi_cell);
       if (x0 > x1) continue;
       const std::size_t i0 = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x0);
       const std::size_t i1 = static_cast<std::size_t>(y) * size_ + static_cast<std::size_t>(x1);

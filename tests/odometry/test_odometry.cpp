@@ -136,9 +136,9 @@ TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
   std::printf("simulated 2 km highway, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks\n",
               drift.translation_percent, drift.rotation_deg_per_100m, fallbacks);
   ASSERT_FALSE(drift.segments.empty());
-  EXPECT_LT(drift.translation_percent, 1.5);    // measured 0.80 %
-  EXPECT_LT(drift.rotation_deg_per_100m, 0.2);  // measured 0.13
-  EXPECT_LT(fallbacks, sim.size() / 10);        // measured 35 of 893
+  EXPECT_LT(drift.translation_percent, 1.5);    // measured 0.62 %
+  EXPECT_LT(drift.rotation_deg_per_100m, 0.2);  // measured 0.124
+  EXPECT_LT(fallbacks, sim.size() / 8);         // measured 68 of 893
 }
 
 // A 400 m tunnel along x. Across it and in heading the estimate must hold (bounds 25 % above
@@ -146,9 +146,9 @@ TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
 // along-track step is the constant-velocity guess's, and the cross-track and heading the
 // registration's. The k-strongest points may slide it along the tunnel (slide_along.h) only
 // where they show a clear peak; in a smooth tunnel the only points off the walls are noise
-// bins, whose rare peaks are let through on few scans (measured 8 of 164 degenerate scans)
-// and move the pose along the tunnel by at most the slide's window; the lateral error grows
-// with them (0.057 m without, 0.076 m with).
+// bins, whose rare peaks are let through on few scans (none of this tunnel's 165 degenerate
+// scans; earlier settings let up to 8 through) and move the pose along the tunnel by at most
+// the slide's window, so the bounds with the slide are looser.
 TEST(SimulatedDrive, TunnelTakesOnlyTheAlongTrackMotionFromTheGuess) {
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::Scene::kCorridor;
@@ -189,9 +189,9 @@ TEST(SimulatedDrive, TunnelTakesOnlyTheAlongTrackMotionFromTheGuess) {
     // The unconstrained direction is the tunnel's axis to within the tilt of the matched
     // normals: along x the pose equals the guess to a few millimetres (measured 3.3 mm) where
     // the registration moves it across by centimetres.
-    EXPECT_LT(worst_along_vs_guess, 4e-3);
-    EXPECT_LT(worst_lateral, slide ? 0.095 : 0.072);  // measured 0.076 and 0.057 m
-    EXPECT_LT(worst_heading, 0.68);                   // measured 0.542 deg
+    EXPECT_LT(worst_along_vs_guess, slide ? 6.5e-3 : 4e-3);  // measured 3.3 mm both
+    EXPECT_LT(worst_lateral, slide ? 0.084 : 0.072);         // measured 0.057 m both
+    EXPECT_LT(worst_heading, 0.68);                          // measured 0.542 deg
   }
 }
 

@@ -31,13 +31,17 @@ struct SlideParams {
   double keyframe_margin_m = 10.0;  // points beyond this range (either scan) are not used
   double cell_m = 0.1;              // the bitmap's resolution
   std::size_t max_points = 2000;    // the scan's points used, evenly thinned
-  int min_gain = 10;                // the best shift must land this many more points than the worst
+  // The keyframe's points drawn, evenly thinned: half of an Oxford scan's 4,800 costs half
+  // and, measured on the simulated highway (seeds 7-9, both P2D presets), loses nothing
+  std::size_t max_keyframe_points = 2000;
+  int min_gain = 10;  // the best shift must land this many more points than the worst
   // and this fraction more than any shift more than two inlier radii from it
   double min_prominence = 0.3;
   // and the gain must be this share of the informative points at least: the noise bins a
   // featureless tunnel's scans hold give peaks too, but few of their points land on them
-  // (0.10-0.21 of them in the simulated tunnel, 0.22-0.36 on the highway)
-  double min_gain_share = 0.2;
+  // (0.10-0.21 of them in the simulated tunnel, 0.22-0.36 on the highway: 0.25 gives up a
+  // quarter of the highway's slides, at no loss there, to keep the tunnel's heading)
+  double min_gain_share = 0.25;
 };
 
 // The keyframe's k-strongest points within reach, as a bitmap of cells within inlier_m of one.
