@@ -104,7 +104,8 @@ SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTa
   if (informative.empty()) return result;
   // Static points land at the same shift on every target; a moving car's points land on
   // each at another shift, so summing over targets taken at different times favours the
-  // static world.
+  // static world. (The odometry passes only the newest keyframe: on the simulated highway
+  // adding the oldest blurred the peaks more than it removed traffic.)
   std::vector<int> landed(2 * steps + 1, 0);
   std::vector<Eigen::Vector2d> moved(informative.size());
   for (std::size_t k = 0; k < targets.size(); ++k) {
