@@ -27,6 +27,15 @@ struct Road {
   }
 };
 
+// The keyframe 10 m along the road, the scan at 12.3 m: the truth the slide must find.
+const Se2 kKeyframePose{10, 0, 0}, kTruth{12.3, 0, 0};
+
+cfear::PointOccupancy keyframeBitmap(const Road& road, const cfear::SlideParams& params) {
+  cfear::PointOccupancy keyframe;
+  keyframe.build(road.seenFrom(kKeyframePose), params);
+  return keyframe;
+}
+
 Road guardRailRoad(bool posts_and_clutter) {
   Road road;
   for (double x = -80; x <= 80; x += 0.1) road.world.push_back({x, -6.5});
@@ -44,14 +53,13 @@ Road guardRailRoad(bool posts_and_clutter) {
 
 TEST(SlideAlong, FindsTheShiftAlongAGuardRailRoadFromPostsAndClutter) {
   const Road road = guardRailRoad(true);
-  const Se2 keyframe_pose{10, 0, 0}, truth{12.3, 0, 0};
   const cfear::SlideParams params;
-  cfear::PointOccupancy keyframe;
-  keyframe.build(road.seenFrom(keyframe_pose), params);
+  const cfear::PointOccupancy keyframe = keyframeBitmap(road, params);
+  const Se2 truth = kTruth;
   for (const double error_m : {0.8, -1.1, 0.0}) {
     const Se2 start{truth.x_m + error_m, truth.y_m, truth.yaw_rad};
     const cfear::SlideResult r =
-        cfear::slideAlong(road.seenFrom(truth), {{&keyframe, keyframe_pose}}, start,
+        cfear::slideAlong(road.seenFrom(truth), {{&keyframe, kKeyframePose}}, start,
                           Eigen::Vector2d::UnitX(), params);
     ASSERT_TRUE(r.found) << error_m;
     EXPECT_NEAR(r.shift_m, -error_m, 0.06) << error_m;  // one step of 5 cm, and rounding
@@ -64,18 +72,17 @@ TEST(SlideAlong, FindsTheShiftAlongAGuardRailRoadFromPostsAndClutter) {
 
 TEST(SlideAlong, ARailAloneFixesNothing) {
   const Road road = guardRailRoad(false);
-  const Se2 keyframe_pose{10, 0, 0}, truth{12.3, 0, 0};
   const cfear::SlideParams params;
-  cfear::PointOccupancy keyframe;
-  keyframe.build(road.seenFrom(keyframe_pose), params);
+  const cfear::PointOccupancy keyframe = keyframeBitmap(road, params);
+  const Se2 truth = kTruth;
   const cfear::SlideResult r =
-      cfear::slideAlong(road.seenFrom(truth), {{&keyframe, keyframe_pose}},
+      cfear::slideAlong(road.seenFrom(truth), {{&keyframe, kKeyframePose}},
                         Se2{truth.x_m + 0.8, 0, 0}, Eigen::Vector2d::UnitX(), params);
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.shift_m, 0.0);
   // Across the rail the same points do fix the offset: the search is along the direction given.
   const cfear::SlideResult across =
-      cfear::slideAlong(road.seenFrom(truth), {{&keyframe, keyframe_pose}}, Se2{truth.x_m, 0.4, 0},
+      cfear::slideAlong(road.seenFrom(truth), {{&keyframe, kKeyframePose}}, Se2{truth.x_m, 0.4, 0},
                         Eigen::Vector2d::UnitY(), params);
   ASSERT_TRUE(across.found);
   EXPECT_NEAR(across.shift_m, -0.4, 0.06);

@@ -80,44 +80,49 @@ TEST_F(RealOxfordPairs, NoWorseThanTheAuthorsCodeOnTheSameScans) {
   EXPECT_LE(s10.rpe_mean_deg, 0.106);
 }
 
-// Measured at commit: 0.318 % / 0.088 deg/100 m, no fallback.
-TEST(SimulatedDrive, UrbanTwoKilometresDriftWithinBound) {
+// A simulated drive through the default preset: its drift, fallbacks, and whether every pose
+// is finite; printed as the README quotes it.
+struct Drive {
+  cfear::DriftResult drift;
+  std::size_t fallbacks = 0, scans = 0;
+  bool finite = true;
+};
+Drive driveThrough(cfear::sim::Scene scene, double length_m, const char* what) {
   cfear::sim::SimulationParams params;
-  params.length_m = 2000;
+  params.scene = scene;
+  params.length_m = length_m;
   const cfear::sim::SimulatedSequence sim(params);
   cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
-  std::size_t fallbacks = 0;
-  for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
-  const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
-  std::printf(
-      "simulated 2 km urban, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks of %zu scans\n",
-      drift.translation_percent, drift.rotation_deg_per_100m, fallbacks, sim.size());
-  ASSERT_FALSE(drift.segments.empty());
-  EXPECT_LT(drift.translation_percent, 0.40);
-  EXPECT_LT(drift.rotation_deg_per_100m, 0.11);
-  EXPECT_EQ(fallbacks, 0u);
+  Drive d;
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    d.fallbacks += odometry.process(sim.read(i)).fallback;
+  d.scans = odometry.trajectory().size();
+  for (const auto& p : odometry.trajectory()) d.finite = d.finite && p.pose.allFinite();
+  d.drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
+  std::printf("simulated %s, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks of %zu scans\n",
+              what, d.drift.translation_percent, d.drift.rotation_deg_per_100m, d.fallbacks,
+              sim.size());
+  EXPECT_EQ(d.scans, sim.size());
+  return d;
+}
+
+// Measured at commit: 0.318 % / 0.088 deg/100 m, no fallback.
+TEST(SimulatedDrive, UrbanTwoKilometresDriftWithinBound) {
+  const Drive d = driveThrough(cfear::sim::Scene::kUrban, 2000, "2 km urban");
+  ASSERT_FALSE(d.drift.segments.empty());
+  EXPECT_LT(d.drift.translation_percent, 0.40);
+  EXPECT_LT(d.drift.rotation_deg_per_100m, 0.11);
+  EXPECT_EQ(d.fallbacks, 0u);
 }
 
 // The realistic motorway (traffic in both carriageways, 23-31 m/s) runs through the
-// odometry: every scan processed, a finite trajectory, and a drift far below the highway
-// stress test's (29 % on 2 km).
+// odometry: every scan processed, a finite trajectory, and a drift far below what the highway
+// stress test gave before the slide along the points (29 % on 2 km).
 TEST(SimulatedDrive, MotorwayRunsThroughTheOdometry) {
-  cfear::sim::SimulationParams params;
-  params.scene = cfear::sim::Scene::kMotorway;
-  params.length_m = 800;
-  const cfear::sim::SimulatedSequence sim(params);
-  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
-  std::size_t fallbacks = 0;
-  for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
-  ASSERT_EQ(odometry.trajectory().size(), sim.size());
-  for (const auto& p : odometry.trajectory()) ASSERT_TRUE(p.pose.allFinite());
-  const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
-  std::printf(
-      "simulated 800 m motorway, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks of %zu "
-      "scans\n",
-      drift.translation_percent, drift.rotation_deg_per_100m, fallbacks, sim.size());
-  ASSERT_FALSE(drift.segments.empty());
-  EXPECT_LT(drift.translation_percent, 1.4);  // measured 1.109 %, 37 fallbacks of 155
+  const Drive d = driveThrough(cfear::sim::Scene::kMotorway, 800, "800 m motorway");
+  EXPECT_TRUE(d.finite);
+  ASSERT_FALSE(d.drift.segments.empty());
+  EXPECT_LT(d.drift.translation_percent, 1.4);  // measured 1.102 %, 37 fallbacks of 155
 }
 
 // The highway stress test (guard rails with posts every 4 m, the city drive's turns and
@@ -125,20 +130,11 @@ TEST(SimulatedDrive, MotorwayRunsThroughTheOdometry) {
 // scans falling back to the guess); with the weak direction taken from the k-strongest
 // points (slide_along.h, on by default) it drifts below the 1.5 %.
 TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
-  cfear::sim::SimulationParams params;
-  params.scene = cfear::sim::Scene::kHighway;
-  params.length_m = 2000;
-  const cfear::sim::SimulatedSequence sim(params);
-  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
-  std::size_t fallbacks = 0;
-  for (std::size_t i = 0; i < sim.size(); ++i) fallbacks += odometry.process(sim.read(i)).fallback;
-  const cfear::DriftResult drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
-  std::printf("simulated 2 km highway, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks\n",
-              drift.translation_percent, drift.rotation_deg_per_100m, fallbacks);
-  ASSERT_FALSE(drift.segments.empty());
-  EXPECT_LT(drift.translation_percent, 1.5);    // measured 0.62 %
-  EXPECT_LT(drift.rotation_deg_per_100m, 0.2);  // measured 0.124
-  EXPECT_LT(fallbacks, sim.size() / 8);         // measured 68 of 893
+  const Drive d = driveThrough(cfear::sim::Scene::kHighway, 2000, "2 km highway");
+  ASSERT_FALSE(d.drift.segments.empty());
+  EXPECT_LT(d.drift.translation_percent, 1.5);    // measured 0.62 %
+  EXPECT_LT(d.drift.rotation_deg_per_100m, 0.2);  // measured 0.124
+  EXPECT_LT(d.fallbacks, d.scans / 8);            // measured 68 of 893
 }
 
 // A 400 m tunnel along x. Across it and in heading the estimate must hold (bounds 25 % above
