@@ -67,19 +67,18 @@ void associate(const std::vector<SurfaceFeature>& source,
     memory->queries.resize(source.size() * num_keyframes);
     memory->keyframes = num_keyframes;
   }
-  constexpr std::size_t kMaxLists = 32;
-  FeatureIndex::NeighbourLists lists[kMaxLists];
-  if (recall)
-    for (std::size_t k = 0; k < num_keyframes && k < kMaxLists; ++k)
-      lists[k] = keyframes[k].index->neighbourLists();
+  // Each keyframe's inverse rotation and neighbour lists once per association, not once per
+  // query (for the first kMaxCached keyframes; more are computed per query, or searched).
+  constexpr std::size_t kMaxCached = 32;
+  Eigen::Matrix2d keyframe_inverse[kMaxCached];
+  FeatureIndex::NeighbourLists lists[kMaxCached];
+  for (std::size_t k = 0; k < num_keyframes && k < kMaxCached; ++k) {
+    keyframe_inverse[k] = Se2{0, 0, -keyframes[k].pose.yaw_rad}.rotation();
+    if (recall) lists[k] = keyframes[k].index->neighbourLists();
+  }
   const float radius = static_cast<float>(radius_m);
   const double cos_gate = std::cos(params.normal_gate_deg * M_PI / 180.0);
   const Eigen::Matrix2d R = Se2{0, 0, x(2)}.rotation();
-  // Each keyframe's inverse rotation once per association, not once per query.
-  constexpr std::size_t kMaxCached = 32;
-  Eigen::Matrix2d keyframe_inverse[kMaxCached];
-  for (std::size_t k = 0; k < keyframes.size() && k < kMaxCached; ++k)
-    keyframe_inverse[k] = Se2{0, 0, -keyframes[k].pose.yaw_rad}.rotation();
   for (std::size_t i = 0; i < source.size(); ++i) {
     const Eigen::Vector2d mu_w = R * source[i].mean + x.head<2>();
     const Eigen::Vector2d n_w = R * source[i].normal;
@@ -94,7 +93,7 @@ void associate(const std::vector<SurfaceFeature>& source,
       float d2 = 0;
       bool found = false;
       AssociationMemory::Query* last = memory ? &memory->queries[i * num_keyframes + k] : nullptr;
-      if (recall && k < kMaxLists &&
+      if (recall && k < kMaxCached &&
           answerFromMemory(*last, lists[k], qx, qy, radius, found, j, d2)) {
         ++memory->remembered;
       } else {
