@@ -28,6 +28,7 @@ add_library(cfear_core
   datasets/mulran_sequence.cpp
   datasets/radiate_sequence.cpp
   datasets/input_spec.cpp
+  features/azimuth_peaks.cpp
   features/k_strongest.cpp
   features/motion_compensation.cpp
   features/hash_grid.cpp
@@ -50,6 +51,7 @@ add_library(cfear_core
   odometry/config_text.cpp
   odometry/cfear_matcher.cpp
   odometry/radar_odometry.cpp
+  odometry/scan_report.cpp
   odometry/lockstep.cpp
   odometry/run_results.cpp
   eval/relative_poses.cpp

@@ -13,12 +13,16 @@
 
 namespace cfear::test {
 
-// One scan's k-strongest points and surface points, as a matcher is handed them.
+// One scan's k-strongest points and surface points, as a matcher is handed them, and its
+// azimuth peaks when a test gives them (the odometry does for CfearMatcher's slide).
 struct ScanData {
   RadarPoints points;
   std::vector<SurfaceFeature> features;
   std::int64_t timestamp_us = 0;
-  MatcherScan view() const { return {points, features, timestamp_us}; }
+  RadarPoints peaks;
+  MatcherScan view() const {
+    return {points, features, timestamp_us, peaks.empty() ? nullptr : &peaks};
+  }
 };
 
 struct OxfordScans {

@@ -129,6 +129,7 @@ void printSummary(const std::string& name, const cfear::OdometryConfig& config,
       "keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s, peak memory "
       "%.0f MB\n",
       keyframes, fallbacks, degenerate, wall_s, usage.ru_maxrss / 1024.0);
+  std::printf("confidence: %s\n", cfear::confidenceSummary(run.reports).c_str());
 }
 
 int run(int argc, char** argv) {

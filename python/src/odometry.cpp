@@ -108,11 +108,16 @@ void bindOdometry(py::module_& m) {
           "why the registration stopped, as scans.csv names it")
       .def_readonly("fallback", &ScanReport::fallback, "the registration was rejected: guess used")
       .def_readonly("keyframe", &ScanReport::keyframe, "this scan became a keyframe")
+      .def_readonly("confidence", &ScanReport::confidence,
+                    "how far the motion from the previous scan can be trusted, 0..1 (below "
+                    "0.5: low; scans.csv's confidence column)")
+      .def_property_readonly("low_confidence", &ScanReport::lowConfidence, "confidence below 0.5")
       .def("__repr__", [](const ScanReport& r) {
         return "<cfear.ScanReport t=" + std::to_string(r.timestamp_us) +
                " x=" + std::to_string(r.pose.x_m) + " y=" + std::to_string(r.pose.y_m) +
                " yaw=" + std::to_string(r.pose.yaw_rad) + " " + stopReasonName(r.reason) +
-               (r.fallback ? " fallback" : "") + (r.keyframe ? " keyframe" : "") + ">";
+               (r.fallback ? " fallback" : "") + (r.keyframe ? " keyframe" : "") +
+               (r.lowConfidence() ? " low-confidence" : "") + ">";
       });
 
   py::class_<Odometry>(m, "RadarOdometry",

@@ -28,20 +28,21 @@ const char* const kColumns[] = {"timestamp_us",
                                 "correspondences",
                                 "stop_reason",
                                 "fallback",
-                                "keyframe"};
+                                "keyframe",
+                                "confidence"};
 
 }  // namespace
 
 std::string scanReportCsvRow(const ScanReport& r) {
   const char* format =
-      "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n";
+      "%lld,%.6f,%.6f,%.8f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d,%.3f\n";
   const auto print = [&](char* buffer, std::size_t size) {
     return std::snprintf(buffer, size, format, static_cast<long long>(r.timestamp_us), r.pose.x_m,
                          r.pose.y_m, r.pose.yaw_rad, r.points, r.features, r.filter_ms,
                          r.compensation_ms, r.features_ms, r.registration_ms, r.keyframe_ms,
                          r.process_ms, r.decode_ms, r.outer_iterations, r.inner_iterations,
                          r.correspondences, stopReasonName(r.reason).c_str(), r.fallback ? 1 : 0,
-                         r.keyframe ? 1 : 0);
+                         r.keyframe ? 1 : 0, r.confidence);
   };
   std::string row(static_cast<std::size_t>(print(nullptr, 0)) + 1, '\0');
   print(row.data(), row.size());
@@ -72,10 +73,11 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
   std::map<std::string, std::size_t> column;
   const auto header = detail::splitFields(lines[0], ',');
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
-  // Files written before keyframe_ms, process_ms and decode_ms existed are still read (those
-  // times are then 0).
+  // Files written before keyframe_ms, process_ms, decode_ms and confidence existed are still
+  // read (those times are then 0, the confidence 1).
   const auto optional = [](const std::string& name) {
-    return name == "keyframe_ms" || name == "process_ms" || name == "decode_ms";
+    return name == "keyframe_ms" || name == "process_ms" || name == "decode_ms" ||
+           name == "confidence";
   };
   for (const char* name : kColumns)
     if (!column.count(name) && !optional(name))
@@ -130,6 +132,11 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
     }
     r.fallback = count("fallback") != 0;
     r.keyframe = count("keyframe") != 0;
+    if (column.count("confidence")) {
+      r.confidence = number("confidence");
+      if (!(r.confidence >= 0 && r.confidence <= 1))
+        detail::failAt(path, n, "confidence " + f[column["confidence"]] + " is outside [0, 1]");
+    }
     reports.push_back(r);
   }
   return reports;

@@ -1,16 +1,27 @@
 #include "cfear/odometry/cfear_matcher.h"
 
+#include <algorithm>
+
 namespace cfear {
 
 void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
   if (params_.slide_along_points) {
-    // Room for a quarter more than now when it must grow, so that the copy stops allocating
+    const RadarPoints& points = scan.peaks ? *scan.peaks : scan.points;
+    const std::size_t ring = static_cast<std::size_t>(params_.slide_keyframes);
+    if (slide_keyframes_.size() < ring) {
+      slide_keyframes_.emplace_back();
+      newest_slide_ = slide_keyframes_.size() - 1;
+    } else {
+      newest_slide_ = (newest_slide_ + 1) % ring;  // the oldest's buffers
+    }
+    SlideKeyframe& newest = slide_keyframes_[newest_slide_];
+    // Room for a quarter more than now when it must grow, so that the copies stop allocating
     // once warm (tests/odometry/test_no_allocation.cpp).
-    if (newest_points_.capacity() < scan.points.size())
-      newest_points_.reserve(scan.points.size() + scan.points.size() / 4);
-    newest_points_.assign(scan.points.begin(), scan.points.end());
-    newest_pose_ = pose;
-    occupancy_stale_ = true;
+    if (newest.points.capacity() < points.size())
+      newest.points.reserve(points.size() + points.size() / 4);
+    newest.points.assign(points.begin(), points.end());
+    newest.pose = pose;
+    newest.drawn = false;
   }
   if (spare_) {
     spare_->rebuild(scan.features, pose, params_);
@@ -26,11 +37,21 @@ void CfearMatcher::removeOldestKeyframe() {
   keyframes_.pop_front();
 }
 
+double weakConfidence(bool weak, const SlideResult& slide) {
+  if (!weak) return 1.0;
+  // Along the weak direction the scan holds either the slide's peak or nothing: a slide is as
+  // trustworthy as its peak is clear (measured on the simulated highway and motorway: the
+  // wrong slides had prominences of 0.15-0.18, the median of all 0.36).
+  if (slide.found) return std::min(1.0, slide.prominence / kTrustedSlideProminence);
+  return kGuessedConfidence;
+}
+
 MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
   MatchResult out;
   out.pose = guess;
   result_ = RegistrationResult();
   result_.pose = guess;
+  slide_result_ = SlideResult();
   views_.clear();
   std::size_t target_features = 0;
   for (const auto& kf : keyframes_) {
@@ -40,27 +61,36 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
   if (scan.features.empty() || target_features == 0) {
     result_.reason = StopReason::kInvalidInput;
   } else {
-    result_ = registerToKeyframes(scan.features, views_, guess, params_, scratch_);
+    result_ = registerToKeyframes(scan.features, views_, guess, params_, scratch_, callback_);
     if (result_.converged) out.pose = result_.pose;
     const bool degenerate = result_.reason == StopReason::kDegenerate;
     const bool weak =
         degenerate || (result_.converged && result_.normal_spread < params_.slide_max_spread);
-    if (weak && params_.slide_along_points && !newest_points_.empty()) {
-      // Against the newest keyframe only: summing the oldest in too (static structure agrees
-      // on both, traffic does not) blurred the peaks on the simulated highway.
-      if (occupancy_stale_) newest_occupancy_.build(newest_points_, slide_);
-      occupancy_stale_ = false;
-      slide_targets_.assign(1, {&newest_occupancy_, newest_pose_});
+    out.weak = weak;
+    if (weak && params_.slide_along_points && !slide_keyframes_.empty()) {
+      // Newest first: the newest decides which points are informative.
+      slide_targets_.clear();
+      const std::size_t n = slide_keyframes_.size();
+      for (std::size_t age = 0; age < n; ++age) {
+        SlideKeyframe& kf = slide_keyframes_[(newest_slide_ + n - age) % n];
+        if (!kf.drawn) kf.field.build(kf.points, slide_);
+        kf.drawn = true;
+        slide_targets_.push_back({&kf.field, kf.pose});
+      }
       const Se2 start = degenerate ? result_.constrained_pose : result_.pose;
-      const SlideResult slid =
-          slideAlong(scan.points, slide_targets_, start, result_.weak_direction, slide_);
-      if (slid.found) {
-        const Eigen::Vector2d t = start.translation() + slid.shift_m * result_.weak_direction;
+      const RadarPoints& points = scan.peaks ? *scan.peaks : scan.points;
+      slide_result_ =
+          slideAlong(points, slide_targets_, start, result_.weak_direction, slide_, slide_scratch_);
+      if (slide_result_.found) {
+        const Eigen::Vector2d t =
+            start.translation() + slide_result_.shift_m * result_.weak_direction;
         result_.pose = {t.x(), t.y(), start.yaw_rad};
         result_.converged = true;
         out.pose = result_.pose;
       }
     }
+    out.guessed_along = degenerate && !slide_result_.found;
+    out.confidence = weakConfidence(weak, slide_result_);
   }
   out.converged = result_.converged;
   out.reason = result_.reason;

@@ -1,9 +1,11 @@
 #include "cfear/odometry/radar_odometry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "cfear/error.h"
+#include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
 #include "cfear/odometry/config_text.h"
@@ -49,12 +51,22 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   auto t0 = Clock::now();
   kStrongestPoints(scan, config_.filter, points_, filter_scratch_);
   report.points = static_cast<int>(points_.size());
+  const bool peaks = matcher_->usesPeaks() && config_.slide_points.peaks_per_azimuth > 0;
+  if (peaks) {
+    AzimuthPeakParams params = config_.slide_points;
+    params.z_min = config_.filter.z_min;
+    params.min_distance_m = config_.filter.min_distance_m;
+    azimuthPeaks(scan, params, peaks_, peak_scratch_);
+  }
   report.filter_ms = msSince(t0);
 
   // Step 2: the previous motion, scaled to one sweep, undistorts the scan to mid-sweep.
   t0 = Clock::now();
-  if (config_.motion_compensation)
-    compensateMotion(points_, velocity_.scaled(scan.sweepDuration_s()), scan.sweepDuration_s());
+  if (config_.motion_compensation) {
+    const Se2 sweep_motion = velocity_.scaled(scan.sweepDuration_s());
+    compensateMotion(points_, sweep_motion, scan.sweepDuration_s());
+    if (peaks) compensateMotion(peaks_, sweep_motion, scan.sweepDuration_s());
+  }
   report.compensation_ms = msSince(t0);
 
   // Step 3: surface points, if the registration uses them.
@@ -63,7 +75,7 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   if (matcher_->usesSurfacePoints()) extractor_.extract(points_, config_.features, features_);
   report.features = static_cast<int>(features_.size());
   report.features_ms = msSince(t0);
-  const MatcherScan current{points_, features_, scan.timestamp_us};
+  const MatcherScan current{points_, features_, scan.timestamp_us, peaks ? &peaks_ : nullptr};
 
   if (trajectory_.empty()) {  // the first scan is a keyframe at identity
     report.pose = Se2::identity();
@@ -81,7 +93,10 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   // Steps 4-5: registration from the constant-velocity guess, and a plausibility check
   // that works.
   const Se2 previous = last_pose_;
-  const Se2 guess = previous * velocity_.scaled(dt);
+  // After a weakly constrained scan the last step may hold that scan's error along the weak
+  // direction; the mean of the last steps the scene fixed is the steadier speed then.
+  const Se2 guess =
+      previous * (last_weak_ && evidenced_.count() > 0 ? evidenced_.mean() : velocity_).scaled(dt);
   report.guess = guess;
   t0 = Clock::now();
   const MatchResult r = matcher_->match(current, guess);
@@ -108,9 +123,14 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
     if (r.constrained_pose) pose = *r.constrained_pose;
   }
   report.pose = pose;
+  const double own_confidence = report.fallback ? 0.0 : r.confidence;
+  report.confidence = std::min(own_confidence, last_confidence_);
+  last_confidence_ = own_confidence;
   const Se2 step = between(previous, pose);
   velocity_ = step.scaled(1.0 / dt);
   last_speed_mps_ = std::hypot(step.x_m, step.y_m) / dt;
+  last_weak_ = r.weak;
+  if (!report.fallback && !r.guessed_along) evidenced_.add(velocity_);
   trajectory_.push_back({scan.timestamp_us, pose.matrix()});
   last_pose_ = pose;
 

@@ -1,7 +1,10 @@
-// slideAlong (slide_along.h) on a synthetic guard-rail road whose answer is known: a rail
-// sampled every 10 cm, posts every 4 m behind it and a few blobs of clutter, seen from a
-// keyframe and from the scan 2.3 m further on. From a start 0.8 m off along the road it must
-// find the shift back to the truth; with the rail alone nothing fixes it and it must say so.
+// slideAlong (slide_along.h) on synthetic roads whose answer is known: a rail sampled every
+// 10 cm, posts every 4 m behind it and a few blobs of clutter, seen from a keyframe and from
+// the scan 2.3 m further on. From a start 0.8 m off along the road it must find the shift back
+// to the truth; with the rail alone nothing fixes it and it must say so, also when the rail is
+// sampled as a radar samples it (at its azimuths, so that its points sit at places fixed to
+// the sensor); and a car that drives along with the sensor must not win over static structure
+// when the keyframes are of different ages.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +33,8 @@ struct Road {
 // The keyframe 10 m along the road, the scan at 12.3 m: the truth the slide must find.
 const Se2 kKeyframePose{10, 0, 0}, kTruth{12.3, 0, 0};
 
-cfear::PointOccupancy keyframeBitmap(const Road& road, const cfear::SlideParams& params) {
-  cfear::PointOccupancy keyframe;
+cfear::PointField keyframeBitmap(const Road& road, const cfear::SlideParams& params) {
+  cfear::PointField keyframe;
   keyframe.build(road.seenFrom(kKeyframePose), params);
   return keyframe;
 }
@@ -54,7 +57,7 @@ Road guardRailRoad(bool posts_and_clutter) {
 TEST(SlideAlong, FindsTheShiftAlongAGuardRailRoadFromPostsAndClutter) {
   const Road road = guardRailRoad(true);
   const cfear::SlideParams params;
-  const cfear::PointOccupancy keyframe = keyframeBitmap(road, params);
+  const cfear::PointField keyframe = keyframeBitmap(road, params);
   const Se2 truth = kTruth;
   for (const double error_m : {0.8, -1.1, 0.0}) {
     const Se2 start{truth.x_m + error_m, truth.y_m, truth.yaw_rad};
@@ -64,16 +67,17 @@ TEST(SlideAlong, FindsTheShiftAlongAGuardRailRoadFromPostsAndClutter) {
     ASSERT_TRUE(r.found) << error_m;
     EXPECT_NEAR(r.shift_m, -error_m, 0.06) << error_m;  // one step of 5 cm, and rounding
     EXPECT_GT(r.prominence, params.min_prominence);
-    // The rail's ~1,600 points land at every shift: left out, only posts and clutter scored.
-    EXPECT_LT(r.informative, 400);
-    EXPECT_GT(r.informative, 50);
+    // The rail's ~1,000 points within reach lie on a line along the road: left out, only the
+    // clutter is scored (the posts stand 0.2 m behind the rail, in the band beside it).
+    EXPECT_LT(r.informative, 100);
+    EXPECT_GT(r.informative, 20);
   }
 }
 
 TEST(SlideAlong, ARailAloneFixesNothing) {
   const Road road = guardRailRoad(false);
   const cfear::SlideParams params;
-  const cfear::PointOccupancy keyframe = keyframeBitmap(road, params);
+  const cfear::PointField keyframe = keyframeBitmap(road, params);
   const Se2 truth = kTruth;
   const cfear::SlideResult r =
       cfear::slideAlong(road.seenFrom(truth), {{&keyframe, kKeyframePose}},
@@ -90,12 +94,12 @@ TEST(SlideAlong, ARailAloneFixesNothing) {
 
 TEST(SlideAlong, NothingToScoreFindsNothing) {
   const cfear::SlideParams params;
-  cfear::PointOccupancy never_built;
+  cfear::PointField never_built;
   const RadarPoints points = guardRailRoad(true).seenFrom(Se2{});
   EXPECT_FALSE(
       cfear::slideAlong(points, {{&never_built, Se2{}}}, Se2{}, Eigen::Vector2d::UnitX(), params)
           .found);
-  cfear::PointOccupancy keyframe;
+  cfear::PointField keyframe;
   keyframe.build(points, params);
   EXPECT_FALSE(
       cfear::slideAlong({}, {{&keyframe, Se2{}}}, Se2{}, Eigen::Vector2d::UnitX(), params).found);
@@ -105,6 +109,74 @@ TEST(SlideAlong, NothingToScoreFindsNothing) {
   EXPECT_FALSE(
       cfear::slideAlong(nan_points, {{&keyframe, Se2{}}}, Se2{}, Eigen::Vector2d::UnitX(), params)
           .found);
+}
+
+// A straight barrier 8 m to the right as a radar at `pose` samples it: one point where each of
+// 400 azimuths meets it, out to 60 m. Far along the road the points are metres apart, at
+// places that move with the sensor.
+RadarPoints barrierAsSampled(const Se2& pose) {
+  RadarPoints out;
+  for (int a = 0; a < 400; ++a) {
+    const double theta = 2 * M_PI * (a + 0.5) / 400;
+    const double s = std::sin(theta);
+    if (s > -1e-3) continue;  // the barrier is on the right (y < 0)
+    const double range = (-8.0 - pose.y_m) / s;
+    if (range > 60) continue;
+    out.push_back(
+        {static_cast<float>(range * std::cos(theta)), static_cast<float>(range * s), 100.0f, 0.0f});
+  }
+  return out;
+}
+
+TEST(SlideAlong, ABarrierSampledAtTheRadarsAzimuthsDoesNotHoldTheEstimateBack) {
+  // The estimate is stuck at the keyframe (the scan thinks it has not moved) while the car is
+  // 27 m further on: the barrier's points land on the keyframe's at no shift, because both
+  // were sampled at the same azimuths. They are on a line along the road and must not count.
+  const cfear::SlideParams params;
+  cfear::PointField keyframe;
+  keyframe.build(barrierAsSampled(kKeyframePose), params);
+  const Se2 stuck{kKeyframePose.x_m + 0.3, 0, 0};
+  const cfear::SlideResult r =
+      cfear::slideAlong(barrierAsSampled(Se2{37, 0, 0}), {{&keyframe, kKeyframePose}}, stuck,
+                        Eigen::Vector2d::UnitX(), params);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.informative, 0);
+}
+
+TEST(SlideAlong, StaticStructureWinsOverACarDrivingAlongWithTheSensor) {
+  // Trees beside the road, and a car 3.65 m to the left that keeps pace with the sensor (the
+  // same place in the sensor's frame in every scan): against one keyframe the car says "no
+  // shift", the trees say the truth. Three keyframes taken 3 m apart: the trees agree on all
+  // three, the car on each at another shift.
+  Road trees;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> along(-60, 60), across(12, 35);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector2d c(along(rng), (i % 2 ? 1 : -1) * across(rng));
+    for (const double d : {-0.2, -0.1, 0.0, 0.1, 0.2})
+      trees.world.push_back(c + Eigen::Vector2d(0, d));
+  }
+  const auto withCar = [](RadarPoints points) {
+    for (double x = -2.2; x <= 2.2; x += 0.05)
+      for (const double y : {2.75, 4.55})
+        points.push_back({static_cast<float>(x), static_cast<float>(y), 120.0f, 0.0f});
+    return points;
+  };
+  const cfear::SlideParams params;
+  const Se2 poses[3] = {{10, 0, 0}, {7, 0, 0}, {4, 0, 0}};  // newest first
+  cfear::PointField fields[3];
+  std::vector<cfear::SlideTarget> targets;
+  for (int k = 0; k < 3; ++k) {
+    fields[k].build(withCar(trees.seenFrom(poses[k])), params);
+    targets.push_back({&fields[k], poses[k]});
+  }
+  const Se2 truth{11.0, 0, 0};
+  const Se2 start{truth.x_m - 0.9, 0, 0};  // the guess 0.9 m short: the car says "stay"
+  const RadarPoints scan = withCar(trees.seenFrom(truth));
+  const cfear::SlideResult r =
+      cfear::slideAlong(scan, targets, start, Eigen::Vector2d::UnitX(), params);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.shift_m, 0.9, 0.06);
 }
 
 }  // namespace

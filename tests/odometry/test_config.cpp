@@ -56,7 +56,7 @@ TEST(OdometryConfig, TextRoundTripIsExact) {
         "max_inner_iterations = 20", "min_outer_iterations = 2", "max_keyframes = 3", "z_min = 70",
         "slide_along_points = true", "slide_min_prominence = 0.15"})
     EXPECT_NE(text.find(std::string(key) + "\n"), std::string::npos) << key << " in\n" << text;
-  EXPECT_EQ(cfear::configKeys().size(), 37u);  // every member of OdometryConfig and its parts
+  EXPECT_EQ(cfear::configKeys().size(), 42u);  // every member of OdometryConfig and its parts
 }
 
 // Layers apply in order and each changes only the keys it names; a deprecated key still

@@ -13,6 +13,7 @@
 
 #include "cfear/baselines/pcl_baseline_matcher.h"
 #include "cfear/error.h"
+#include "cfear/features/azimuth_peaks.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/sim/simulated_sequence.h"
@@ -150,7 +151,7 @@ TEST(PclBaselines, TheOdometryPipelineRunsWithAPclMatcher) {
 // On the simulated highway CFEAR's 3 m grid cells merge posts and rail, and one scan
 // registered to the one before from the true motion snaps towards a multiple of 3 m where ICP
 // on the filtered points does not. Scan 21 is weakly constrained (the matched normals'
-// spread below slide_max_spread): the k-strongest points slide it back to the truth
+// spread below slide_max_spread): its azimuth peaks slide it back to the truth
 // (slide_along.h), and without the slide it still snaps. Scan 401 is constrained enough not
 // to be slid and still snaps pairwise (3.36 m to 3.00 m); against the odometry's ten
 // keyframes the highway no longer drifts (test_odometry.cpp, SimulatedDrive.Highway*).
@@ -166,6 +167,11 @@ TEST(PclBaselines, OnTheSimulatedHighwayThePointsUndoCfearsSnapToItsGrid) {
     cfear::kStrongestPoints(scan, config.filter, d.points);
     d.features = cfear::gridSurfaceFeatures(d.points, config.features);
     d.timestamp_us = scan.timestamp_us;
+    cfear::AzimuthPeakScratch scratch;  // the points the odometry slides, as it extracts them
+    cfear::AzimuthPeakParams peaks = config.slide_points;
+    peaks.z_min = config.filter.z_min;
+    peaks.min_distance_m = config.filter.min_distance_m;
+    cfear::azimuthPeaks(scan, peaks, d.peaks, scratch);
     return d;
   };
   const auto& gt = *sim.groundTruth();

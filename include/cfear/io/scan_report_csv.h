@@ -3,9 +3,10 @@
 // one row per scan
 //   timestamp_us, x_m, y_m, yaw_rad, points, features, filter_ms, compensation_ms,
 //   features_ms, registration_ms, keyframe_ms, process_ms, decode_ms, outer_iterations,
-//   inner_iterations, correspondences, stop_reason, fallback, keyframe
+//   inner_iterations, correspondences, stop_reason, fallback, keyframe, confidence
 // (the times as ScanReport defines them, so that every figure of the run's timing can be
-// recomputed from the file; files without the three newer time columns are still read)
+// recomputed from the file; files without the three newer time columns or the confidence
+// are still read)
 // The writer writes the file in place, inside a staged results folder (staged_folder.h: the
 // folder, not the file, appears when complete), and flushes and checks every row, so a long
 // run can be followed with tail -f and a full disk stops the run at the row it hit. The reader

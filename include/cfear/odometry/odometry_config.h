@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cfear/datasets/scan_sequence.h"
+#include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/surface_feature.h"
 #include "cfear/registration/registration_params.h"
@@ -14,6 +15,9 @@ namespace cfear {
 struct OdometryConfig {
   std::string preset = "cfear-ctf-s10";
   KStrongestParams filter;  // k, z_min, min_distance
+  // The points a weakly constrained scan slides along (slide_along.h): each azimuth's
+  // strongest peaks (0 peaks per azimuth: the k-strongest points instead)
+  AzimuthPeakParams slide_points;
   bool motion_compensation = true;
   SurfaceFeatureParams features;     // grid r, min points, intensity weights
   RegistrationParams registration;   // cost, loss, schedule, regularization

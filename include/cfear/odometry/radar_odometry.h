@@ -6,9 +6,11 @@
 // timestamp (mid-sweep). The registration step is a ScanMatcher (scan_matcher.h): CFEAR's by
 // default, or any other, such as the PCL baselines that cfear_compare runs through this very
 // pipeline.
+#include <array>
 #include <functional>
 #include <memory>
 
+#include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/grid_features.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/radar_point.h"
@@ -58,6 +60,8 @@ class RadarOdometry {
   GridFeatureExtractor extractor_;
   RadarPoints points_;
   KStrongestScratch filter_scratch_;  // the filter's buffers, kept between scans
+  RadarPoints peaks_;                 // each azimuth's peaks, when the matcher uses them
+  AzimuthPeakScratch peak_scratch_;
   std::vector<SurfaceFeature> features_;
   Trajectory trajectory_;
   std::vector<SurfaceFeature> keyframe_map_, new_keyframe_;
@@ -66,6 +70,33 @@ class RadarOdometry {
   Se2 last_pose_, last_keyframe_;
   Se2 velocity_;  // motion per second in the sensor frame, from the last two poses
   double last_speed_mps_ = 0;
+  // The velocities of the last scans whose pose the scene fixed (not a fallback, nothing
+  // taken from the guess), for the guess after a weakly constrained scan.
+  class RecentVelocities {
+   public:
+    void add(const Se2& v) {
+      v_[next_] = v;
+      next_ = (next_ + 1) % v_.size();
+      count_ = std::min(count_ + 1, v_.size());
+    }
+    std::size_t count() const { return count_; }
+    Se2 mean() const {
+      Se2 m{0, 0, 0};
+      for (std::size_t i = 0; i < count_; ++i) {
+        m.x_m += v_[i].x_m / count_;
+        m.y_m += v_[i].y_m / count_;
+        m.yaw_rad += v_[i].yaw_rad / count_;
+      }
+      return m;
+    }
+
+   private:
+    std::array<Se2, 4> v_{};
+    std::size_t next_ = 0, count_ = 0;
+  };
+  RecentVelocities evidenced_;
+  bool last_weak_ = false;        // the last scan's registration was weakly constrained
+  double last_confidence_ = 1.0;  // the last scan's own (ScanReport::confidence)
 };
 
 }  // namespace cfear

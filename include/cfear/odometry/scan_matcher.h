@@ -24,6 +24,9 @@ struct MatcherScan {
   const std::vector<SurfaceFeature>& features;  // their surface points (empty when the
                                                 // matcher does not use them)
   std::int64_t timestamp_us = 0;                // names the scan: a matcher may cache by it
+  // Each azimuth's strongest peaks (azimuth_peaks.h), motion-compensated like `points`; null
+  // when the matcher does not use them
+  const RadarPoints* peaks = nullptr;
 };
 
 struct MatchResult {
@@ -33,6 +36,16 @@ struct MatchResult {
   // Degenerate geometry (a tunnel): the estimate in the directions the scene constrains,
   // the guess along the other one. Only matchers that detect degeneracy set it.
   std::optional<Se2> constrained_pose;
+  // The estimate along an unconstrained direction is the guess's: nothing in the scan fixed
+  // it (a degenerate scan, or a weak one the points could not place).
+  bool guessed_along = false;
+  // The registration was weakly constrained in one direction (degenerate, or matched
+  // normals spread less than slide_max_spread).
+  bool weak = false;
+  // How well the scan itself fixed the pose, 0..1 (scan_report.h, ScanReport::confidence):
+  // 1 when the registration constrained every direction; matchers that do not judge it give
+  // 1 when converged.
+  double confidence = 1.0;
   int outer_iterations = 0, inner_iterations = 0;
   // The pairs used; the PCL matchers give the number of source points registered instead,
   // since pcl::Registration does not expose its correspondences.
@@ -49,6 +62,8 @@ class ScanMatcher {
   // Whether match() and addKeyframe() read MatcherScan::features (the odometry skips the
   // surface-point step otherwise).
   virtual bool usesSurfacePoints() const = 0;
+  // Whether match() and addKeyframe() read MatcherScan::peaks.
+  virtual bool usesPeaks() const { return false; }
   // `pose` is T_world_keyframe, fixed from then on.
   virtual void addKeyframe(const MatcherScan& scan, const Se2& pose) = 0;
   virtual void removeOldestKeyframe() = 0;

@@ -1,6 +1,8 @@
 #pragma once
 // What the odometry reports for every scan (one row of scans.csv, io/scan_report_csv.h).
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "cfear/pose.h"
 #include "cfear/registration/registration_params.h"
@@ -23,6 +25,14 @@ struct ScanReport {
   StopReason reason = StopReason::kNotRun;
   bool fallback = false;  // the registration was rejected and the guess used
   bool keyframe = false;  // this scan became a keyframe
+  // How far the motion from the previous scan can be trusted, 0..1: the smaller of this
+  // scan's and the previous scan's own confidence (a step corrects what the previous pose
+  // got wrong). A scan's own: 0 for a fallback, 1 for a registration that constrained every
+  // direction, for a weak one (a degenerate scene) the clarity of the peak that placed it
+  // along its weak direction, or 0.2 when nothing did (docs/method.md, "Confidence").
+  double confidence = 1.0;
+  bool lowConfidence() const { return confidence < kLowConfidence; }
+  static constexpr double kLowConfidence = 0.5;
   // The registration's covariance of (t_x, t_y, yaw) (m^2, m rad, rad^2); zero for the first
   // scan and from matchers without one. Not in scans.csv.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
@@ -31,5 +41,15 @@ struct ScanReport {
     return filter_ms + compensation_ms + features_ms + registration_ms + keyframe_ms;
   }
 };
+
+// The runs of low-confidence scans, in seconds from the first scan.
+struct TimeSpan {
+  double from_s = 0, to_s = 0;
+  std::size_t scans = 0;
+};
+std::vector<TimeSpan> lowConfidenceSpans(const std::vector<ScanReport>& reports);
+// "356 scans, 12 of them low confidence: 12.0-14.8 s, 301.0 s" (at most max_spans spans, then
+// how many more).
+std::string confidenceSummary(const std::vector<ScanReport>& reports, std::size_t max_spans = 8);
 
 }  // namespace cfear

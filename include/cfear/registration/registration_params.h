@@ -52,8 +52,11 @@ struct RegistrationParams {
   // in place of it. The defaults are the middle of the range that worked on the simulated
   // highway and motorway (README, "Beyond CFEAR").
   bool slide_along_points = true;
-  double slide_min_prominence = 0.3;  // SlideParams::min_prominence
-  double slide_max_spread = 0.1;
+  double slide_min_prominence = 0.1;  // SlideParams::min_prominence
+  double slide_min_gain = 0.03;       // SlideParams::min_gain_share
+  double slide_window_m = 1.5;        // SlideParams::window_m
+  double slide_max_spread = 0.2;
+  int slide_keyframes = 3;  // the newest keyframes the points are scored against
 };
 
 }  // namespace cfear

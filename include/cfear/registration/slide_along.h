@@ -1,19 +1,31 @@
 #pragma once
 // Beyond CFEAR's surface points, for degenerate scenes: when the matched normals leave one
-// direction unconstrained (degeneracy.h; a road between guard rails, where every surface
-// point is a piece of rail), the k-strongest points themselves often still fix it: rail posts,
-// signs, clutter and vegetation return as small blobs that the grid cells merge into the rail
-// or drop. slideAlong() moves the constrained estimate along the unconstrained direction to
-// where most of the scan's points land on the keyframe's points, searching a window around
-// the guess (no local minimum traps it; posts repeat every few metres, so the window is kept
-// narrower than half their period), and keeps yaw and the cross-track position as the surface
-// points fixed them.
+// direction unconstrained (degeneracy.h; a road between barriers, where every surface point
+// is a piece of barrier), the radar's point returns often still fix it: trees, fence posts,
+// bridge ends, signs and clutter beyond the barriers. slideAlong() moves the constrained
+// estimate along the unconstrained direction to where most of the scan's points land on the
+// recent keyframes' points, searching a window around the start (no local minimum traps it;
+// posts repeat every few metres, so the window is kept narrower than half their period), and
+// keeps yaw and the cross-track position as the surface points fixed them.
 //
-// The keyframe's points are a bitmap in its own frame, each point dilated to a disc of the
-// inlier radius (PointOccupancy): a score is then one lookup per point and shift. Points
-// that land on the keyframe at both ends of the window and in its middle lie on structure
-// extended along the direction (the rails themselves): they cannot tell shifts apart and
-// are left out before the search.
+// Each keyframe's points are a graded field in its own frame (PointField): a cell holds how
+// many of the rings around its nearest point contain it, so a point landing 0.1 m from a
+// keyframe point scores more than one landing 0.4 m off and the score is smooth in the shift.
+// A score is one lookup per point, shift and keyframe.
+//
+// Points on structure extended along the direction (the barriers themselves) cannot tell
+// shifts apart, and worse: a radar samples a barrier at its azimuths, so that far along the
+// road its points lie a metre or more apart at places fixed to the sensor, and they land on
+// the keyframe's best where the scan has not moved from the keyframe (measured on the
+// simulated motorway: a stuck estimate 27 m behind the truth slid to itself with prominence
+// 0.29). They are left out: the scan's points whose band across the direction (line_band_m
+// wide) holds points in at least min_line_cells of the cells of line_cell_m along it, and those
+// of the bands beside, and points that land on the newest keyframe at both ends of the
+// window and in its middle.
+//
+// Static structure lands at the same shift on every keyframe; a car beside the sensor lands
+// on each at another shift (it moved between them), so the score summed over keyframes of
+// different ages favours the static world.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -24,56 +36,77 @@
 namespace cfear {
 
 struct SlideParams {
-  double window_m = 1.5;  // shifts searched: [-window, window] around the start
-  double step_m = 0.05;   // between searched shifts
-  double inlier_m = 0.3;  // a point lands on the keyframe within this distance of one of its
-  double reach_m = 60.0;  // the keyframe's up to reach_m + keyframe_margin_m
-  double keyframe_margin_m = 10.0;  // points beyond this range (either scan) are not used
-  double cell_m = 0.1;              // the bitmap's resolution
-  std::size_t max_points = 2000;    // the scan's points used, evenly thinned
-  // The keyframe's points drawn, evenly thinned: half of an Oxford scan's 4,800 costs half
-  // and, measured on the simulated highway (seeds 7-9, both P2D presets), loses nothing
-  std::size_t max_keyframe_points = 2000;
-  int min_gain = 10;  // the best shift must land this many more points than the worst
-  // and this fraction more than any shift more than two inlier radii from it
-  double min_prominence = 0.3;
-  // and the gain must be this share of the informative points at least: the noise bins a
-  // featureless tunnel's scans hold give peaks too, but few of their points land on them
-  // (0.10-0.21 of them in the simulated tunnel, 0.22-0.36 on the highway: 0.25 gives up a
-  // quarter of the highway's slides, at no loss there, to keep the tunnel's heading)
-  double min_gain_share = 0.25;
+  double window_m = 1.5;     // shifts searched: [-window, window] around the start
+  double step_m = 0.05;      // between searched shifts
+  double ring_m = 0.15;      // the field's rings: a point scores 3, 2, 1 within 1, 2, 3 rings
+  double min_range_m = 5.0;  // the scan's points used lie within [min_range_m, reach_m]:
+  double reach_m = 50.0;     // nearer is mostly noise, farther too sparse to place
+  double keyframe_margin_m = 10.0;         // the keyframe's points up to reach_m + this are drawn
+  double cell_m = 0.1;                     // the field's resolution
+  std::size_t max_points = 2000;           // the scan's points used, evenly thinned
+  std::size_t max_keyframe_points = 4000;  // the keyframe's points drawn, evenly thinned
+  double line_band_m = 0.25;  // structure along the direction: bands this wide across it
+  double line_cell_m = 2.0;   // cut into cells this long along it
+  int min_line_cells = 6;     // a band with points in this many cells is a line
+  // The best shift must score this fraction more than any shift more than four rings from it
+  double min_prominence = 0.1;
+  // and more than the worst shift by this share of the most the informative points could
+  // score (3 per point and keyframe): a featureless tunnel's noise returns give peaks too,
+  // but few of their points land on them
+  double min_gain_share = 0.03;
 };
 
-// The keyframe's k-strongest points within reach, as a bitmap of cells within inlier_m of one.
-class PointOccupancy {
+// A keyframe's points within reach, as a field of 0..3 per cell: the number of rings
+// (ring_m, 2 ring_m, 3 ring_m) around the nearest point that contain the cell's centre.
+class PointField {
  public:
   void build(const RadarPoints& points, const SlideParams& params);
-  bool occupied(double x_m, double y_m) const {
+  int value(double x_m, double y_m) const {
     const double cx = (x_m + reach_m_) * inv_cell_, cy = (y_m + reach_m_) * inv_cell_;
-    if (!(cx >= 0 && cy >= 0 && cx < size_ && cy < size_)) return false;  // also NaN
-    const std::size_t i = static_cast<std::size_t>(cy) * size_ + static_cast<std::size_t>(cx);
-    return (bits_[i >> 6] >> (i & 63)) & 1u;
+    if (!(cx >= 0 && cy >= 0 && cx < size_ && cy < size_)) return 0;  // also NaN
+    return cells_[static_cast<std::size_t>(cy) * size_ + static_cast<std::size_t>(cx)];
   }
-  bool empty() const { return bits_.empty(); }
+  bool empty() const { return cells_.empty(); }
 
  private:
   double reach_m_ = 0, inv_cell_ = 1;
   std::size_t size_ = 0;  // cells per side
-  std::vector<std::uint64_t> bits_;
+  std::vector<std::uint8_t> cells_;
+  // The disc of cells painted around a point, each with its level, for `disc_ring_m_`.
+  struct Offset {
+    long dx, dy;
+    std::uint8_t level;
+  };
+  std::vector<Offset> disc_;
+  double disc_ring_m_ = 0, disc_cell_m_ = 0;
 };
 
 struct SlideResult {
   bool found = false;     // a shift that lands clearly more points than the others
   double shift_m = 0;     // along the direction, from the start
   int informative = 0;    // points that were scored (not on structure along the direction)
-  int gain = 0;           // points landed at the best shift minus at the worst
+  double gain = 0;        // (best - worst score) / the most the informative points could score
   double prominence = 0;  // (best - best of the shifts apart from it) / best
 };
 
-// A keyframe's points as slideAlong scores against them: the bitmap, and T_world_keyframe.
+// A keyframe's points as slideAlong scores against them: the field, and T_world_keyframe.
 struct SlideTarget {
-  const PointOccupancy* points;
+  const PointField* points;
   Se2 pose;
+};
+
+// The buffers of one slide, kept by a caller that slides scan after scan (CfearMatcher), so
+// that a weak scan allocates nothing once warm.
+struct SlideScratch {
+  struct Frame {
+    Eigen::Matrix2d R;
+    Eigen::Vector2d t, u;
+  };
+  std::vector<Frame> frames;
+  std::vector<Eigen::Vector2d> informative, moved;
+  std::vector<char> occupied;
+  std::vector<int> band_cells;
+  std::vector<long> score;
 };
 
 // `start` is T_world_scan (the constrained estimate), `direction` the unconstrained one (unit,
@@ -82,5 +115,8 @@ struct SlideTarget {
 SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTarget>& targets,
                        const Se2& start, const Eigen::Vector2d& direction,
                        const SlideParams& params);
+SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTarget>& targets,
+                       const Se2& start, const Eigen::Vector2d& direction,
+                       const SlideParams& params, SlideScratch& scratch);
 
 }  // namespace cfear

@@ -1,0 +1,47 @@
+#pragma once
+// Beyond CFEAR, for the weak direction of a degenerate scene (slide_along.h): the strongest
+// returns of each azimuth that stand out of their neighbourhood, one point per echo.
+//
+// The k-strongest filter keeps the k highest *bins*. A radar spreads one echo over a dozen
+// bins or more (the range response, and at grazing incidence the beam's footprint along a
+// wall), so on a road between barriers the 12 kept bins of almost every azimuth are one piece
+// of barrier: the trees, fences, bridge ends and posts beyond it, which are what fixes the
+// motion along the road, are never kept (measured on the simulated motorway: with the true
+// poses, the k-strongest points find the along-track shift between consecutive scans in 85 %
+// of the scans, one point per echo in 96-98 %; README, "Beyond CFEAR").
+//
+// A bin is a peak when its intensity is at least z_min and no bin within min_separation_m
+// before it is as strong and none within it after is stronger (so of equal neighbours the
+// nearest is the peak); the peaks_per_azimuth strongest peaks are kept, ties to the nearer.
+#include "cfear/features/k_strongest.h"
+#include "cfear/features/radar_point.h"
+#include "cfear/polar_scan.h"
+
+namespace cfear {
+
+struct AzimuthPeakParams {
+  int peaks_per_azimuth = 6;
+  double z_min = 60.0;            // raw 0..255 units, as the k-strongest filter's
+  double min_separation_m = 1.0;  // between two peaks of one azimuth
+  double min_distance_m = 2.5;    // bins closer than this are ignored (transmitter leakage)
+};
+
+// Throws cfear::Error (naming the parameter) for values outside their range.
+void validateAzimuthPeakParams(const AzimuthPeakParams& params);
+
+// The buffers of the extraction, kept by a caller that extracts scan after scan.
+struct AzimuthPeakScratch {
+  std::vector<int> candidates;  // bins >= z_min of one row, in range order
+  std::vector<int> window;      // a monotonic queue over them
+  std::vector<char> peak;       // by candidate
+  std::vector<int> bins;
+  TopKBins<std::uint8_t> top{0};
+};
+
+// The peaks as points (x = r cos(theta), y = r sin(theta) at the bin centre's range, the raw
+// intensity and the azimuth's time offset), azimuth by azimuth, nearest first; `points` is
+// overwritten, its capacity reused. The scan must be valid (validatePolarScan).
+void azimuthPeaks(const PolarScan& scan, const AzimuthPeakParams& params, RadarPoints& points,
+                  AzimuthPeakScratch& scratch);
+
+}  // namespace cfear
