@@ -4,7 +4,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ChartsCore V
   RenderingCore RenderingOpenGL2 RenderingContextOpenGL2 RenderingFreeType RenderingAnnotation
   IOImage InteractionStyle)
 find_package(X11 REQUIRED)
-add_library(cfear_vtk x_display.cpp plots.cpp figures.cpp)
+add_library(cfear_vtk x_display.cpp vtk_png.cpp plots.cpp match_figure.cpp figures.cpp)
 add_library(cfear::vtk ALIAS cfear_vtk)
 set_target_properties(cfear_vtk PROPERTIES EXPORT_NAME vtk POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -34,25 +34,11 @@
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
+#include "vtk_png.h"
 
 namespace cfear::render {
 
 namespace {
-
-void savePng(vtkRenderWindow* window, const std::string& path) {
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  AtomicFile file(path);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.tempPath().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0) throw Error(path, "cannot write PNG");
-  file.commit();
-}
 
 vtkSmartPointer<vtkTable> table(
     const std::vector<std::pair<std::string, std::vector<double>>>& columns) {

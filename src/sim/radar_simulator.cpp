@@ -70,6 +70,31 @@ std::int64_t RadarSimulator::azimuthTime_us(std::size_t k, int azimuth) const {
   return first + std::llround(azimuth * period_us);
 }
 
+RadarSimulator::VehicleBox RadarSimulator::vehicleAt(const MovingVehicle& v,
+                                                     std::int64_t t_us) const {
+  const double t_s = 1e-6 * static_cast<double>(t_us - sensor_.start_time_us);
+  // Vehicles drive along the ego path at their own speed, around it when they reach its end.
+  double s = std::fmod(v.start_s + v.speed_mps * t_s, path_length_m_);
+  if (s < 0) s += path_length_m_;
+  const Se2 p = path_->at(s);
+  const Eigen::Vector2d tan(std::cos(p.yaw_rad), std::sin(p.yaw_rad)), nor(-tan.y(), tan.x());
+  return {Eigen::Vector2d(p.x_m, p.y_m) + v.lateral_offset_m * nor, 0.5 * v.length_m * tan,
+          0.5 * v.width_m * nor};
+}
+
+bool RadarSimulator::onVehicle(const Eigen::Vector2d& world_m, std::int64_t t_us,
+                               double margin_m) const {
+  for (const auto& v : vehicles_) {
+    const VehicleBox box = vehicleAt(v, t_us);
+    const Eigen::Vector2d d = world_m - box.centre;
+    const double along = std::abs(d.dot(box.half_length.normalized()));
+    const double across = std::abs(d.dot(box.half_width.normalized()));
+    if (along <= box.half_length.norm() + margin_m && across <= box.half_width.norm() + margin_m)
+      return true;
+  }
+  return false;
+}
+
 Se2 RadarSimulator::poseAt(std::int64_t t_us) const {
   return profile_.at(1e-6 * static_cast<double>(t_us - sensor_.start_time_us));
 }
@@ -118,16 +143,12 @@ PolarScan RadarSimulator::render(std::size_t k) const {
     const Eigen::Vector2d origin(pose.x_m, pose.y_m);
     dynamic.clear();
     if (path) {
-      const double t_s = 1e-6 * (t_us - sensor_.start_time_us);
       for (const auto& v : vehicles_) {
-        double s = std::fmod(v.start_s + v.speed_mps * t_s, path_length_m_);
-        if (s < 0) s += path_length_m_;
-        const Se2 p = path->at(s);
-        const Eigen::Vector2d tan(std::cos(p.yaw_rad), std::sin(p.yaw_rad)), nor(-tan.y(), tan.x());
-        const Eigen::Vector2d c = Eigen::Vector2d(p.x_m, p.y_m) + v.lateral_offset_m * nor;
+        const VehicleBox box = vehicleAt(v, t_us);
         // A motorway's traffic is mostly out of range; the rays need test only what is in.
-        if ((c - origin).norm() > max_range + v.length_m) continue;
-        const Eigen::Vector2d l = 0.5 * v.length_m * tan, w = 0.5 * v.width_m * nor;
+        if ((box.centre - origin).norm() > max_range + v.length_m) continue;
+        const Eigen::Vector2d l = box.half_length, w = box.half_width;
+        const Eigen::Vector2d c = box.centre;
         const Eigen::Vector2d q[4] = {c - l - w, c + l - w, c + l + w, c - l + w};
         for (int i = 0; i < 4; ++i)
           dynamic.push_back(

@@ -20,6 +20,19 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     profile_ = profileFromRouteFile(params.trajectory_file, params.radar.sweep_s, params.max_scans);
   }
   world_ = buildWorld(params.scene, profile_, params.seed);
+  if (!params.without.empty()) world_ = withoutMaterials(world_, params.without, true);
+  if (!(params.skip_s >= 0) || !std::isfinite(params.skip_s))
+    throw Error("", "the seconds skipped at the start must be a non-negative number");
+  if (params.skip_s > 0) {
+    std::vector<ProfileSample> samples;
+    for (const ProfileSample& p : profile_.samples())
+      if (p.t_s >= params.skip_s)
+        samples.push_back({p.t_s - params.skip_s, p.x_m, p.y_m, p.yaw_rad});
+    if (samples.size() < 2)
+      throw Error("", "the drive is shorter than the " + std::to_string(params.skip_s) +
+                          " s skipped at its start");
+    profile_ = MotionProfile(std::move(samples));
+  }
   simulator_ =
       std::make_unique<RadarSimulator>(world_, profile_, sensor, params.radar, params.seed);
   // One scan per sweep over the drive (the scan at t = 0 included).

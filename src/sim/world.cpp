@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "cfear/error.h"
@@ -163,6 +164,36 @@ void World::castRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, d
       hits.resize(i + 1);
       break;
     }
+}
+
+namespace {
+const char* const kMaterialNames[] = {
+    "facade",      "car",        "pole", "fence",   "vegetation",       "guard_rail",
+    "tunnel_wall", "tree_trunk", "sign", "clutter", "concrete_barrier", "rail_post"};
+}  // namespace
+
+MaterialId materialFromName(const std::string& name) {
+  for (std::size_t i = 0; i < std::size(kMaterialNames); ++i)
+    if (name == kMaterialNames[i]) return static_cast<MaterialId>(i);
+  throw Error("", "unknown material '" + name + "' (expected one of " + materialNames() + ")");
+}
+
+std::string materialName(MaterialId id) { return kMaterialNames[static_cast<int>(id)]; }
+
+const char* materialNames() {
+  return "facade, car, pole, fence, vegetation, guard_rail, tunnel_wall, tree_trunk, sign, "
+         "clutter, concrete_barrier, rail_post";
+}
+
+World withoutMaterials(const World& world, const std::vector<MaterialId>& removed,
+                       bool keep_traffic) {
+  World out;
+  for (const Reflector& r : world.reflectors())
+    if (std::find(removed.begin(), removed.end(), r.material) == removed.end()) out.add(r);
+  if (keep_traffic)
+    for (const MovingVehicle& v : world.traffic()) out.addTraffic(v);
+  out.buildIndex();
+  return out;
 }
 
 Scene sceneFromName(const std::string& name) {

@@ -253,4 +253,45 @@ TEST(MotorwayScene, TrafficAppearsInTheScans) {
     EXPECT_EQ((*a.groundTruth())[i].pose, (*b.groundTruth())[i].pose);
 }
 
+// The scene edits of cfear_diagnose: without a material every reflector of it is gone and
+// nothing else; a moving start begins at the speed the drive had then, and the simulator
+// says which returns lie on traffic.
+TEST(MotorwayScene, EditsTakeOutWhatTheyNameAndNothingElse) {
+  const SimulatedSequence full(motorwayDrive(600));
+  SimulationParams edited = motorwayDrive(600);
+  edited.without = {cfear::sim::MaterialId::kTreeTrunk, cfear::sim::MaterialId::kVegetation};
+  const SimulatedSequence bare(edited);
+  std::map<int, std::size_t> before, after;
+  for (const auto& r : full.world().reflectors()) ++before[static_cast<int>(r.material)];
+  for (const auto& r : bare.world().reflectors()) ++after[static_cast<int>(r.material)];
+  EXPECT_GT(before[static_cast<int>(cfear::sim::MaterialId::kTreeTrunk)], 50u);
+  EXPECT_EQ(after.count(static_cast<int>(cfear::sim::MaterialId::kTreeTrunk)), 0u);
+  EXPECT_EQ(after.count(static_cast<int>(cfear::sim::MaterialId::kVegetation)), 0u);
+  for (const auto& [material, count] : after) EXPECT_EQ(count, before[material]) << material;
+  EXPECT_EQ(bare.world().traffic().size(), full.world().traffic().size());
+  EXPECT_THROW(cfear::sim::materialFromName("lamp"), cfear::Error);
+  EXPECT_EQ(cfear::sim::materialFromName("rail_post"), cfear::sim::MaterialId::kRailPost);
+  EXPECT_EQ(cfear::sim::materialName(cfear::sim::MaterialId::kConcreteBarrier), "concrete_barrier");
+
+  SimulationParams moving = motorwayDrive(600);
+  moving.skip_s = 20;
+  const SimulatedSequence rolling(moving);
+  const auto& gt = *rolling.groundTruth();
+  const double first_step_m = (gt[1].pose.block<2, 1>(0, 3) - gt[0].pose.block<2, 1>(0, 3)).norm();
+  EXPECT_GT(first_step_m, 5.0);                 // over 20 m/s from the first scan on
+  EXPECT_EQ(rolling.size() + 80, full.size());  // 20 s fewer
+  moving.skip_s = -1;
+  EXPECT_THROW(SimulatedSequence{moving}, cfear::Error);
+
+  // Traffic boxes at the time of a scan: a few vehicles within 60 m, not the road.
+  std::size_t on = 0;
+  const std::int64_t t = full.simulator().scanTimestamp_us(10);
+  const cfear::Se2 pose = full.simulator().poseAt(t);
+  for (double x = -60; x <= 60; x += 0.5)
+    for (double y = -25; y <= 25; y += 0.5)
+      on += full.simulator().onVehicle(pose.translation() + Eigen::Vector2d(x, y), t, 0.0);
+  EXPECT_GT(on, 0u);
+  EXPECT_LT(on, 2000u);
+}
+
 }  // namespace

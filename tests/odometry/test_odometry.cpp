@@ -9,6 +9,7 @@
 
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/eval/pair_accuracy.h"
 #include "cfear/eval/trajectory_errors.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "cfear/sim/simulated_sequence.h"
@@ -80,30 +81,59 @@ TEST_F(RealOxfordPairs, NoWorseThanTheAuthorsCodeOnTheSameScans) {
   EXPECT_LE(s10.rpe_mean_deg, 0.106);
 }
 
-// A simulated drive through the default preset: its drift, fallbacks, and whether every pose
-// is finite; printed as the README quotes it.
+// On the real Oxford scans every registration constrains every direction: no scan is low
+// confidence (the bound: at most 1 %).
+TEST_F(RealOxfordPairs, NoScanIsLowConfidence) {
+  for (const char* preset : {"cfear-ctf-s10", "cfear-3-p2d"}) {
+    cfear::RadarOdometry odometry(cfear::presetConfig(preset));
+    for (const auto& scan : data_->scans)
+      EXPECT_FALSE(odometry.process(scan).lowConfidence()) << preset << " " << scan.name;
+  }
+}
+
+// A simulated drive through a preset: its drift, fallbacks, gross pairs (consecutive poses
+// off by more than 1 m or 2 degrees) and low-confidence scans, and whether every pose is
+// finite; printed as the README quotes it.
 struct Drive {
   cfear::DriftResult drift;
   std::size_t fallbacks = 0, scans = 0;
   bool finite = true;
+  std::vector<char> gross, low_confidence;
+  std::size_t grossFrom(std::size_t first) const {
+    std::size_t n = 0;
+    for (std::size_t i = first; i < gross.size(); ++i) n += gross[i] != 0;
+    return n;
+  }
 };
-Drive driveThrough(cfear::sim::Scene scene, double length_m, const char* what) {
-  cfear::sim::SimulationParams params;
-  params.scene = scene;
-  params.length_m = length_m;
+Drive driveThrough(const cfear::sim::SimulationParams& params, const cfear::OdometryConfig& config,
+                   const std::string& what) {
   const cfear::sim::SimulatedSequence sim(params);
-  cfear::RadarOdometry odometry(cfear::presetConfig("cfear-ctf-s10"));
+  cfear::RadarOdometry odometry(config);
   Drive d;
-  for (std::size_t i = 0; i < sim.size(); ++i)
-    d.fallbacks += odometry.process(sim.read(i)).fallback;
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const cfear::ScanReport r = odometry.process(sim.read(i));
+    d.fallbacks += r.fallback;
+    d.low_confidence.push_back(r.lowConfidence());
+  }
   d.scans = odometry.trajectory().size();
   for (const auto& p : odometry.trajectory()) d.finite = d.finite && p.pose.allFinite();
   d.drift = cfear::kittiDrift(*sim.groundTruth(), odometry.trajectory());
-  std::printf("simulated %s, cfear-ctf-s10: %.3f %% / %.3f deg/100m, %zu fallbacks of %zu scans\n",
-              what, d.drift.translation_percent, d.drift.rotation_deg_per_100m, d.fallbacks,
-              sim.size());
+  d.gross = cfear::grossPairs(odometry.trajectory(), *sim.groundTruth());
+  std::printf(
+      "simulated %s, %s: %.3f %% / %.3f deg/100m, %zu fallbacks, %zu gross pairs (%zu from scan "
+      "20) of %zu scans\n",
+      what.c_str(), config.preset.c_str(), d.drift.translation_percent,
+      d.drift.rotation_deg_per_100m, d.fallbacks, d.grossFrom(1), d.grossFrom(20), sim.size());
   EXPECT_EQ(d.scans, sim.size());
   return d;
+}
+Drive driveThrough(cfear::sim::Scene scene, double length_m, const std::string& what,
+                   std::uint32_t seed = 7, const std::string& preset = "cfear-ctf-s10") {
+  cfear::sim::SimulationParams params;
+  params.scene = scene;
+  params.length_m = length_m;
+  params.seed = seed;
+  return driveThrough(params, cfear::presetConfig(preset), what);
 }
 
 // Measured at commit: 0.318 % / 0.088 deg/100 m, no fallback.
@@ -115,26 +145,61 @@ TEST(SimulatedDrive, UrbanTwoKilometresDriftWithinBound) {
   EXPECT_EQ(d.fallbacks, 0u);
 }
 
-// The realistic motorway (traffic in both carriageways, 23-31 m/s) runs through the
-// odometry: every scan processed, a finite trajectory, and a drift far below what the highway
-// stress test gave before the slide along the points (29 % on 2 km).
-TEST(SimulatedDrive, MotorwayRunsThroughTheOdometry) {
-  const Drive d = driveThrough(cfear::sim::Scene::kMotorway, 800, "800 m motorway");
-  EXPECT_TRUE(d.finite);
-  ASSERT_FALSE(d.drift.segments.empty());
-  EXPECT_LT(d.drift.translation_percent, 1.4);  // measured 1.102 %, 37 fallbacks of 155
+// The realistic motorway (traffic in both carriageways, 23-31 m/s, from a standing start):
+// seeds 8 and 9 lost the motion before the slide along the azimuth peaks (115 % and 109 %
+// drift, the estimate standing still, then matching a car beside it as static). Now both
+// presets keep it, with no gross pair once the start has settled (README, "Motorway").
+TEST(SimulatedDrive, MotorwayKeepsTheMotion) {
+  struct Case {
+    std::uint32_t seed;
+    const char* preset;
+  };
+  for (const Case c :
+       {Case{8, "cfear-ctf-s10"}, Case{9, "cfear-ctf-s10"}, Case{9, "cfear-3-p2d"}}) {
+    const Drive d = driveThrough(cfear::sim::Scene::kMotorway, 2000,
+                                 "2 km motorway seed " + std::to_string(c.seed), c.seed, c.preset);
+    EXPECT_TRUE(d.finite);
+    ASSERT_FALSE(d.drift.segments.empty());
+    EXPECT_LT(d.drift.translation_percent, 1.5) << c.seed << " " << c.preset;  // 0.69-0.86 %
+    EXPECT_LT(d.drift.rotation_deg_per_100m, 0.3) << c.seed << " " << c.preset;
+    EXPECT_EQ(d.grossFrom(20), 0u) << c.seed << " " << c.preset;
+  }
+}
+
+// The per-scan confidence says when the estimate cannot be trusted: on a drive that loses the
+// motion (the motorway with CFEAR alone, no slide) it flags at least 90 % of the gross pairs;
+// on the urban drive, which never loses it, none of the scans (the bound is 1 %).
+TEST(SimulatedDrive, LowConfidenceFlagsTheGrossPairsAndNothingWhereAllIsWell) {
+  cfear::sim::SimulationParams motorway;
+  motorway.scene = cfear::sim::Scene::kMotorway;
+  motorway.length_m = 800;
+  motorway.seed = 9;
+  cfear::OdometryConfig cfear_alone = cfear::presetConfig("cfear-ctf-s10");
+  cfear_alone.registration.slide_along_points = false;
+  const Drive lost = driveThrough(motorway, cfear_alone, "800 m motorway seed 9, no slide");
+  const cfear::FlagDetection found = cfear::flagDetection(lost.low_confidence, lost.gross, 1);
+  std::printf("gross pairs %zu, flagged %zu; scans %zu, flagged %zu\n", found.gross,
+              found.gross_flagged, found.scans, found.flagged);
+  ASSERT_GT(found.gross, 50u);  // it does lose the motion
+  EXPECT_GE(found.gross_flagged, 0.9 * found.gross);
+
+  const Drive urban = driveThrough(cfear::sim::Scene::kUrban, 2000, "2 km urban");
+  const cfear::FlagDetection quiet = cfear::flagDetection(urban.low_confidence, urban.gross, 1);
+  EXPECT_EQ(quiet.gross, 0u);
+  EXPECT_LE(quiet.flagged, quiet.scans / 100);  // measured: none
 }
 
 // The highway stress test (guard rails with posts every 4 m, the city drive's turns and
 // stops): CFEAR's surface points lose the motion along the rails (28.8 % drift on 2 km, 447
-// scans falling back to the guess); with the weak direction taken from the k-strongest
-// points (slide_along.h, on by default) it drifts below the 1.5 %.
+// scans falling back to the guess); with the weak direction taken from the azimuth peaks
+// (slide_along.h, on by default) it drifts below the 1.5 %.
 TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
   const Drive d = driveThrough(cfear::sim::Scene::kHighway, 2000, "2 km highway");
   ASSERT_FALSE(d.drift.segments.empty());
-  EXPECT_LT(d.drift.translation_percent, 1.5);    // measured 0.62 %
-  EXPECT_LT(d.drift.rotation_deg_per_100m, 0.2);  // measured 0.124
-  EXPECT_LT(d.fallbacks, d.scans / 8);            // measured 68 of 893
+  EXPECT_LT(d.drift.translation_percent, 1.5);    // measured 0.50 %
+  EXPECT_LT(d.drift.rotation_deg_per_100m, 0.2);  // measured 0.119
+  EXPECT_LT(d.fallbacks, d.scans / 8);            // measured 3 of 893
+  EXPECT_EQ(d.grossFrom(20), 0u);
 }
 
 // A 400 m tunnel along x. Across it and in heading the estimate must hold (bounds 25 % above

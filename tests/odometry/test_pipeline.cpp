@@ -280,3 +280,59 @@ TEST(Pipeline, RejectsNonIncreasingTimestampsAndAMissingMatcher) {
 }
 
 }  // namespace
+
+namespace {
+
+// The confidence of each scan is the smaller of its own and the previous scan's (a step
+// corrects what the previous pose got wrong); a fallback's own is 0; the first scan's is 1.
+TEST(Pipeline, ConfidenceOfEachStepIsTheSmallerOfItsTwoScans) {
+  const double own[] = {1.0, 1.0, 0.3, 1.0, 1.0, 0.8, 0.6, 1.0};
+  const PipelineRun r = run(
+      [&](int call, const Se2& guess) {
+        if (call == 4) return failed();  // scan 4
+        cfear::MatchResult m = converged(guess * Se2{1.0, 0, 0});
+        m.confidence = own[call];
+        return m;
+      },
+      10, 8);
+  const double expected[] = {1.0, 1.0, 0.3, 0.3, 0.0, 0.0, 0.6, 0.6};
+  for (std::size_t i = 0; i < 8; ++i)
+    EXPECT_DOUBLE_EQ(r.reports[i].confidence, expected[i]) << "scan " << i;
+  EXPECT_TRUE(r.reports[4].fallback);
+  EXPECT_FALSE(r.reports[1].lowConfidence());
+  EXPECT_TRUE(r.reports[2].lowConfidence());  // below 0.5
+  EXPECT_FALSE(r.reports[6].lowConfidence());
+  const auto spans = cfear::lowConfidenceSpans(r.reports);
+  ASSERT_EQ(spans.size(), 1u);  // scans 2-5, 0.5-1.25 s after the first
+  EXPECT_EQ(spans[0].scans, 4u);
+  EXPECT_NEAR(spans[0].from_s, 0.5, 1e-9);
+  EXPECT_NEAR(spans[0].to_s, 1.25, 1e-9);
+  EXPECT_EQ(cfear::confidenceSummary(r.reports), "8 scans, 4 of them low confidence: 0.5-1.2 s");
+}
+
+// After a weakly constrained scan the guess moves on at the mean velocity of the last four
+// scans that were neither fallbacks nor placed along their weak direction by the guess (the
+// weak scan's own step among them, so its error along the weak direction counts a quarter);
+// after any other scan it is CFEAR's constant velocity.
+TEST(Pipeline, AfterAWeakScanTheGuessUsesTheMeanOfTheLastFourSteps) {
+  const double step_m[] = {0, 1.0, 1.2, 1.4, 1.6, 3.0, 1.5, 1.5};  // scan 5 weak
+  Se2 last;
+  const PipelineRun r = run(
+      [&](int call, const Se2&) {
+        last = last * Se2{step_m[call], 0, 0};
+        cfear::MatchResult m = converged(last);
+        m.weak = call == 5;
+        return m;
+      },
+      10, 8);
+  const auto& guesses = r.matcher->guesses;  // for scans 1..7
+  ASSERT_EQ(guesses.size(), 7u);
+  const auto guessed_step = [&](std::size_t scan) {
+    return guesses[scan - 1].x_m - r.reports[scan - 1].pose.x_m;
+  };
+  EXPECT_NEAR(guessed_step(5), 1.6, 1e-9);                          // after scan 4: its step
+  EXPECT_NEAR(guessed_step(6), (1.2 + 1.4 + 1.6 + 3.0) / 4, 1e-9);  // after the weak scan 5
+  EXPECT_NEAR(guessed_step(7), 1.5, 1e-9);                          // after scan 6: its step
+}
+
+}  // namespace

@@ -11,7 +11,7 @@
 namespace {
 
 const char* const kTools[] = {"cfear_convert",  "cfear_simulate", "cfear_realism", "cfear_eval",
-                              "cfear_odometry", "cfear_compare",  "cfear_study",
+                              "cfear_odometry", "cfear_compare",  "cfear_study",   "cfear_diagnose",
 #ifdef CFEAR_WITH_RENDER
                               "cfear_render"
 #endif

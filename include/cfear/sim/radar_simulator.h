@@ -46,8 +46,16 @@ class RadarSimulator {
   Se2 poseAt(std::int64_t t_us) const;
   const SensorPreset& sensor() const { return sensor_; }
   const RadarModel& model() const { return model_; }
+  // Whether a world point lies on a moving vehicle at t_us, or within margin_m of it (the
+  // range response spreads its echo): which of a scan's returns are traffic, for figures and
+  // diagnoses.
+  bool onVehicle(const Eigen::Vector2d& world_m, std::int64_t t_us, double margin_m) const;
 
  private:
+  struct VehicleBox {
+    Eigen::Vector2d centre, half_length, half_width;  // world frame
+  };
+  VehicleBox vehicleAt(const MovingVehicle& v, std::int64_t t_us) const;
   const World& world_;
   const MotionProfile& profile_;
   SensorPreset sensor_;

@@ -22,7 +22,11 @@ struct SimulationParams {
   std::string trajectory_file;
   std::string route_name;     // names the route in inputLabel; empty: named after its path
   std::size_t max_scans = 0;  // > 0 stops after this many scans
-  RadarModel radar;
+  RadarModel radar;           // radar.scene_traffic: the scene's traffic drives too
+  // Scene edits, for diagnoses: the scene without these materials, and a drive that starts
+  // skip_s seconds into the generated one (a moving start; the world is the full drive's).
+  std::vector<MaterialId> without;
+  double skip_s = 0;
 };
 
 class SimulatedSequence : public ScanSequence {

@@ -34,6 +34,12 @@ enum class MaterialId : std::uint8_t {
   kRailPost          // a guard rail's post, short and mostly behind the rail's beam
 };
 const Material& material(MaterialId id);
+// "facade", "car", "pole", "fence", "vegetation", "guard_rail", "tunnel_wall", "tree_trunk",
+// "sign", "clutter", "concrete_barrier", "rail_post": for scene edits; throws cfear::Error
+// for unknown names.
+MaterialId materialFromName(const std::string& name);
+std::string materialName(MaterialId id);
+const char* materialNames();
 
 struct Reflector {
   enum class Shape : std::uint8_t { kSegment, kCircle } shape;
@@ -95,6 +101,11 @@ const char* sceneNames();
 // radius 8-60 m, stops, up to 15 m/s) for most, straight for the corridor, and motorway
 // curves (radius 800-3000 m) at 23-31 m/s without stops for the motorway.
 DriveParams driveParamsFor(Scene scene, double length_m, std::uint32_t seed);
+
+// The world without the reflectors of the `removed` materials, and without its traffic unless
+// `keep_traffic`: what each part of a scene does to the odometry (cfear_diagnose).
+World withoutMaterials(const World& world, const std::vector<MaterialId>& removed,
+                       bool keep_traffic);
 
 // Builds the world around the drive: objects placed beside the path at the distances the
 // scene type has (facades 6-15 m in a city, guard rails at 6 m on a highway ...), never on
