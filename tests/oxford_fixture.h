@@ -21,7 +21,9 @@ struct ScanData {
   std::int64_t timestamp_us = 0;
   RadarPoints peaks;
   MatcherScan view() const {
-    return {points, features, timestamp_us, peaks.empty() ? nullptr : &peaks};
+    MatcherScan scan{points, features, timestamp_us, {}};
+    if (!peaks.empty()) scan.peaks = [this]() -> const RadarPoints& { return peaks; };
+    return scan;
   }
 };
 

@@ -1,6 +1,10 @@
 #include "cfear/features/azimuth_peaks.h"
 
+#include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "cfear/error.h"
 
@@ -19,32 +23,32 @@ void validateAzimuthPeakParams(const AzimuthPeakParams& params) {
 
 namespace {
 
-// Marks the candidates (bins in range order, values row[bin]) that are peaks: stronger than
-// every candidate up to `gap` bins before, at least as strong as every one up to `gap` after.
-// Each direction is one pass with a queue of candidates of decreasing value, so a saturated
-// row costs the same per bin as a sparse one.
-void markPeaks(const std::uint8_t* row, const std::vector<int>& c, int gap, std::vector<int>& queue,
-               std::vector<char>& peak) {
-  const std::size_t n = c.size();
-  peak.assign(n, 1);
-  // Forward: the strongest earlier candidate within gap must be weaker.
-  queue.clear();
-  std::size_t head = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    while (head < queue.size() && c[queue[head]] < c[i] - gap) ++head;
-    if (head < queue.size() && row[c[queue[head]]] >= row[c[i]]) peak[i] = 0;
-    while (queue.size() > head && row[c[queue.back()]] <= row[c[i]]) queue.pop_back();
-    queue.push_back(static_cast<int>(i));
+// Calls on_bin(bin) for each bin of [begin, end) whose intensity is at least z_min, in range
+// order. Most of a radar row is noise below z_min: whole blocks of 64 bins are skipped with one
+// compare.
+template <typename OnBin>
+void forBinsAtLeast(const std::uint8_t* row, int begin, int end, int z_min, OnBin on_bin) {
+  if (z_min > 255) return;
+  const auto need = static_cast<std::uint8_t>(std::max(z_min, 0));
+  int b = begin;
+#if defined(__SSE2__)
+  const __m128i thr = _mm_set1_epi8(static_cast<char>(need));
+  // v >= need  <=>  max(v, need) == v (unsigned bytes); mask bit i set for such bytes.
+  const auto atLeast = [&](__m128i v) {
+    return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, thr), v)));
+  };
+  for (; b + 64 <= end; b += 64) {
+    const auto* p = reinterpret_cast<const __m128i*>(row + b);
+    const __m128i v[4] = {_mm_loadu_si128(p), _mm_loadu_si128(p + 1), _mm_loadu_si128(p + 2),
+                          _mm_loadu_si128(p + 3)};
+    if (atLeast(_mm_max_epu8(_mm_max_epu8(v[0], v[1]), _mm_max_epu8(v[2], v[3]))) == 0) continue;
+    for (int q = 0; q < 4; ++q)
+      for (unsigned mask = atLeast(v[q]); mask; mask &= mask - 1)
+        on_bin(b + 16 * q + __builtin_ctz(mask));
   }
-  // Backward: the strongest later candidate within gap must not be stronger.
-  queue.clear();
-  head = 0;
-  for (std::size_t j = n; j-- > 0;) {
-    while (head < queue.size() && c[queue[head]] > c[j] + gap) ++head;
-    if (head < queue.size() && row[c[queue[head]]] > row[c[j]]) peak[j] = 0;
-    while (queue.size() > head && row[c[queue.back()]] <= row[c[j]]) queue.pop_back();
-    queue.push_back(static_cast<int>(j));
-  }
+#endif
+  for (; b < end; ++b)
+    if (row[b] >= need) on_bin(b);
 }
 
 }  // namespace
@@ -59,14 +63,23 @@ void azimuthPeaks(const PolarScan& scan, const AzimuthPeakParams& params, RadarP
   top.reset(params.peaks_per_azimuth);
   for (int a = 0; a < scan.num_azimuths; ++a) {
     const std::uint8_t* row = scan.row(a);
-    scratch.candidates.clear();
-    for (int b = begin; b < scan.num_bins; ++b)
-      if (row[b] >= z_min) scratch.candidates.push_back(b);
-    if (scratch.candidates.empty()) continue;
-    markPeaks(row, scratch.candidates, gap, scratch.window, scratch.peak);
+    // Echoes: runs of bins at least z_min whose gaps are at most `gap` bins; each offers its
+    // strongest bin (the nearest of equal ones) when it ends.
     top.clear();
-    for (std::size_t i = 0; i < scratch.candidates.size(); ++i)
-      if (scratch.peak[i]) top.offer(row[scratch.candidates[i]], scratch.candidates[i]);
+    int echo_bin = -1, last_bin = -1;
+    const auto endEcho = [&] {
+      if (echo_bin >= 0) top.offer(row[echo_bin], echo_bin);
+    };
+    forBinsAtLeast(row, begin, scan.num_bins, z_min, [&](int bin) {
+      if (echo_bin < 0 || bin - last_bin > gap) {
+        endEcho();
+        echo_bin = bin;
+      } else if (row[bin] > row[echo_bin]) {
+        echo_bin = bin;
+      }
+      last_bin = bin;
+    });
+    endEcho();
     top.binsAscending(scratch.bins);
     const float c = static_cast<float>(std::cos(scan.azimuth_rad[a]));
     const float s = static_cast<float>(std::sin(scan.azimuth_rad[a]));

@@ -5,8 +5,13 @@
 namespace cfear {
 
 void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
-  if (params_.slide_along_points) {
-    const RadarPoints& points = scan.peaks ? *scan.peaks : scan.points;
+  // A keyframe keeps its points for the slide while the scene is weak or may soon be: the
+  // first one (a drive may start in a degenerate scene), and every one within
+  // kWeakMemory matches of a weak scan. Elsewhere (a city, the real Oxford scans) no scan is
+  // ever weak and the peaks are never extracted.
+  const bool keep = keyframes_.empty() || (weak_seen_ && matches_ - last_weak_ <= kWeakMemory);
+  if (params_.slide_along_points && keep) {
+    const RadarPoints& points = scan.peaks ? scan.peaks() : scan.points;
     const std::size_t ring = static_cast<std::size_t>(params_.slide_keyframes);
     if (slide_keyframes_.size() < ring) {
       slide_keyframes_.emplace_back();
@@ -67,6 +72,11 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
     const bool weak =
         degenerate || (result_.converged && result_.normal_spread < params_.slide_max_spread);
     out.weak = weak;
+    ++matches_;
+    if (weak) {
+      weak_seen_ = true;
+      last_weak_ = matches_;
+    }
     if (weak && params_.slide_along_points && !slide_keyframes_.empty()) {
       // Newest first: the newest decides which points are informative.
       slide_targets_.clear();
@@ -78,7 +88,7 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
         slide_targets_.push_back({&kf.field, kf.pose});
       }
       const Se2 start = degenerate ? result_.constrained_pose : result_.pose;
-      const RadarPoints& points = scan.peaks ? *scan.peaks : scan.points;
+      const RadarPoints& points = scan.peaks ? scan.peaks() : scan.points;
       slide_result_ =
           slideAlong(points, slide_targets_, start, result_.weak_direction, slide_, slide_scratch_);
       if (slide_result_.found) {

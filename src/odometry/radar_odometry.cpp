@@ -51,22 +51,12 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   auto t0 = Clock::now();
   kStrongestPoints(scan, config_.filter, points_, filter_scratch_);
   report.points = static_cast<int>(points_.size());
-  const bool peaks = matcher_->usesPeaks() && config_.slide_points.peaks_per_azimuth > 0;
-  if (peaks) {
-    AzimuthPeakParams params = config_.slide_points;
-    params.z_min = config_.filter.z_min;
-    params.min_distance_m = config_.filter.min_distance_m;
-    azimuthPeaks(scan, params, peaks_, peak_scratch_);
-  }
   report.filter_ms = msSince(t0);
 
   // Step 2: the previous motion, scaled to one sweep, undistorts the scan to mid-sweep.
   t0 = Clock::now();
-  if (config_.motion_compensation) {
-    const Se2 sweep_motion = velocity_.scaled(scan.sweepDuration_s());
-    compensateMotion(points_, sweep_motion, scan.sweepDuration_s());
-    if (peaks) compensateMotion(peaks_, sweep_motion, scan.sweepDuration_s());
-  }
+  if (config_.motion_compensation)
+    compensateMotion(points_, velocity_.scaled(scan.sweepDuration_s()), scan.sweepDuration_s());
   report.compensation_ms = msSince(t0);
 
   // Step 3: surface points, if the registration uses them.
@@ -75,7 +65,10 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   if (matcher_->usesSurfacePoints()) extractor_.extract(points_, config_.features, features_);
   report.features = static_cast<int>(features_.size());
   report.features_ms = msSince(t0);
-  const MatcherScan current{points_, features_, scan.timestamp_us, peaks ? &peaks_ : nullptr};
+  MatcherScan current{points_, features_, scan.timestamp_us, {}};
+  peaks_made_ = false;
+  if (matcher_->usesPeaks() && config_.slide_points.peaks_per_azimuth > 0)
+    current.peaks = [this, &scan]() -> const RadarPoints& { return peaksOf(scan); };
 
   if (trajectory_.empty()) {  // the first scan is a keyframe at identity
     report.pose = Se2::identity();
@@ -151,6 +144,19 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
     addToMap(pose);
   }
   return report;
+}
+
+const RadarPoints& RadarOdometry::peaksOf(const PolarScan& scan) {
+  if (peaks_made_) return peaks_;
+  AzimuthPeakParams params = config_.slide_points;  // the filter's threshold and near range
+  params.z_min = config_.filter.z_min;
+  params.min_distance_m = config_.filter.min_distance_m;
+  azimuthPeaks(scan, params, peaks_, peak_scratch_);
+  // The same motion compensation as the scan's k-strongest points (step 2).
+  if (config_.motion_compensation)
+    compensateMotion(peaks_, velocity_.scaled(scan.sweepDuration_s()), scan.sweepDuration_s());
+  peaks_made_ = true;
+  return peaks_;
 }
 
 void RadarOdometry::addToMap(const Se2& pose) {

@@ -6,8 +6,36 @@
 namespace cfear {
 
 namespace {
+
 constexpr int kRings = 3;  // PointField's levels
+
+// Adds to score[i] the field values of the points moved by shift (i - steps) * step_m along
+// u, for i = first, first + stride, ... up to last: one lookup per point and shift. The
+// points are in the scan's frame, (R, t) takes them to the field's.
+void scoreShifts(const std::vector<Eigen::Vector2d>& points, const Eigen::Matrix2d& R,
+                 const Eigen::Vector2d& t, const Eigen::Vector2d& u, const PointField& field,
+                 double step_m, int steps, int first, int last, int stride,
+                 std::vector<long>& score) {
+  const double inv = field.cellsPerMetre(), side = static_cast<double>(field.side());
+  const std::uint8_t* cells = field.cells();
+  const Eigen::Vector2d step = step_m * inv * u;  // in cells, from one shift to the next
+  for (const Eigen::Vector2d& p : points) {
+    // The point's cell coordinates at shift index 0.
+    const Eigen::Vector2d c0 =
+        (R * p + t + Eigen::Vector2d::Constant(field.reach_m())) * inv - steps * step;
+    const Eigen::Vector2d a = c0 + first * step, b = c0 + last * step;
+    const bool inside = a.minCoeff() >= 0 && b.minCoeff() >= 0 && a.maxCoeff() < side &&
+                        b.maxCoeff() < side;  // every shift inside: no test per shift
+    for (int i = first; i <= last; i += stride) {
+      const Eigen::Vector2d c = c0 + i * step;
+      if (inside || (c.x() >= 0 && c.y() >= 0 && c.x() < side && c.y() < side))  // also NaN
+        score[i] +=
+            cells[static_cast<std::size_t>(c.y()) * field.side() + static_cast<std::size_t>(c.x())];
+    }
+  }
 }
+
+}  // namespace
 
 void PointField::build(const RadarPoints& points, const SlideParams& params) {
   // The keyframe's points reach further than the scan's (by the margin): a scan point within
@@ -30,12 +58,17 @@ void PointField::build(const RadarPoints& points, const SlideParams& params) {
         const double d_m = std::hypot(static_cast<double>(dx), static_cast<double>(dy)) / inv_cell_;
         const int level = kRings - static_cast<int>(std::ceil(d_m / params.ring_m - 1e-9)) + 1;
         if (level >= 1)
-          disc_.push_back({dx, dy, static_cast<std::uint8_t>(std::min(level, kRings))});
+          disc_.push_back({dx, dy, 0, static_cast<std::uint8_t>(std::min(level, kRings))});
       }
     disc_ring_m_ = params.ring_m;
     disc_cell_m_ = params.cell_m;
   }
   const long last = static_cast<long>(size_) - 1;
+  long r_disc = 0;
+  for (Offset& o : disc_) {
+    o.linear = o.dy * static_cast<long>(size_) + o.dx;
+    r_disc = std::max({r_disc, std::abs(o.dx), std::abs(o.dy)});
+  }
   long previous_ix = -1, previous_iy = -1;
   const std::size_t stride = std::max<std::size_t>(1, points.size() / params.max_keyframe_points);
   for (std::size_t n = 0; n < points.size(); n += stride) {
@@ -47,6 +80,12 @@ void PointField::build(const RadarPoints& points, const SlideParams& params) {
     if (ix == previous_ix && iy == previous_iy) continue;
     previous_ix = ix;
     previous_iy = iy;
+    if (ix >= r_disc && iy >= r_disc && ix <= last - r_disc && iy <= last - r_disc) {
+      // The whole disc inside the field (nearly every point): no test per cell.
+      std::uint8_t* centre = cells_.data() + iy * static_cast<long>(size_) + ix;
+      for (const Offset& o : disc_) centre[o.linear] = std::max(centre[o.linear], o.level);
+      continue;
+    }
     for (const Offset& o : disc_) {
       const long x = ix + o.dx, y = iy + o.dy;
       if (x < 0 || y < 0 || x > last || y > last) continue;
@@ -135,37 +174,48 @@ SlideResult slideAlong(const RadarPoints& scan_points, const std::vector<SlideTa
   }
   result.informative = static_cast<int>(informative.size());
   if (informative.empty()) return result;
+  // Coarse to fine: every ring's width of shifts first (the field is smooth at that scale),
+  // then every step around the best of them. The rival and the worst are read off the coarse
+  // shifts.
   std::vector<long>& score = scratch.score;
-  score.assign(2 * steps + 1, 0);
-  std::vector<Eigen::Vector2d>& moved = scratch.moved;
-  moved.resize(informative.size());
-  for (std::size_t k = 0; k < targets.size(); ++k) {
-    const Frame& f = frames[k];
-    for (std::size_t i = 0; i < informative.size(); ++i) moved[i] = f.R * informative[i] + f.t;
-    for (int s = -steps; s <= steps; ++s) {
-      const Eigen::Vector2d shift = s * params.step_m * f.u;
-      long n = 0;
-      for (const Eigen::Vector2d& q : moved)
-        n += targets[k].points->value(q.x() + shift.x(), q.y() + shift.y());
-      score[s + steps] += n;
-    }
+  const int last_shift = 2 * steps;
+  const int coarse = std::max(1, static_cast<int>(std::lround(params.ring_m / params.step_m)));
+  score.assign(last_shift + 1, 0);
+  const auto scoreAll = [&](int first, int last, int every) {
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      scoreShifts(informative, frames[k].R, frames[k].t, frames[k].u, *targets[k].points,
+                  params.step_m, steps, first, last, every, score);
+  };
+  scoreAll(0, last_shift, coarse);
+  int coarse_best = 0;  // the first of equal best coarse shifts
+  long worst = score[0];
+  for (int i = 0; i <= last_shift; i += coarse) {
+    if (score[i] > score[coarse_best]) coarse_best = i;
+    worst = std::min(worst, score[i]);
   }
-  // max_element: the first of equal best shifts (minmax_element would give the last).
-  const auto best = std::max_element(score.begin(), score.end());
-  const auto worst = std::min_element(score.begin(), score.end());
+  // The fine shifts between the coarse ones beside the best.
+  const int fine_from = std::max(0, coarse_best - coarse + 1);
+  const int fine_to = std::min(last_shift, coarse_best + coarse - 1);
+  for (int i = fine_from; i <= fine_to; ++i)
+    if (i % coarse != 0) score[i] = 0;
+  for (int i = fine_from; i <= fine_to; ++i)
+    if (i % coarse != 0) scoreAll(i, i, 1);
+  int first = fine_from;  // the first of equal best shifts, and the run of them
+  for (int i = fine_from; i <= fine_to; ++i)
+    if (score[i] > score[first]) first = i;
+  const long best = score[first];
+  int last = first;
+  while (last + 1 <= fine_to && score[last + 1] == best) ++last;
   const double most = static_cast<double>(kRings) * informative.size() * targets.size();
-  result.gain = static_cast<double>(*best - *worst) / most;
-  const int first = static_cast<int>(best - score.begin());
-  int last = first;  // the run of best shifts
-  while (last + 1 < static_cast<int>(score.size()) && score[last + 1] == *best) ++last;
-  // The best shift away from this peak (farther than four rings, beyond the peak's own
+  result.gain = static_cast<double>(best - worst) / most;
+  // The best coarse shift away from this peak (farther than four rings, beyond the peak's own
   // shoulders): moving traffic, vegetation and structure that is only roughly along the
   // direction give broad or several peaks, and then the points do not fix the shift.
   const int apart = static_cast<int>(std::ceil(4 * params.ring_m / params.step_m));
   long rival = 0;
-  for (int i = 0; i < static_cast<int>(score.size()); ++i)
+  for (int i = 0; i <= last_shift; i += coarse)
     if (i < first - apart || i > last + apart) rival = std::max(rival, score[i]);
-  result.prominence = *best > 0 ? static_cast<double>(*best - rival) / *best : 0.0;
+  result.prominence = best > 0 ? static_cast<double>(best - rival) / best : 0.0;
   if (result.prominence < params.min_prominence || result.gain < params.min_gain_share)
     return result;
   result.shift_m = (0.5 * (first + last) - steps) * params.step_m;

@@ -36,10 +36,10 @@ TEST(DiagnoseTool, TellsWhatCarriesTheMotionOnTheMotorway) {
   ASSERT_EQ(as_is.code, 0) << as_is.err;
   std::vector<double> v = numbers(as_is.out);
   ASSERT_EQ(v.size(), 16u) << as_is.out;
-  EXPECT_LT(v[3], 1.5) << as_is.out;          // measured 0.69 %
-  EXPECT_EQ(v[5], 0) << as_is.out;            // no gross pair
-  EXPECT_GT(v[13], 5.0) << as_is.out;         // returns on traffic: 12.3 %
-  EXPECT_LT(v[14], 2.0) << as_is.out;         // matched as static: 0.9 %
+  EXPECT_LT(v[3], 1.5) << as_is.out;           // measured 0.69 %
+  EXPECT_EQ(v[5], 0) << as_is.out;             // no gross pair
+  EXPECT_GT(v[13], 5.0) << as_is.out;          // returns on traffic: 12.3 %
+  EXPECT_LT(v[14], 2.0) << as_is.out;          // matched as static: 0.9 %
   EXPECT_NEAR(v[15], 1.0, 0.01) << as_is.out;  // path length estimated / true: 0.998
 
   const Result quiet_road = diagnose("--simulate motorway --length-m 600 --seed 9 --no-traffic");
@@ -51,8 +51,8 @@ TEST(DiagnoseTool, TellsWhatCarriesTheMotionOnTheMotorway) {
 
   // On this drive the trees and the vegetation beyond the barriers are what the points place
   // the scans by (on a shorter drive of the same seed, another world, they are not needed).
-  const Result bare = diagnose(
-      "--simulate motorway --length-m 2000 --seed 9 --without tree_trunk,vegetation");
+  const Result bare =
+      diagnose("--simulate motorway --length-m 2000 --seed 9 --without tree_trunk,vegetation");
   ASSERT_EQ(bare.code, 0) << bare.err;
   v = numbers(bare.out);
   ASSERT_EQ(v.size(), 16u) << bare.out;

@@ -10,9 +10,10 @@
 // poses, the k-strongest points find the along-track shift between consecutive scans in 85 %
 // of the scans, one point per echo in 96-98 %; README, "Beyond CFEAR").
 //
-// A bin is a peak when its intensity is at least z_min and no bin within min_separation_m
-// before it is as strong and none within it after is stronger (so of equal neighbours the
-// nearest is the peak); the peaks_per_azimuth strongest peaks are kept, ties to the nearer.
+// An echo is a run of bins of intensity at least z_min whose gaps are at most
+// min_separation_m; its point is its strongest bin (the nearest of equal ones). The
+// peaks_per_azimuth strongest echoes of each azimuth are kept, ties to the nearer. With no
+// separation every bin is an echo of its own: the k-strongest bins.
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/radar_point.h"
 #include "cfear/polar_scan.h"
@@ -22,7 +23,7 @@ namespace cfear {
 struct AzimuthPeakParams {
   int peaks_per_azimuth = 6;
   double z_min = 60.0;            // raw 0..255 units, as the k-strongest filter's
-  double min_separation_m = 1.0;  // between two peaks of one azimuth
+  double min_separation_m = 1.0;  // between two echoes of one azimuth
   double min_distance_m = 2.5;    // bins closer than this are ignored (transmitter leakage)
 };
 
@@ -31,9 +32,6 @@ void validateAzimuthPeakParams(const AzimuthPeakParams& params);
 
 // The buffers of the extraction, kept by a caller that extracts scan after scan.
 struct AzimuthPeakScratch {
-  std::vector<int> candidates;  // bins >= z_min of one row, in range order
-  std::vector<int> window;      // a monotonic queue over them
-  std::vector<char> peak;       // by candidate
   std::vector<int> bins;
   TopKBins<std::uint8_t> top{0};
 };

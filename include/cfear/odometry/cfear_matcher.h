@@ -69,6 +69,11 @@ class CfearMatcher : public ScanMatcher {
   std::vector<SlideTarget> slide_targets_;
   SlideParams slide_;
   SlideScratch slide_scratch_;
+  // Registrations so far, and the last weak one's count: keyframes keep their slide points
+  // within kWeakMemory registrations (5 s at 4 Hz) of a weak scan.
+  static constexpr std::size_t kWeakMemory = 20;
+  std::size_t matches_ = 0, last_weak_ = 0;
+  bool weak_seen_ = false;
   SlideResult slide_result_;
 };
 

@@ -60,8 +60,11 @@ class RadarOdometry {
   GridFeatureExtractor extractor_;
   RadarPoints points_;
   KStrongestScratch filter_scratch_;  // the filter's buffers, kept between scans
-  RadarPoints peaks_;                 // each azimuth's peaks, when the matcher uses them
+  // The scan's azimuth peaks, made when the matcher first asks for them (MatcherScan::peaks).
+  const RadarPoints& peaksOf(const PolarScan& scan);
+  RadarPoints peaks_;
   AzimuthPeakScratch peak_scratch_;
+  bool peaks_made_ = false;  // peaks_ holds the current scan's
   std::vector<SurfaceFeature> features_;
   Trajectory trajectory_;
   std::vector<SurfaceFeature> keyframe_map_, new_keyframe_;

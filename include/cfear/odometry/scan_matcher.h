@@ -5,6 +5,7 @@
 // keyframe rule, constant-velocity guess and plausibility check. A matcher keeps its own
 // keyframes (the FIFO the odometry fills and trims) and registers a scan to them from a guess.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,9 +25,10 @@ struct MatcherScan {
   const std::vector<SurfaceFeature>& features;  // their surface points (empty when the
                                                 // matcher does not use them)
   std::int64_t timestamp_us = 0;                // names the scan: a matcher may cache by it
-  // Each azimuth's strongest peaks (azimuth_peaks.h), motion-compensated like `points`; null
+  // Each azimuth's strongest peaks (azimuth_peaks.h), motion-compensated like `points`, made
+  // on the first call (a matcher asks only for the scans it slides or keeps them of); empty
   // when the matcher does not use them
-  const RadarPoints* peaks = nullptr;
+  std::function<const RadarPoints&()> peaks;
 };
 
 struct MatchResult {

@@ -67,6 +67,12 @@ class PointField {
     return cells_[static_cast<std::size_t>(cy) * size_ + static_cast<std::size_t>(cx)];
   }
   bool empty() const { return cells_.empty(); }
+  // For scoring many shifts of a point at once (slideAlong): cell (ix, iy) of the field is
+  // cells()[iy * side() + ix], the cell of a point at (x, y) is ((x, y) + reach_m) / cell_m.
+  const std::uint8_t* cells() const { return cells_.data(); }
+  std::size_t side() const { return size_; }
+  double reach_m() const { return reach_m_; }
+  double cellsPerMetre() const { return inv_cell_; }
 
  private:
   double reach_m_ = 0, inv_cell_ = 1;
@@ -74,7 +80,7 @@ class PointField {
   std::vector<std::uint8_t> cells_;
   // The disc of cells painted around a point, each with its level, for `disc_ring_m_`.
   struct Offset {
-    long dx, dy;
+    long dx, dy, linear;  // linear = dy * size_ + dx
     std::uint8_t level;
   };
   std::vector<Offset> disc_;
@@ -103,7 +109,7 @@ struct SlideScratch {
     Eigen::Vector2d t, u;
   };
   std::vector<Frame> frames;
-  std::vector<Eigen::Vector2d> informative, moved;
+  std::vector<Eigen::Vector2d> informative;
   std::vector<char> occupied;
   std::vector<int> band_cells;
   std::vector<long> score;
