@@ -87,9 +87,14 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   // that works.
   const Se2 previous = last_pose_;
   // After a weakly constrained scan the last step may hold that scan's error along the weak
-  // direction; the mean of the last steps the scene fixed is the steadier speed then.
-  const Se2 guess =
-      previous * (last_weak_ && evidenced_.count() > 0 ? evidenced_.mean() : velocity_).scaled(dt);
+  // direction; the mean of the last steps the scene fixed is the steadier speed then. Its
+  // turn rate stays the last step's: a weak scene still fixes the heading.
+  Se2 motion = velocity_;
+  if (last_weak_ && evidenced_.count() > 0) {
+    const Se2 mean = evidenced_.mean();
+    motion = {mean.x_m, mean.y_m, velocity_.yaw_rad};
+  }
+  const Se2 guess = previous * motion.scaled(dt);
   report.guess = guess;
   t0 = Clock::now();
   const MatchResult r = matcher_->match(current, guess);

@@ -1,7 +1,8 @@
 // cfear_diagnose end to end on the realistic motorway: its table row says what the simulator
-// knows (returns on traffic, gross pairs, what the confidence caught), the scene edits act
-// (no traffic: no return on traffic; without the trees and vegetation beyond the barriers the
-// motion is lost, which is what carries it), the figure is drawn, and bad flags are one line.
+// knows (returns on traffic, gross pairs, what the confidence caught), the scene edits and
+// settings act (README, "Motorway": CFEAR alone loses the motion with or without traffic; the
+// slide keeps it on the azimuth peaks, not on the k-strongest points), the figure is drawn,
+// and bad flags are one line.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -42,22 +43,25 @@ TEST(DiagnoseTool, TellsWhatCarriesTheMotionOnTheMotorway) {
   EXPECT_LT(v[14], 2.0) << as_is.out;          // matched as static: 0.9 %
   EXPECT_NEAR(v[15], 1.0, 0.01) << as_is.out;  // path length estimated / true: 0.998
 
-  const Result quiet_road = diagnose("--simulate motorway --length-m 600 --seed 9 --no-traffic");
-  ASSERT_EQ(quiet_road.code, 0) << quiet_road.err;
-  v = numbers(quiet_road.out);
-  ASSERT_EQ(v.size(), 16u) << quiet_road.out;
-  EXPECT_EQ(v[13], 0.0) << quiet_road.out;
-  EXPECT_EQ(v[14], 0.0) << quiet_road.out;
+  // CFEAR alone (no slide) loses it, with the traffic gone as well: the traffic is not why.
+  const Result alone = diagnose(
+      "--simulate motorway --length-m 800 --seed 9 --no-traffic --set slide_along_points=0");
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  v = numbers(alone.out);
+  ASSERT_EQ(v.size(), 17u) << alone.out;  // one more: the 0 of slide_along_points=0
+  EXPECT_GT(v[4], 50.0) << alone.out;     // drift %: the motion is lost
+  EXPECT_EQ(v[14], 0.0) << alone.out;     // no return on traffic
+  EXPECT_EQ(v[15], 0.0) << alone.out;
 
-  // On this drive the trees and the vegetation beyond the barriers are what the points place
-  // the scans by (on a shorter drive of the same seed, another world, they are not needed).
-  const Result bare =
-      diagnose("--simulate motorway --length-m 2000 --seed 9 --without tree_trunk,vegetation");
-  ASSERT_EQ(bare.code, 0) << bare.err;
-  v = numbers(bare.out);
-  ASSERT_EQ(v.size(), 16u) << bare.out;
-  EXPECT_GT(v[5], 20) << bare.out;            // gross pairs: the motion is lost
-  EXPECT_GE(v[11], 0.9 * v[12]) << bare.out;  // and the confidence caught them
+  // Sliding on the k-strongest points instead of the azimuth peaks: the barriers take the
+  // strongest bins of nearly every azimuth and the points no longer place the scans.
+  const Result bins =
+      diagnose("--simulate motorway --length-m 2000 --seed 9 --set slide_peaks_per_azimuth=0");
+  ASSERT_EQ(bins.code, 0) << bins.err;
+  v = numbers(bins.out);
+  ASSERT_EQ(v.size(), 17u) << bins.out;
+  EXPECT_GT(v[4], 5.0) << bins.out;  // measured 13.7 %
+  EXPECT_GT(v[6], 20) << bins.out;   // gross pairs
 }
 
 TEST(DiagnoseTool, DrawsTheMatchesOfChosenScans) {
