@@ -4,6 +4,7 @@
 # gross pairs from scan 20 on, and what the per-scan confidence caught), then the drives where
 # nothing may be flagged. Two drives at a time; about 15 minutes on 2 cores.
 #   tools/motorway_table.sh [build folder] [seeds, default "7 8 9 10 11 12"]
+# CFEAR_DIAGNOSE_SET=K=V[,K=V] runs the motorway and highway drives with those settings.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -13,7 +14,9 @@ diagnose=$build/tools/cfear_diagnose
 jobs=()
 for scene in motorway highway; do
   for seed in $seeds; do
-    for preset in cfear-ctf-s10 cfear-3-p2d; do jobs+=("--simulate $scene --seed $seed --preset $preset"); done
+    for preset in cfear-ctf-s10 cfear-3-p2d; do
+      jobs+=("--simulate $scene --seed $seed --preset $preset ${CFEAR_DIAGNOSE_SET:+--set $CFEAR_DIAGNOSE_SET}")
+    done
   done
 done
 for preset in cfear-ctf-s10 cfear-3-p2d; do
