@@ -21,6 +21,8 @@ set(CFEAR_FUZZ_COMPILE_FLAGS -fno-omit-frame-pointer -fno-sanitize-recover=undef
 target_compile_options(cfear_core PRIVATE -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS}
                                           ${CFEAR_FUZZ_COMPILE_FLAGS})
 target_link_options(cfear_core PUBLIC -fsanitize=${CFEAR_FUZZ_SANITIZERS})
+target_compile_options(cfear_studies PRIVATE -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS}
+                                             ${CFEAR_FUZZ_COMPILE_FLAGS})
 
 # cfear_fuzzer(name LIBRARY...): fuzz/<name>.cpp, a libFuzzer executable over cfear::core.
 set(CFEAR_FUZZERS "")
@@ -41,6 +43,8 @@ cfear_fuzzer(fuzz_scan_report_csv)
 cfear_fuzzer(fuzz_trajectory_io)
 cfear_fuzzer(fuzz_config_text)
 cfear_fuzzer(fuzz_pcd_file)
+cfear_fuzzer(fuzz_study_file cfear_studies)
+cfear_fuzzer(fuzz_polar_scan)
 
 # The synthetic seeds and dictionaries, written by the library's own writers (no libFuzzer main).
 add_executable(cfear_fuzz_seeds fuzz_seeds.cpp)

@@ -292,6 +292,47 @@ void pcdSeeds() {
                                     "binary_compressed", "F", "U", "I", "18446744073709551615"});
 }
 
+void studySeeds() {
+  const std::string dir = folder("fuzz_study_file");
+  writeFile(dir + "/grid.yaml",
+            "study: grid\nmax_scans: 50\nsettings_per_task: 4\nsequences:\n  - dataset: sim\n"
+            "    take: [sim:urban:500, sim:highway:800]\n    seeds: [7, 9]\n"
+            "presets: [cfear-3-p2d, cfear-3]\ngrid:\n  max_keyframes: [1, 4]\n"
+            "  k: {from: 8, to: 16, step: 4}\n");
+  writeFile(
+      dir + "/output.yaml",
+      "study: o\noutput: \"out dir/x\"\nsequences:\n  - dataset: sim\n    take: sim:motorway\n"
+      "grid:\n  keyframe_distance_m: {from: 0.5, to: 2.5, step: 0.5}\n");
+  writeDictionary("fuzz_study_file", {"study: ",   "output: ", "sequences:", "  - dataset: ",
+                                      "sim",       "oxford",   "take: ",     "seeds: ",
+                                      "presets: ", "grid:",    "{from: ",    ", to: ",
+                                      ", step: ",  "[",        "]",          "\\n",
+                                      "%",         "'",        "\"",         "$(",
+                                      "`",         ";",        "..",         "/",
+                                      "1e308",     "cfear-3",  "max_scans: "});
+}
+
+// The harness's byte layout (fuzz_polar_scan.cpp): a regular sweep of 16 x 32 bins.
+void polarScanSeeds() {
+  const std::string dir = folder("fuzz_polar_scan");
+  std::string bytes;
+  const auto put = [&](const auto v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(std::uint8_t{16});
+  put(std::uint8_t{32});
+  put(0.5);                                  // range resolution
+  put(-0.31);                                // range offset
+  put(std::int64_t{1'547'131'046'004'688});  // mid-sweep of the stamps below
+  put(std::uint8_t{1});                      // regular
+  put(std::int64_t{1'547'131'046'000'000});
+  put(std::int32_t{625});
+  put(0.1);
+  for (int i = 0; i < 16 * 32; ++i) bytes.push_back(static_cast<char>((i * 37) % 256));
+  put(std::uint8_t{12});
+  put(std::uint8_t{60});
+  put(std::uint8_t{25});
+  writeFile(dir + "/sweep", bytes);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -310,6 +351,8 @@ int main(int argc, char** argv) {
     trajectorySeeds(argc == 3 ? argv[2] : "");
     configSeeds();
     pcdSeeds();
+    studySeeds();
+    polarScanSeeds();
   } catch (const cfear::Error& e) {
     std::cerr << "cfear_fuzz_seeds: " << e.what() << "\n";
     return 1;

@@ -8,6 +8,7 @@ add_library(cfear_core
   pose.cpp
   polar_scan.cpp
   io/atomic_file.cpp
+  io/input_file.cpp
   io/staged_folder.cpp
   io/text_fields.cpp
   io/trajectory_io.cpp
@@ -56,6 +57,7 @@ add_library(cfear_core
   odometry/run_results.cpp
   eval/relative_poses.cpp
   eval/drift_metric.cpp
+  eval/evaluation_input.cpp
   eval/trajectory_errors.cpp
   eval/trajectory_pairing.cpp
   eval/run_results_folder.cpp

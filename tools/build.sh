@@ -18,6 +18,10 @@ if [ -z "$python" ] && /usr/bin/python3 -c "import numpy" 2>/dev/null; then
   python=/usr/bin/python3
 fi
 [ -n "$python" ] && flags+=(-DPython3_EXECUTABLE="$python")
+# Rebuilds after a branch switch or in a scratch copy reuse what was compiled before.
+if command -v ccache > /dev/null; then
+  flags+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S "$root" -B "$build" "${flags[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)" >&2
 echo "$build"

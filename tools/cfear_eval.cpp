@@ -66,8 +66,11 @@ Row evaluate(const cfear::EvaluationJob& job, std::optional<cfear::TrajectoryFor
   row.drift = cfear::kittiDrift(p.ground_truth, p.estimate, step,
                                 {100, 200, 300, 400, 500, 600, 700, 800}, planar);
   row.errors = cfear::trajectoryErrors(p.ground_truth, p.estimate);
-  for (double v : {row.drift.translation_percent, row.drift.rotation_deg_per_100m,
-                   row.errors.ate_rmse_m, row.errors.rpe_mean_m, row.errors.rpe_mean_deg})
+  const bool has_drift = !row.drift.segments.empty();  // else the drift is NaN: printed n/a
+  for (double v : {has_drift ? row.drift.translation_percent : 0.0,
+                   has_drift ? row.drift.rotation_deg_per_100m : 0.0, row.errors.ate_rmse_m,
+                   row.errors.rpe_mean_m, row.errors.rpe_mean_deg, row.errors.rpe_std_m,
+                   row.errors.rpe_std_deg})
     if (!std::isfinite(v))
       throw cfear::Error(job.estimate, "the evaluation gave a non-finite number; no table printed");
   return row;
@@ -76,8 +79,9 @@ Row evaluate(const cfear::EvaluationJob& job, std::optional<cfear::TrajectoryFor
 void writeCsv(const std::string& path, const std::vector<Row>& rows,
               const cfear::DriftSummary& all) {
   cfear::writeTextFileAtomically(path, [&](std::ostream& o) {
+    o.precision(10);  // the authors' result.txt prints 5 decimals: 158.41470, not 158.415
     o << "sequence,poses,path_m,segments,translation_percent,rotation_deg_per_100m,ate_m,rpe_m,"
-         "rpe_deg,partial\n";
+         "rpe_deg,rpe_std_m,rpe_std_deg,partial\n";
     for (const auto& r : rows) {  // an undefined drift is an empty field, never 0
       o << r.name << ',' << r.poses << ',' << r.length_m << ',' << r.drift.segments.size() << ',';
       if (!r.drift.segments.empty())
@@ -85,14 +89,14 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows,
       else
         o << ',';
       o << ',' << r.errors.ate_rmse_m << ',' << r.errors.rpe_mean_m << ',' << r.errors.rpe_mean_deg
-        << ',' << r.partial << '\n';
+        << ',' << r.errors.rpe_std_m << ',' << r.errors.rpe_std_deg << ',' << r.partial << '\n';
     }
     o << "overall,,," << all.segments << ',';
     if (all.segments > 0)
       o << all.translation_percent << ',' << all.rotation_deg_per_100m;
     else
       o << ',';
-    o << ",,,,\n";
+    o << ",,,,,,\n";
   });
 }
 

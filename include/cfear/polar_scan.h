@@ -52,8 +52,14 @@ struct PolarScan {
 // Mid-sweep timestamp of a sweep from its azimuth times (the convention above).
 std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us);
 
-// Throws cfear::Error (naming `source`) unless the scan is internally consistent:
-// sizes agree, resolution > 0, timestamps strictly increasing, angles finite.
+// What a scan may hold: larger is a corrupt header or a wrong argument, not a radar.
+constexpr int kMaxAzimuths = 1 << 16, kMaxBins = 1 << 16;
+constexpr double kMaxRangeResolution_m = 100.0, kMaxRangeOffset_m = 1000.0;
+
+// Throws cfear::Error (naming `source`) unless the scan is internally consistent: sizes agree
+// and within the limits above, resolution in (0, 100] m, offset finite within 1 km, azimuth
+// timestamps within +-2^53 us and strictly increasing, the scan's timestamp within its sweep,
+// angles within [0, 2pi] increasing (one wrap) evenly around the whole circle.
 void validatePolarScan(const PolarScan& scan, const std::string& source);
 
 }  // namespace cfear

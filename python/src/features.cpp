@@ -154,6 +154,17 @@ void bindFeatures(py::module_& m) {
          double min_eigen_product) {
         if (!(grid_resolution_m > 0)) throw py::value_error("grid_resolution_m must be positive");
         const RadarPoints points = pointsFromArray(points_object);
+        // Weighted by intensity, points no stronger than the offset weigh nothing: all of
+        // them so is an input mistake (no intensity column filled), not an empty scene.
+        bool any_weight = !intensity_weighting || points.empty();
+        for (const RadarPoint& p : points)
+          any_weight = any_weight || p.intensity > intensity_offset;
+        if (!any_weight)
+          throw py::value_error(
+              "points: every intensity (column 2) is at most intensity_offset (" +
+              std::to_string(intensity_offset) +
+              "), so with intensity_weighting every point weighs 0 and no surface point can be "
+              "made; give the intensities (0-255) or intensity_weighting=False");
         SurfaceFeatureParams params;
         params.grid_resolution_m = grid_resolution_m;
         params.min_points_per_cell = min_points_per_cell;

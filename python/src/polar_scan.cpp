@@ -55,13 +55,26 @@ PolarScan scanFromArrays(const py::handle& intensity_object, const py::handle& t
     throw py::value_error("spin: '" + spin + "', expected 'clockwise' or 'counterclockwise'");
   scan.name = name;
   scan.sensor = sensor;
+  if (timestamp_us.is_none()) {
+    scan.timestamp_us = midSweepTimestamp(scan.azimuth_time_us);
+  } else {
+    // An int (or NumPy integer) of microseconds: 1.5 or "15" is a unit or type mistake.
+    if (!py::isinstance<py::int_>(timestamp_us) &&
+        !py::isinstance(timestamp_us, py::module_::import("numpy").attr("integer")))
+      throw py::type_error("timestamp_us: expected an int of microseconds, got " +
+                           std::string(py::str(py::type::of(timestamp_us).attr("__name__"))));
+    try {
+      scan.timestamp_us =
+          py::reinterpret_borrow<py::object>(timestamp_us).attr("__index__")().cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      throw py::value_error("timestamp_us: outside the int64 range");
+    }
+  }
   try {
     validatePolarScan(scan, "PolarScan");
   } catch (const Error& e) {
     throw py::value_error(e.what());
   }
-  scan.timestamp_us = timestamp_us.is_none() ? midSweepTimestamp(scan.azimuth_time_us)
-                                             : timestamp_us.cast<std::int64_t>();
   return scan;
 }
 

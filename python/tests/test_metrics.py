@@ -38,7 +38,9 @@ def test_published_runs_reproduce_result_txt_and_cfear_eval(dataset, tmp_path):
                          (drift.rotation_deg_per_100m, authors["Rot.err.(deg/100m)"]),
                          (errors.ate_rmse_m, authors["ATE(m)"]),
                          (errors.rpe_mean_m, authors["RPE(m)"]),
-                         (errors.rpe_mean_deg, authors["RPE(deg)"])]:
+                         (errors.rpe_mean_deg, authors["RPE(deg)"]),
+                         (errors.rpe_std_m, authors["RPE-dev(m)"]),
+                         (errors.rpe_std_deg, authors["RPE-dev(deg)"])]:
         assert mine == pytest.approx(theirs, rel=0.005)
     # numpy's own reading of the KITTI rows gives the same doubles, hence the same figures.
     gt_np = np.loadtxt(gt_file).reshape(-1, 3, 4)
@@ -46,16 +48,27 @@ def test_published_runs_reproduce_result_txt_and_cfear_eval(dataset, tmp_path):
     same = cfear.kitti_drift(gt_np, est_np)
     assert (same.translation_percent, same.rotation_deg_per_100m) == (
         drift.translation_percent, drift.rotation_deg_per_100m)
-    # cfear_eval prints the same figures (its CSV has C++'s default 6 significant digits).
+    # cfear_eval's CSV holds the same figures to 10 significant digits (result.txt prints 5
+    # decimals; 6 significant digits gave 158.415 for the authors' 158.41470).
     table = tmp_path / "eval.csv"
     run_tool("cfear_eval", "--gt", gt_file, "--est", est_file, "--csv", table)
     row = next(csv.DictReader(table.open()))
     assert int(row["segments"]) == len(drift.segments)
+    # The segment columns are what their names say: the headline figures are their means
+    # (translation error a fraction per metre, rotation in rad/m), the lengths the KITTI ones,
+    # the first frames every 10th.
+    seg = drift.segments
+    assert 100 * seg[:, 2].mean() == pytest.approx(drift.translation_percent, rel=1e-12)
+    assert 100 * np.degrees(seg[:, 3]).mean() == pytest.approx(drift.rotation_deg_per_100m,
+                                                                  rel=1e-12)
+    assert set(seg[:, 1]) <= {100.0, 200.0, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0}
+    assert np.all(seg[:, 0] % 10 == 0) and np.all(np.diff(seg[:, 0]) >= 0)
     for key, value in [("translation_percent", drift.translation_percent),
                        ("rotation_deg_per_100m", drift.rotation_deg_per_100m),
                        ("ate_m", errors.ate_rmse_m), ("rpe_m", errors.rpe_mean_m),
-                       ("rpe_deg", errors.rpe_mean_deg)]:
-        assert row[key] == f"{value:.6g}", key
+                       ("rpe_deg", errors.rpe_mean_deg), ("rpe_std_m", errors.rpe_std_m),
+                       ("rpe_std_deg", errors.rpe_std_deg)]:
+        assert row[key] == f"{value:.10g}", key
 
 
 def test_known_answer_and_errors():

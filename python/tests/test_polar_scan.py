@@ -99,7 +99,7 @@ def test_decreasing_timestamps_and_bad_values_are_value_errors():
         f"PolarScan: azimuth timestamps not strictly increasing at row 5 "
         f"({times[4]} then {times[5]})")
     _, times, _ = sweep()
-    with pytest.raises(ValueError, match=r"^PolarScan: range resolution must be positive$"):
+    with pytest.raises(ValueError, match=r"^PolarScan: range resolution must be within \(0, 100\] m$"):
         cfear.PolarScan(intensity, times, angles, 0.0)
     with pytest.raises(ValueError, match=r"^spin: 'up'"):
         cfear.PolarScan(intensity, times, angles, 0.05, spin="up")

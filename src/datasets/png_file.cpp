@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 
 namespace cfear::detail {
 
@@ -157,6 +158,7 @@ GrayImage decodeGrayPng(const std::vector<std::uint8_t>& bytes, const std::strin
 
 GrayImage readGrayPng(const std::string& path,
                       const std::function<void(const PngHeader&)>& check_shape) {
+  checkInputFile(path, "radar scan file", kMaxScanFileBytes);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw Error(path, "radar scan file not found or not readable");
   const std::streamoff size = in.tellg();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "cfear/eval/evaluation_input.h"
 #include "eval/relative_poses.h"
 
 namespace cfear {
@@ -17,6 +18,14 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
     throw Error("", "trajectories differ in length: ground truth " +
                         std::to_string(ground_truth.size()) + " poses, estimate " +
                         std::to_string(estimate.size()));
+  if (ground_truth.empty()) throw Error("", "no poses to evaluate");
+  if (step < 1) throw Error("", "the segment step must be at least 1 frame");
+  if (lengths_m.empty()) throw Error("", "no segment length given");
+  for (const double length : lengths_m)
+    if (!(length > 0 && length <= 1e6))
+      throw Error("", "segment length " + std::to_string(length) + " m is not within (0, 1e6] m");
+  checkEvaluatedPoses(ground_truth, "ground truth");
+  checkEvaluatedPoses(estimate, "estimate");
   const auto gt = relativeToFirstGeneral(ground_truth);
   const auto est = relativeToFirstGeneral(estimate);
   std::vector<double> dist(gt.size(), 0.0);
@@ -25,7 +34,7 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
         dist[i - 1] + (gt[i].topRightCorner<3, 1>() - gt[i - 1].topRightCorner<3, 1>()).norm();
   DriftResult result;
   double t_sum = 0, r_sum = 0;
-  for (std::size_t first = 0; first < gt.size(); first += std::max(1, step)) {
+  for (std::size_t first = 0; first < gt.size(); first += static_cast<std::size_t>(step)) {
     for (const double length : lengths_m) {
       const auto it = std::upper_bound(dist.begin() + first, dist.end(), dist[first] + length);
       if (it == dist.end()) continue;
@@ -51,16 +60,22 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
 DriftSummary overallDrift(const std::vector<DriftResult>& sequences, DriftPooling pooling) {
   DriftSummary summary;
   double t = 0, r = 0;
+  std::size_t with_segments = 0;  // a sequence shorter than the first length has no figure
   for (const DriftResult& d : sequences) {
+    if (d.segments.empty()) continue;
     summary.segments += d.segments.size();
+    ++with_segments;
     if (pooling == DriftPooling::kSequences) {
-      t += d.translation_percent / sequences.size();
-      r += d.rotation_deg_per_100m / sequences.size();
+      t += d.translation_percent, r += d.rotation_deg_per_100m;
     } else {
       for (const DriftSegment& s : d.segments) t += s.translation_error, r += s.rotation_error;
     }
   }
-  if (pooling == DriftPooling::kSegments && summary.segments > 0) {
+  if (with_segments == 0) return summary;
+  if (pooling == DriftPooling::kSequences) {
+    t /= static_cast<double>(with_segments);
+    r /= static_cast<double>(with_segments);
+  } else {
     t *= 100.0 / summary.segments;
     r *= 100.0 * 180.0 / M_PI / summary.segments;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 #include "cfear/odometry/run_results.h"
 
 namespace fs = std::filesystem;
@@ -37,8 +38,7 @@ std::vector<fs::path> sequenceFileCandidates(const fs::path& folder) {
 }
 
 void readStatus(const fs::path& path, RunResultsFolder& run) {
-  std::ifstream in(path);
-  if (!in) throw Error(path.string(), "cannot open the run's status file");
+  std::ifstream in = openInputFile(path.string(), "the run's status file", kMaxSettingsFileBytes);
   std::string word, state, of;
   std::size_t done = 0, asked = 0;
   if (!(in >> word >> state) || word != "status" || (state != "complete" && state != "interrupted"))

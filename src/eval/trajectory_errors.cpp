@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "cfear/eval/evaluation_input.h"
 #include "eval/relative_poses.h"
 
 namespace cfear {
@@ -16,8 +17,10 @@ TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajecto
     throw Error("", "trajectories differ in length: ground truth " +
                         std::to_string(ground_truth.size()) + " poses, estimate " +
                         std::to_string(estimate.size()));
+  if (ground_truth.empty()) throw Error("", "no poses to evaluate");
+  checkEvaluatedPoses(ground_truth, "ground truth");
+  checkEvaluatedPoses(estimate, "estimate");
   TrajectoryErrors e;
-  if (ground_truth.empty()) return e;
   const auto gt = relativeToFirstGeneral(ground_truth);
   const auto est = relativeToFirstGeneral(estimate);
   double se = 0, t1 = 0, t2 = 0, r1 = 0, r2 = 0;

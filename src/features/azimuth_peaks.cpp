@@ -56,6 +56,8 @@ void forBinsAtLeast(const std::uint8_t* row, int begin, int end, int z_min, OnBi
 void azimuthPeaks(const PolarScan& scan, const AzimuthPeakParams& params, RadarPoints& points,
                   AzimuthPeakScratch& scratch) {
   points.clear();
+  validateAzimuthPeakParams(params);
+  validatePolarScan(scan, scan.name);  // a reference: no allocation per scan
   const int begin = scan.firstBinAtRange(params.min_distance_m);
   const int z_min = static_cast<int>(std::ceil(params.z_min));
   const int gap = static_cast<int>(std::ceil(params.min_separation_m / scan.range_resolution_m));

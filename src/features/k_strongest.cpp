@@ -5,7 +5,25 @@
 #include <emmintrin.h>
 #endif
 
+#include "cfear/error.h"
+
 namespace cfear {
+
+void validateKStrongestParams(const KStrongestParams& params) {
+  if (!(params.k >= 1 && params.k <= 4096)) throw Error("", "k must be within [1, 4096]");
+  if (!(params.z_min >= 0 && params.z_min <= 255)) throw Error("", "z_min must be within [0, 255]");
+  if (!(params.min_distance_m >= 0 && params.min_distance_m <= 1000))
+    throw Error("", "min_distance_m must be within [0, 1000] m");
+}
+
+namespace {
+
+void validateInput(const PolarScan& scan, const KStrongestParams& params) {
+  validateKStrongestParams(params);
+  validatePolarScan(scan, scan.name);  // a reference: no allocation per scan
+}
+
+}  // namespace
 
 void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
                        TopKBins<std::uint8_t>& top) {
@@ -62,8 +80,8 @@ void kStrongestInRowU8(const std::uint8_t* row, int begin, int end, int z_min,
 }
 
 std::vector<PolarBin> kStrongestBins(const PolarScan& scan, const KStrongestParams& params) {
+  validateInput(scan, params);
   std::vector<PolarBin> kept;
-  if (params.k <= 0 || scan.num_azimuths <= 0) return kept;
   kept.reserve(static_cast<std::size_t>(scan.num_azimuths) * params.k);
   const int begin = scan.firstBinAtRange(params.min_distance_m);
   const int z_min = static_cast<int>(std::ceil(params.z_min));  // integer intensities
@@ -85,7 +103,7 @@ void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, Rad
 void kStrongestPoints(const PolarScan& scan, const KStrongestParams& params, RadarPoints& points,
                       KStrongestScratch& scratch) {
   points.clear();
-  if (params.k <= 0 || scan.num_azimuths <= 0) return;
+  validateInput(scan, params);
   const int begin = scan.firstBinAtRange(params.min_distance_m);
   const int z_min = static_cast<int>(std::ceil(params.z_min));
   TopKBins<std::uint8_t>& top = scratch.top;

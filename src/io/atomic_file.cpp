@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 
 namespace cfear {
 
@@ -26,7 +27,9 @@ std::string makeTempPath(const std::string& final_path) {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string final_path)
-    : final_path_(std::move(final_path)), temp_path_(makeTempPath(final_path_)) {}
+    : final_path_(std::move(final_path)), temp_path_(makeTempPath(final_path_)) {
+  checkOutputFile(final_path_);
+}
 
 AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temp_path_.c_str());

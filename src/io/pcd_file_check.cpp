@@ -1,5 +1,7 @@
 #include "cfear/io/pcd_file_check.h"
 
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -27,6 +29,10 @@ bool wholeNumber(const std::string& token, std::size_t& value) {
 }  // namespace
 
 PcdLayout checkPcdFile(const std::string& file, const std::string& where) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw Error(where, "not a PCD file: a folder, device or pipe");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(where, "PCD file not found or not readable");
   std::vector<std::string> fields, sizes, types, counts;
@@ -78,6 +84,9 @@ PcdLayout checkPcdFile(const std::string& file, const std::string& where) {
     if (types[i] != "F" && types[i] != "I" && types[i] != "U") bad("TYPE " + types[i]);
     layout.point_bytes += size * count;
   }
+  constexpr std::size_t kMaxPoints = 1000000000;  // a radar scan has under a million
+  if (width > kMaxPoints || height > kMaxPoints || width * height > kMaxPoints)
+    bad("WIDTH x HEIGHT over 10^9 points");
   if (!have_width || (have_points && header_points != width * height))
     bad("WIDTH x HEIGHT is not POINTS");
   layout.points = width * height;
@@ -99,7 +108,27 @@ PcdLayout checkPcdFile(const std::string& file, const std::string& where) {
     }
     complete = lines == layout.points && last == '\n';
   } else {
-    complete = body >= 8;  // the compressed and uncompressed sizes
+    // Two little-endian uint32: the compressed and uncompressed sizes. PCL allocates what the
+    // header claims before it decompresses: check both against the file and the layout first.
+    unsigned char sizes[8] = {};
+    in.seekg(header_bytes);
+    complete = body >= 8 && in.read(reinterpret_cast<char*>(sizes), 8);
+    const auto le32 = [&](int at) {
+      return std::uint64_t{sizes[at]} | std::uint64_t{sizes[at + 1]} << 8 |
+             std::uint64_t{sizes[at + 2]} << 16 | std::uint64_t{sizes[at + 3]} << 24;
+    };
+    if (complete) {
+      const std::uint64_t compressed = le32(0), uncompressed = le32(4);
+      complete = compressed <= static_cast<std::uint64_t>(body - 8);
+      if (complete && uncompressed != layout.points * layout.point_bytes)
+        bad("its compressed data claims " + std::to_string(uncompressed) + " bytes for " +
+            std::to_string(layout.points) + " points of " + std::to_string(layout.point_bytes) +
+            " bytes");
+      // LZF expands a byte to at most about 100 (a back-reference of 264 bytes in 3).
+      if (complete && uncompressed > 128 * (compressed + 16))
+        bad("its compressed data of " + std::to_string(compressed) + " bytes cannot hold " +
+            std::to_string(uncompressed));
+    }
   }
   if (!complete)
     throw Error(where, "PCD file incomplete (disk full?): " + std::to_string(body) + " bytes of " +

@@ -1,6 +1,8 @@
 #include "cfear/io/scan_report_csv.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <map>
 
 #include "cfear/error.h"
@@ -51,7 +53,8 @@ std::string scanReportCsvRow(const ScanReport& r) {
 }
 
 ScanReportCsvWriter::ScanReportCsvWriter(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw Error(path, "cannot create file");
+  // The reason matters: "Too many open files" is a limit (ulimit -n), not a missing folder.
+  if (!out_) throw Error(path, std::string("cannot create file (") + std::strerror(errno) + ")");
   for (std::size_t i = 0; i < std::size(kColumns); ++i) out_ << (i ? "," : "") << kColumns[i];
   out_ << '\n' << std::flush;
   if (!out_) throw Error(path_, "write failed (disk full?)");

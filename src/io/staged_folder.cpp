@@ -1,11 +1,13 @@
 #include "cfear/io/staged_folder.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
@@ -24,10 +26,51 @@ std::string hostName() {
   return name;
 }
 
+// When process `pid` started, in seconds since the epoch (Linux /proc); < 0 when unknown.
+double processStart_s(long pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat"), boot("/proc/stat");
+  std::string text, word;
+  if (!std::getline(stat, text)) return -1;
+  const auto paren = text.rfind(')');  // the command name may hold spaces and parentheses
+  if (paren == std::string::npos) return -1;
+  std::istringstream fields(text.substr(paren + 2));
+  for (int field = 3; field < 22 && fields >> word; ++field) {
+  }
+  unsigned long long ticks = 0;
+  if (!(fields >> ticks)) return -1;  // field 22: start time in clock ticks after boot
+  double boot_s = -1;
+  while (boot >> word)
+    if (word == "btime" && boot >> boot_s) break;
+  const long hz = ::sysconf(_SC_CLK_TCK);
+  return boot_s < 0 || hz <= 0 ? -1 : boot_s + static_cast<double>(ticks) / hz;
+}
+
+// Whether the process named in a stage of this host may still be writing it: it runs, and it
+// did not start after the stage was last written to (then its pid was reused by another
+// program, which must not block the folder for ever).
+bool writerAlive(long pid, const fs::path& stage) {
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
+  const double started_s = processStart_s(pid);
+  struct stat written {};
+  if (started_s < 0 || ::stat(stage.c_str(), &written) != 0) return true;
+  return started_s <= static_cast<double>(written.st_mtime) + 2.0;  // both rounded
+}
+
 std::string stageTag() { return ".partial." + hostName() + "." + std::to_string(::getpid()); }
 
+std::set<std::string> readManifest(const fs::path& folder) {
+  std::set<std::string> names;
+  std::ifstream in(folder / StagedFolder::kManifest);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..")
+      names.insert(line);
+  return names;
+}
+
+}  // namespace
+
 // The staging folders of earlier runs for `final`: beside it, and hidden inside it.
-std::vector<fs::path> stagesOf(const fs::path& final) {
+std::vector<fs::path> StagedFolder::stagesOf(const fs::path& final) {
   std::vector<fs::path> found;
   std::error_code ec;
   const fs::path parent = final.has_parent_path() ? final.parent_path() : fs::path(".");
@@ -40,17 +83,6 @@ std::vector<fs::path> stagesOf(const fs::path& final) {
       if (item.path().filename().string().rfind(inside, 0) == 0) found.push_back(item.path());
   return found;
 }
-
-std::set<std::string> readManifest(const fs::path& folder) {
-  std::set<std::string> names;
-  std::ifstream in(folder / StagedFolder::kManifest);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..")
-      names.insert(line);
-  return names;
-}
-
-}  // namespace
 
 StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folder) {
   std::error_code ec;
@@ -68,8 +100,7 @@ StagedFolder::StagedFolder(const std::string& folder, bool force) : final_(folde
     const std::string rest = tag.substr(0, dot);
     const std::string stage_host = rest.substr(rest.find_last_of('.') + 1);
     const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
-    if (stage_host == host && pid > 0 &&
-        (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM))
+    if (stage_host == host && writerAlive(pid, stage))
       throw Error(final_.string(), "another run (process " + pid_text +
                                        ") is writing this folder; its files are in " +
                                        stage.string());

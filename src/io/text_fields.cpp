@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 #include "cfear/timestamp.h"
 
 namespace cfear::detail {
@@ -31,7 +32,8 @@ bool parseInt64(const std::string& token, std::int64_t& value) {
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(token.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE) return false;
+  // The whole token: a NUL inside it ends strtoll's reading there, and "1\0x" is not 1.
+  if (end != token.c_str() + token.size() || errno == ERANGE) return false;
   value = v;
   return true;
 }
@@ -57,14 +59,13 @@ bool parseFiniteDouble(const std::string& token, double& value) {
   const double v = std::strtod(token.c_str(), &end);
   // Overflow gives +-HUGE_VAL, refused as not finite; underflow (ERANGE with a subnormal or
   // zero) is a finite value like any other, and what the writers print for it must read back.
-  if (*end != '\0' || !std::isfinite(v)) return false;
+  if (end != token.c_str() + token.size() || !std::isfinite(v)) return false;
   value = v;
   return true;
 }
 
 std::vector<std::string> readLines(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open " + what);
+  std::ifstream in = openInputFile(path, what);
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {

@@ -10,6 +10,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
+#include "cfear/io/input_file.h"
 #include "cfear/timestamp.h"
 
 namespace cfear {
@@ -64,7 +65,8 @@ bool parseNumbers(const std::string& line, std::vector<double>& values, std::str
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {  // underflow is finite
+    if (end == token.c_str() || end != token.c_str() + token.size() ||
+        !std::isfinite(v)) {  // underflow is finite
       bad = token;
       return false;
     }
@@ -118,29 +120,14 @@ std::int64_t parseMicroseconds(const std::string& token) {
   char* end = nullptr;
   errno = 0;
   const long long us = std::strtoll(token.c_str(), &end, 10);
-  if (end == token.c_str() || *end != '\0' || errno == ERANGE) return -1;
+  if (end == token.c_str() || end != token.c_str() + token.size() || errno == ERANGE) return -1;
   return us;
-}
-
-// A pose must be a rigid motion: the rotation block orthonormal with determinant +1. The
-// tolerance admits files printed with 3 decimals (the authors' results: each entry off by up
-// to 5e-4, so R^T R off by about 2e-3) and refuses anything that is not a rotation (an
-// all-zero pose, a scaled or sheared matrix), which would otherwise give NaN or drift 0.
-void requireRigid(const Eigen::Matrix4d& T, const std::string& where) {
-  constexpr double kOrthonormalTolerance = 1e-2;
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (!(off <= kOrthonormalTolerance) || !(R.determinant() > 0))
-    throw Error(where, "the rotation is not orthonormal (R^T R differs from I by " +
-                           std::to_string(off) + ", determinant " +
-                           std::to_string(R.determinant()) + ")");
 }
 
 }  // namespace
 
 TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open trajectory file");
+  std::ifstream in = openInputFile(path, "trajectory file");
   for (std::string line; std::getline(in, line);) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
@@ -158,6 +145,11 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
 
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format) {
+  // A file of "inf" or "nan" would read back as an error at best, or be plotted as nothing.
+  for (std::size_t i = 0; i < trajectory.size(); ++i)
+    if (!trajectory[i].pose.allFinite())
+      throw Error(path,
+                  "pose " + std::to_string(i) + " holds a NaN or infinite entry: not written");
   writeTextFileAtomically(path, [&](std::ostream& out) {
     for (const auto& p : trajectory) {
       switch (format) {
@@ -193,8 +185,7 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
 }
 
 Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open trajectory file");
+  std::ifstream in = openInputFile(path, "trajectory file");
   Trajectory trajectory;
   std::string line;
   std::vector<double> values;
@@ -246,9 +237,26 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
       throw Error(where, "timestamp " + std::to_string(p.timestamp_us) +
                              " does not increase (previous " +
                              std::to_string(trajectory.back().timestamp_us) + ")");
+    if (trajectory.size() >= kMaxTrajectoryPoses)
+      throw Error(path, "holds over " + std::to_string(kMaxTrajectoryPoses) +
+                            " poses, the limit of one trajectory (55 hours at 10 Hz)");
     trajectory.push_back(p);
   }
   return trajectory;
+}
+
+// A pose must be a rigid motion: the rotation block orthonormal with determinant +1. The
+// tolerance admits files printed with 3 decimals (the authors' results: each entry off by up
+// to 5e-4, so R^T R off by about 2e-3) and refuses anything that is not a rotation (an
+// all-zero pose, a scaled or sheared matrix), which would otherwise give NaN or drift 0.
+void requireRigid(const Eigen::Matrix4d& T, const std::string& where) {
+  constexpr double kOrthonormalTolerance = 1e-2;
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kOrthonormalTolerance) || !(R.determinant() > 0))
+    throw Error(where, "the rotation is not orthonormal (R^T R differs from I by " +
+                           std::to_string(off) + ", determinant " +
+                           std::to_string(R.determinant()) + ")");
 }
 
 }  // namespace cfear

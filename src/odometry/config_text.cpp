@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 #include "io/text_fields.h"
 
 namespace cfear {
@@ -265,8 +266,8 @@ OdometryConfig layeredConfig(const ConfigSources& sources, std::vector<std::stri
   OdometryConfig config = presetConfig(sources.preset, sources.dataset);
   std::vector<std::string> said;
   if (!sources.config_file.empty()) {
-    std::ifstream in(sources.config_file);
-    if (!in) throw Error(sources.config_file, "cannot open configuration file");
+    std::ifstream in =
+        openInputFile(sources.config_file, "configuration file", kMaxSettingsFileBytes);
     std::stringstream text;
     text << in.rdbuf();
     for (auto& n : applyConfigText(text.str(), sources.config_file, config, sources.dataset))

@@ -105,6 +105,7 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
   report.correspondences = r.correspondences;
   report.covariance = r.covariance;
   Se2 pose = guess;
+  bool implausible = false;
   if (r.converged) {
     pose = r.pose;
     const Se2 step = between(previous, pose);
@@ -113,6 +114,7 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
     if (!(speed <= config_.max_speed_mps) || !(accel <= config_.max_acceleration_mps2)) {
       pose = guess;
       report.fallback = true;
+      implausible = true;
     }
   } else {
     report.fallback = true;
@@ -134,9 +136,11 @@ ScanReport RadarOdometry::processTimed(const PolarScan& scan) {
 
   // Step 6: keyframes far enough from the last one join the FIFO. A degenerate scan (a
   // tunnel) still joins: its pose is right in every direction the scene constrains, and
-  // without new keyframes the map would be left behind.
+  // without new keyframes the map would be left behind. Not one whose (slid) result was
+  // implausible: its pose is the guess, which nothing in the scan confirmed.
   const Se2 from_keyframe = between(last_keyframe_, pose);
-  const bool usable = !report.fallback || report.reason == StopReason::kDegenerate;
+  const bool usable =
+      !report.fallback || (report.reason == StopReason::kDegenerate && !implausible);
   if (usable && (std::hypot(from_keyframe.x_m, from_keyframe.y_m) > config_.keyframe_distance_m ||
                  std::abs(from_keyframe.yaw_rad) > config_.keyframe_angle_deg * M_PI / 180.0)) {
     t0 = Clock::now();

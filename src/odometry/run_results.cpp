@@ -51,8 +51,11 @@ std::optional<DriftResult> writeRunResults(const std::filesystem::path& folder,
                   TrajectoryFormat::kKitti);
   const DriftResult drift = kittiDrift(*r.ground_truth, r.estimate);
   writeTextFileAtomically((folder / run_files::kDrift).string(), [&](std::ostream& o) {
-    o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m "
-      << drift.rotation_deg_per_100m << "\nsegments " << drift.segments.size() << "\n";
+    if (drift.segments.empty())  // a path shorter than 100 m: no drift, never 0
+      o << "translation_percent n/a\nrotation_deg_per_100m n/a\nsegments 0\n";
+    else
+      o << "translation_percent " << drift.translation_percent << "\nrotation_deg_per_100m "
+        << drift.rotation_deg_per_100m << "\nsegments " << drift.segments.size() << "\n";
   });
   return drift;
 }

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 
+#include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/eval/evaluation_input.h"
 #include "cfear/io/cartesian_image.h"
 #include "cfear/render/x_display.h"
 
@@ -21,6 +23,10 @@ StageTimes stageTimesOf(const std::vector<ScanReport>& reports) {
 
 std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesystem::path& folder) {
   std::vector<std::string> written;
+  // Poses the plots can place: VTK's tick placement hangs on axes at 1e300 m.
+  if (in.estimate.empty()) throw Error("", "the trajectory holds no pose: nothing to draw");
+  checkEvaluatedPoses(in.estimate, "estimate");
+  if (in.ground_truth) checkEvaluatedPoses(*in.ground_truth, "ground truth");
   const EnsureXDisplay display;  // VTK 9.1 on Debian needs X, even offscreen
   std::string title = "Trajectory";
   std::optional<DriftResult> drift;

@@ -93,7 +93,7 @@ void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std
     return std::make_pair(x, y);
   };
   std::vector<vtkSmartPointer<vtkTable>> keep;
-  if (gt && !gt->empty()) {
+  if (gt && gt->size() > 1) {  // a line needs two points (VTK warns on one)
     const auto [x, y] = columns(*gt);
     keep.push_back(table({{"x", x}, {"ground truth", y}}));
     // A wide band under the estimate: a perfect estimate still shows the ground truth on
@@ -102,7 +102,7 @@ void renderTrajectoryPlot(const Trajectory& est, const Trajectory* gt, const std
   }
   const auto [ex, ey] = columns(est);
   keep.push_back(table({{"x", ex}, {"estimate", ey}}));
-  c.line(keep.back(), 0, 1, kEstimateRgb, 2.0f);
+  if (est.size() > 1) c.line(keep.back(), 0, 1, kEstimateRgb, 2.0f);
   if (!est.empty()) {  // start and end of the estimate
     const unsigned char start[3] = {0, 160, 0}, end[3] = {0, 0, 0};
     keep.push_back(table({{"x", {ex.front()}}, {"start", {ey.front()}}}));

@@ -7,6 +7,7 @@
 
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 #include "cfear/io/trajectory_io.h"
 
 namespace cfear::sim {
@@ -72,8 +73,7 @@ std::string routeFileKindName(RouteFileKind kind) {
 RouteFileKind detectRouteFile(const std::string& path) {
   if (std::filesystem::is_directory(path))
     throw Error(path, std::string("a folder, not a route file (") + kRouteKinds + ")");
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open route file");
+  std::ifstream in = openInputFile(path, "route file");
   for (std::string line; std::getline(in, line);) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     // The headers the dataset readers check in full; a damaged one is reported by them.

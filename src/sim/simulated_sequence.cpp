@@ -15,6 +15,11 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
   if (params.trajectory_file.empty()) {
     if (!(params.length_m > 0) || !std::isfinite(params.length_m))
       throw Error("", "drive length must be a positive number of metres");
+    // 100 km: 4,000 scans at motorway speed and a world of ~0.5 GB; longer would exhaust
+    // memory before the first scan.
+    if (params.length_m > kMaxSimulatedLength_m)
+      throw Error("", "drive length " + std::to_string(params.length_m) +
+                          " m is over the simulator's limit of 100000 m");
     profile_ = generateDrive(driveParamsFor(params.scene, params.length_m, params.seed));
   } else {
     profile_ = profileFromRouteFile(params.trajectory_file, params.radar.sweep_s, params.max_scans);

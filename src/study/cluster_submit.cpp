@@ -54,8 +54,14 @@ std::vector<std::size_t> pendingTasks(const StudyPlan& plan) {
 std::string slurmScript(const StudyPlan& plan, const std::string& binary,
                         const std::vector<std::size_t>& tasks, bool force) {
   const fs::path logs = plan.output / "slurm";
-  if (logs.string().find_first_of(" \t%") != std::string::npos)
-    throw Error(logs.string(), "a Slurm output path may not hold a space or %");
+  // The #SBATCH lines are comments to the shell but options to sbatch, which reads them
+  // unquoted: a newline would end the comment and make the rest a command; quotes,
+  // backslashes and % mean something to sbatch. Refused, as are spaces (sbatch splits there).
+  for (const unsigned char c : logs.string())
+    if (c < 0x20 || c == 0x7f || c == ' ' || c == '%' || c == '"' || c == '\'' || c == '\\')
+      throw Error(logs.string(),
+                  "a Slurm output path may not hold a control character (a newline), a space, "
+                  "a quote, a backslash or %");
   std::ostringstream s;
   s << "#!/bin/sh\n"
     << "# Written by cfear_study submit --slurm: one array task per study task; each runs the\n"

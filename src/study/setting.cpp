@@ -1,5 +1,6 @@
 #include "cfear/study/setting.h"
 
+#include "cfear/error.h"
 #include "cfear/odometry/config_text.h"
 
 namespace cfear::study {
@@ -11,6 +12,14 @@ std::string Setting::name() const {
 }
 
 std::vector<Setting> expandSettings(const StudyDefinition& study) {
+  // The product of the grid, counted before it is made: each range is bounded, their product
+  // is not (three ranges of 1001 values are a billion settings).
+  double count = static_cast<double>(study.presets.size());
+  for (const GridAxis& axis : study.grid) count *= static_cast<double>(axis.values.size());
+  if (count > kMaxSettings)
+    throw Error(study.file, "the grid makes " + std::to_string(static_cast<long long>(count)) +
+                                " settings, over the limit of " + std::to_string(kMaxSettings) +
+                                "; sweep fewer values");
   std::vector<Setting> settings;
   for (const auto& preset : study.presets) {
     std::vector<Setting> grown{Setting{preset, {}}};

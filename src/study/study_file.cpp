@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 
 namespace fs = std::filesystem;
 
@@ -24,11 +25,18 @@ std::string at(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(node.Mark().line + 1);
 }
 
+// A mapping's key as text; a list or a mapping as a key ({[a, b]: 1}) is refused by name.
+std::string keyText(const std::string& file, const YAML::Node& key) {
+  if (!key.IsScalar())
+    throw Error(at(file, key), "a key must be a single word, not a list or mapping");
+  return key.Scalar();
+}
+
 void requireKeys(const std::string& file, const YAML::Node& map, const std::set<std::string>& known,
                  const char* what) {
   if (!map.IsMap()) throw Error(at(file, map), std::string(what) + " must be a mapping");
   for (const auto& item : map) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = keyText(file, item.first);
     if (!known.count(key)) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -82,9 +90,14 @@ double number(const std::string& file, const YAML::Node& node, const std::string
   return v;
 }
 
-// The shortest text that reads back as `v` (so 0.1 stays "0.1", not 0.10000000000000001).
+// The shortest text that reads back as `v` (so 0.1 stays "0.1", not 0.10000000000000001);
+// whole numbers in full ("10", not %g's "1e+01", whose + a folder name of a setting cannot hold).
 std::string shortest(double v) {
   char text[64];
+  if (std::abs(v) < 1e15 && v == std::floor(v)) {
+    std::snprintf(text, sizeof text, "%.0f", v);
+    return text;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(text, sizeof text, "%.*g", digits, v);
     if (std::strtod(text, nullptr) == v) break;
@@ -167,6 +180,10 @@ SequenceGroup group(const std::string& file, const fs::path& base, const YAML::N
 
 }  // namespace
 
+namespace {
+StudyDefinition studyOf(const YAML::Node& root, const std::string& file);
+}  // namespace
+
 StudyDefinition parseStudyText(const std::string& yaml, const std::string& path) {
   const std::string file = fs::absolute(path).lexically_normal().string();
   YAML::Node root;
@@ -176,6 +193,16 @@ StudyDefinition parseStudyText(const std::string& yaml, const std::string& path)
     throw Error(file + ":" + std::to_string(e.mark.line + 1), "not YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw Error(file, "the study file is empty");
+  try {
+    return studyOf(root, file);
+  } catch (const YAML::Exception& e) {  // anything the checks below did not foresee
+    throw Error(file + ":" + std::to_string(e.mark.line + 1), "not a study file: " + e.msg);
+  }
+}
+
+namespace {
+
+StudyDefinition studyOf(const YAML::Node& root, const std::string& file) {
   requireKeys(file, root,
               {"study", "output", "max_scans", "settings_per_task", "sequences", "presets", "grid"},
               "the study");
@@ -204,7 +231,7 @@ StudyDefinition parseStudyText(const std::string& yaml, const std::string& path)
     if (!root["grid"].IsMap()) throw Error(at(file, root["grid"]), "'grid' must be a mapping");
     for (const auto& item : root["grid"]) {
       GridAxis axis;
-      axis.key = item.first.as<std::string>();
+      axis.key = keyText(file, item.first);
       axis.where = at(file, item.first);
       axis.values = item.second.IsMap() ? range(file, item.second, axis.key)
                                         : list(file, item.second, axis.key);
@@ -217,9 +244,10 @@ StudyDefinition parseStudyText(const std::string& yaml, const std::string& path)
   return s;
 }
 
+}  // namespace
+
 StudyDefinition readStudyFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot read the study file");
+  std::ifstream in = openInputFile(path, "the study file", kMaxSettingsFileBytes);
   std::stringstream text;
   text << in.rdbuf();
   return parseStudyText(text.str(), path);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cfear/error.h"
+#include "cfear/io/input_file.h"
 #include "cfear/odometry/config_text.h"
 
 namespace fs = std::filesystem;
@@ -17,8 +18,10 @@ DatasetKind kindOf(const StudySequence& s) {
   return s.input.simulation ? DatasetKind::kOxford : s.input.dataset;  // the sim is a CTS350-X
 }
 
-std::string fileText(const fs::path& path) {
-  std::ifstream in(path);
+std::string fileText(const fs::path& path) {  // "" when missing: the job is not complete
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) return "";
+  std::ifstream in = openInputFile(path.string(), "job file", kMaxSettingsFileBytes);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();

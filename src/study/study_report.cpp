@@ -97,7 +97,7 @@ std::string reportMarkdown(const std::vector<JobResult>& jobs, const ReportOptio
     const int columns = 5 + (pyboreas ? 2 : 0) + (options.timing ? 1 : 0);
     for (int c = 0; c < columns; ++c) md << " --- |";
     md << "\n";
-    std::vector<std::string> short_paths;
+    std::vector<std::string> short_paths, without_truth;
     for (const auto& r : rows) {
       if (r.dataset != dataset) continue;
       md << "| " << r.setting << " | " << r.sequences << " | ";
@@ -113,14 +113,26 @@ std::string reportMarkdown(const std::vector<JobResult>& jobs, const ReportOptio
       md << " | " << (r.with_ground_truth > 0 ? format("%.3f", r.ate_m) : "n/a");
       if (options.timing) md << " | " << (r.median_ms >= 0 ? format("%.3f", r.median_ms) : "n/a");
       md << " |\n";
-      if (r.with_drift < r.sequences)
-        short_paths.push_back(r.setting + ": " + std::to_string(r.sequences - r.with_drift) +
-                              " of " + std::to_string(r.sequences));
+      if (r.with_drift < r.with_ground_truth)
+        short_paths.push_back(r.setting + ": " +
+                              std::to_string(r.with_ground_truth - r.with_drift) + " of " +
+                              std::to_string(r.sequences));
+      if (r.with_ground_truth < r.sequences)
+        without_truth.push_back(r.setting + ": " +
+                                std::to_string(r.sequences - r.with_ground_truth) + " of " +
+                                std::to_string(r.sequences));
     }
     if (!short_paths.empty()) {
       md << "\nSequences shorter than the first 100 m segment have no drift and are left out of "
             "its mean (";
       for (std::size_t i = 0; i < short_paths.size(); ++i) md << (i ? "; " : "") << short_paths[i];
+      md << ").\n";
+    }
+    if (!without_truth.empty()) {
+      md << "\nSequences without ground truth have no drift or ATE and are left out of their "
+            "means (";
+      for (std::size_t i = 0; i < without_truth.size(); ++i)
+        md << (i ? "; " : "") << without_truth[i];
       md << ").\n";
     }
   }

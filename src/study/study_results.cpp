@@ -8,6 +8,7 @@
 
 #include "cfear/error.h"
 #include "cfear/eval/statistics.h"
+#include "cfear/io/input_file.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
 
@@ -18,8 +19,7 @@ namespace {
 
 // "key value" lines (job.txt) or "key, value" lines (the authors' pars.txt).
 std::multimap<std::string, std::string> keyValues(const fs::path& path, const std::string& split) {
-  std::ifstream in(path);
-  if (!in) throw Error(path.string(), "cannot read it");
+  std::ifstream in = openInputFile(path.string(), "job file", kMaxSettingsFileBytes);
   std::multimap<std::string, std::string> out;
   for (std::string line; std::getline(in, line);) {
     const auto at = line.find(split);
@@ -37,6 +37,23 @@ std::string one(const std::multimap<std::string, std::string>& kv, const std::st
   const auto it = kv.find(key);
   if (it == kv.end()) throw Error(file.string(), "no '" + key + "' line");
   return it->second;
+}
+
+// A job.txt value that names a folder or file of the report (pyboreas/<setting>/<sequence>.txt)
+// or a field of its CSV and Markdown tables: one path component, nothing a table splits at. A
+// results folder may come from anywhere; it must not make the report write outside its own.
+std::string oneName(const std::multimap<std::string, std::string>& kv, const std::string& key,
+                    const fs::path& file) {
+  const std::string value = one(kv, key, file);
+  bool plain = !value.empty() && value != "." && value != "..";
+  for (const unsigned char c : value)
+    plain = plain && c >= 0x20 && c != 0x7f && c != '/' && c != '\\' && c != ',' && c != '|' &&
+            c != '"';
+  if (!plain)
+    throw Error(file.string(), "the " + key + " '" + value +
+                                   "' must be one folder name (no /, \\, ',', '|', quotes or "
+                                   "control characters)");
+  return value;
 }
 
 void evaluate(JobResult& r, const Trajectory& gt, const Trajectory& est, const std::string& where) {
@@ -58,10 +75,10 @@ JobResult readJobFolder(const std::string& folder) {
   const fs::path f(folder);
   const auto job = keyValues(f / "job.txt", " ");
   JobResult r;
-  r.dataset = one(job, "dataset", f / "job.txt");
-  r.sequence = one(job, "sequence", f / "job.txt");
-  r.setting = one(job, "setting", f / "job.txt");
-  r.preset = one(job, "preset", f / "job.txt");
+  r.dataset = oneName(job, "dataset", f / "job.txt");
+  r.sequence = oneName(job, "sequence", f / "job.txt");
+  r.setting = oneName(job, "setting", f / "job.txt");
+  r.preset = oneName(job, "preset", f / "job.txt");
   for (auto [it, end] = job.equal_range("value"); it != end; ++it) {
     const auto space = it->second.find(' ');
     r.values.emplace_back(it->second.substr(0, space),

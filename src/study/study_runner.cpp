@@ -1,5 +1,7 @@
 #include "cfear/study/study_runner.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -35,17 +37,39 @@ void tell(const RunOptions& options, const std::string& line) {
   if (options.say) options.say(line);
 }
 
+// Each job of a task keeps its scans.csv open while the settings run in lockstep: raise the
+// soft limit of open files as far as the hard one allows, and refuse a task that would still
+// pass it (it would fail job by job with "Too many open files" halfway).
+void ensureOpenFiles(std::size_t jobs, const std::string& task) {
+  constexpr rlim_t kSpare = 64;  // the scans being decoded, the tool's own, the libraries'
+  const rlim_t needed = static_cast<rlim_t>(jobs) + kSpare;
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY ||
+      limit.rlim_cur >= needed)
+    return;
+  if (limit.rlim_max == RLIM_INFINITY || limit.rlim_max >= needed) {
+    limit.rlim_cur = needed;
+    if (::setrlimit(RLIMIT_NOFILE, &limit) == 0) return;
+  }
+  throw Error(task, "runs " + std::to_string(jobs) +
+                        " settings in lockstep, each with a file open, over the limit of " +
+                        std::to_string(limit.rlim_max) +
+                        " open files (ulimit -n); set settings_per_task to at most " +
+                        std::to_string(limit.rlim_max > kSpare ? limit.rlim_max - kSpare : 1));
+}
+
 }  // namespace
 
+// What lockstep saved, in decodes: a time would be the decode time measured while the
+// settings ran beside it on the same cores, which overstates it (on a busy machine: "122.2 s
+// saved" by a run of 8.6 s of CPU).
 std::string savingLine(const TaskOutcome& o, std::size_t settings_run) {
   char text[256];
   std::snprintf(text, sizeof text,
-                "decoded %zu scans once for %zu settings (%.2f ms per scan): %.1f s of decoding "
-                "saved",
-                o.scans, settings_run, o.read_ms_median,
-                settings_run > 1 ? o.read_ms_median * static_cast<double>(o.scans) *
-                                       static_cast<double>(settings_run - 1) / 1000.0
-                                 : 0.0);
+                "decoded %zu scans once for %zu settings: %zu decodes not repeated (median "
+                "%.2f ms each while the settings ran)",
+                o.scans, settings_run, settings_run > 1 ? o.scans * (settings_run - 1) : 0,
+                o.read_ms_median);
   return text;
 }
 
@@ -79,6 +103,7 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
     rerun.push_back(state != JobState::kPending);
   }
   if (pending.empty()) return outcome;
+  ensureOpenFiles(pending.size(), name);
 
   const OpenedInput input = openInput(sequence.input);
   const std::size_t n = plan.study.max_scans > 0
@@ -94,6 +119,12 @@ TaskOutcome runTask(const StudyPlan& plan, std::size_t task_index, const RunOpti
       job->setting = pending[j];
       job->config = settingConfig(plan.settings[job->setting], input.sequence->kind());
       fs::create_directories(folder.parent_path());
+      if (options.force)  // every stage goes, also one whose process looks alive
+        for (const fs::path& stage : StagedFolder::stagesOf(folder)) {
+          std::error_code ec;
+          fs::remove_all(stage, ec);
+          tell(options, "removed " + stage.string() + " (--force)");
+        }
       {  // refuses a live writer on this host; names the stages of other runs
         const StagedFolder probe(folder.string(), true);
         if (probe.leftovers().size() > probe.deadStages().size() && !options.force) {

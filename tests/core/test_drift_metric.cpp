@@ -2,6 +2,8 @@
 // their published trajectories, and its edge cases.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
 #include "cfear/eval/statistics.h"
@@ -62,8 +64,47 @@ TEST(DriftMetric, KnownAnswers) {
   // A path shorter than 100 m has no segment: no figure rather than 0 %.
   const cfear::Trajectory short_gt(gt.begin(), gt.begin() + 500),
       short_est(est.begin(), est.begin() + 500);
-  EXPECT_TRUE(cfear::kittiDrift(short_gt, short_est).segments.empty());
+  const auto short_drift = cfear::kittiDrift(short_gt, short_est);
+  EXPECT_TRUE(short_drift.segments.empty());
+  // Its figures are undefined (NaN), never the 0.000000 % a mean over no segment gave.
+  EXPECT_TRUE(std::isnan(short_drift.translation_percent));
+  EXPECT_TRUE(std::isnan(short_drift.rotation_deg_per_100m));
   EXPECT_THROW(cfear::kittiDrift(gt, short_est), cfear::Error);
+  // Pooled over sequences (pyboreas), a short sequence is left out, not counted as 0 %.
+  const auto pooled = cfear::overallDrift({d, short_drift, d}, cfear::DriftPooling::kSequences);
+  EXPECT_NEAR(pooled.translation_percent, 1.0, 1e-3);
+  EXPECT_TRUE(std::isnan(
+      cfear::overallDrift({short_drift}, cfear::DriftPooling::kSegments).translation_percent));
+}
+
+// What the evaluation refuses: each of these gave NaN, inf or a plausible number.
+TEST(DriftMetric, RefusesWhatIsNotATrajectoryOrASegment) {
+  cfear::Trajectory gt;
+  for (int i = 0; i <= 2000; ++i) gt.push_back({i, cfear::Se2{0.1 * i, 0, 0}.matrix()});
+  const auto refused = [&](const cfear::Trajectory& est, const std::vector<double>& lengths,
+                           int step = 10) {
+    return cfear::test::errorOf([&] { cfear::kittiDrift(gt, est, step, lengths); });
+  };
+  EXPECT_EQ(refused(gt, {100}), "no error");
+  EXPECT_NE(refused(gt, {0}).find("segment length 0"), std::string::npos);
+  EXPECT_NE(refused(gt, {-100}).find("segment length"), std::string::npos);
+  EXPECT_NE(refused(gt, {NAN}).find("segment length"), std::string::npos);
+  EXPECT_NE(refused(gt, {}).find("no segment length"), std::string::npos);
+  EXPECT_NE(refused(gt, {100}, 0).find("step"), std::string::npos);
+  cfear::Trajectory zeros = gt, far = gt, nan = gt, scaled = gt;
+  for (auto& p : zeros) p.pose.setZero();
+  for (auto& p : far) p.pose(0, 3) += 1e306;
+  nan[7].pose(1, 3) = NAN;
+  scaled[3].pose.topLeftCorner<3, 3>() *= 2.0;
+  EXPECT_NE(refused(zeros, {100}).find("estimate pose 0: the rotation is not orthonormal"),
+            std::string::npos);
+  EXPECT_NE(refused(far, {100}).find("over 1e8 m"), std::string::npos);
+  EXPECT_NE(refused(nan, {100}).find("estimate pose 7: holds a NaN"), std::string::npos);
+  EXPECT_NE(refused(scaled, {100}).find("estimate pose 3"), std::string::npos);
+  EXPECT_NE(cfear::test::errorOf([&] { cfear::trajectoryErrors(gt, nan); }).find("holds a NaN"),
+            std::string::npos);
+  EXPECT_NE(cfear::test::errorOf([&] { cfear::trajectoryErrors({}, {}); }).find("no poses"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 // Decoding single real scan files: every fact asserted here was checked by decoding the
-// files (../shared/data/README.md).
+// files (../shared/data/README.md); and what a scan may hold, field by field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
+#include "cfear/features/azimuth_peaks.h"
+#include "cfear/features/k_strongest.h"
 #include "test_data.h"
 
 namespace {
@@ -110,6 +114,7 @@ TEST(PolarScanValidation, RejectsInconsistentScans) {
   scan.azimuth_time_us = {10, 10};
   scan.valid = {1, 1};
   scan.range_resolution_m = 0.1;
+  scan.timestamp_us = 15;
   try {
     cfear::validatePolarScan(scan, "scan.png");
     FAIL() << "duplicate azimuth timestamps accepted";
@@ -122,6 +127,119 @@ TEST(PolarScanValidation, RejectsInconsistentScans) {
   EXPECT_NO_THROW(cfear::validatePolarScan(scan, "x"));
   scan.azimuth_rad[1] = NAN;
   EXPECT_THROW(cfear::validatePolarScan(scan, "x"), cfear::Error);
+}
+
+// A sweep of 400 azimuths, as the readers make it: angles 2 pi (a + 0.5) / 400, 625 us apart.
+cfear::PolarScan sweep() {
+  cfear::PolarScan scan;
+  scan.num_azimuths = 400;
+  scan.num_bins = 100;
+  scan.intensity.assign(400 * 100, 0);
+  for (int a = 0; a < 400; ++a) {
+    scan.azimuth_rad.push_back(2 * M_PI * (a + 0.5) / 400);
+    scan.azimuth_time_us.push_back(1'547'131'046'000'000 + 625 * a);
+  }
+  scan.valid.assign(400, 1);
+  scan.range_resolution_m = 0.0438;
+  scan.timestamp_us = cfear::midSweepTimestamp(scan.azimuth_time_us);
+  return scan;
+}
+
+std::string refusal(const cfear::PolarScan& scan) {
+  return cfear::test::errorOf([&] { cfear::validatePolarScan(scan, "scan"); });
+}
+
+// What a scan from Python or a C++ caller may hold (every field is checked, not only the
+// sizes): each of these reached the k-strongest kernel as a NaN-to-int cast, a signed
+// overflow or a plausible wrong motion (x = -0.97 m where the truth was 19.16 m).
+TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
+  EXPECT_EQ(refusal(sweep()), "no error");
+  const auto with = [](auto change) {
+    cfear::PolarScan s = sweep();
+    change(s);
+    return refusal(s);
+  };
+  EXPECT_NE(with([](auto& s) { s.range_offset_m = NAN; }).find("range offset"), std::string::npos);
+  EXPECT_NE(with([](auto& s) { s.range_offset_m = 1e9; }).find("range offset"), std::string::npos);
+  EXPECT_NE(with([](auto& s) { s.range_resolution_m = 1e308; }).find("range resolution"),
+            std::string::npos);
+  // The scan's own stamp: in seconds, or at the int64 limit, it lies outside its sweep.
+  EXPECT_NE(with([](auto& s) { s.timestamp_us /= 1'000'000; }).find("outside its sweep"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) { s.timestamp_us = INT64_MAX; }).find("outside its sweep"),
+            std::string::npos);
+  // Degrees for radians, rows shuffled, one turn as [0, 1), half a turn.
+  EXPECT_NE(with([](auto& s) {
+              for (double& a : s.azimuth_rad) a *= 180 / M_PI;
+            }).find("outside [0, 2pi]"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) {
+              std::swap(s.azimuth_rad[10], s.azimuth_rad[200]);
+            }).find("do not increase at row"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) {
+              for (double& a : s.azimuth_rad) a /= 2 * M_PI;
+            }).find("cover"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) {
+              for (int a = 200; a < 400; ++a) s.azimuth_rad[a] = s.azimuth_rad[199] + 1e-4 * a;
+            }).find("cover"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) { s.azimuth_rad[100] = s.azimuth_rad[99]; }).find("do not increase"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) {
+              const double k = (2 * M_PI - 0.3) / (2 * M_PI);  // 0.3 rad missing at row 100
+              for (int a = 0; a < 400; ++a)
+                s.azimuth_rad[a] = s.azimuth_rad[a] * k + 0.3 * (a >= 100);
+            }).find("jump"),
+            std::string::npos);
+  // Allowed: a sweep that starts anywhere and wraps once past 2 pi (the encoder's zero is
+  // not the first row), and the MulRan reader's last angle of exactly 2 pi.
+  EXPECT_EQ(with([](auto& s) {
+              std::rotate(s.azimuth_rad.begin(), s.azimuth_rad.begin() + 123, s.azimuth_rad.end());
+            }),
+            "no error");
+  EXPECT_EQ(with([](auto& s) {
+              for (int a = 0; a < 400; ++a) s.azimuth_rad[a] = 2 * M_PI * (a + 1) / 400;
+            }),
+            "no error");
+  // Two wraps: rows from two sweeps.
+  EXPECT_NE(with([](auto& s) {
+              for (int a = 0; a < 400; ++a)
+                s.azimuth_rad[a] = std::fmod(4 * M_PI * (a + 0.5) / 400, 2 * M_PI);
+            }).find("more than once"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& s) { s.num_bins = 1 << 20; }).find("over the limit"), std::string::npos);
+}
+
+// The k-strongest filter and the azimuth peaks check their scan and their parameters
+// themselves: a NaN minimum distance or a threshold above 255 went through a float-to-int
+// cast (UBSan: polar_scan.cpp, k_strongest.cpp) and a threshold of 1e10 kept every bin.
+TEST(PolarScanValidation, TheKernelsRefuseBadScansAndParameters) {
+  cfear::PolarScan scan = sweep();
+  for (int a = 0; a < 400; ++a) scan.row(a)[80] = 200;  // at 3.5 m, beyond min_distance_m
+  cfear::RadarPoints points;
+  cfear::kStrongestPoints(scan, {}, points);
+  EXPECT_EQ(points.size(), 400u);
+  const auto keptWith = [&](const cfear::KStrongestParams& p) {
+    return cfear::test::errorOf([&] { cfear::kStrongestPoints(scan, p, points); });
+  };
+  cfear::KStrongestParams p;
+  p.min_distance_m = NAN;
+  EXPECT_NE(keptWith(p).find("min_distance_m"), std::string::npos);
+  p = {};
+  p.z_min = 1e10;
+  EXPECT_NE(keptWith(p).find("z_min"), std::string::npos);
+  p.z_min = INFINITY;
+  EXPECT_NE(keptWith(p).find("z_min"), std::string::npos);
+  p = {};
+  p.k = 0;
+  EXPECT_NE(keptWith(p).find("k must"), std::string::npos);
+  scan.range_offset_m = NAN;
+  EXPECT_NE(keptWith({}).find("range offset"), std::string::npos);
+  EXPECT_THROW(cfear::kStrongestBins(scan, {}), cfear::Error);
+  cfear::AzimuthPeakScratch scratch;
+  EXPECT_THROW(cfear::azimuthPeaks(scan, {}, points, scratch), cfear::Error);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // Staged results folders: complete or absent, never two runs mixed, and the folder of a run
 // that did not finish found by the next (pid, host) or refused while that run still goes on.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -101,6 +104,36 @@ TEST(StagedFolder, NamesAKilledRunsFolderAndRefusesARunningOnes) {
   EXPECT_EQ(errorOf([&] { cfear::StagedFolder staged(out.string(), false); }),
             out.string() + ": another run (process " + std::to_string(::getppid()) +
                 ") is writing this folder; its files are in " + live.string());
+}
+
+// A stage named by a pid that a later, unrelated process now has (pids are reused): that
+// process started after the stage was last written to, so it is not the writer, and the
+// folder must not be blocked for ever.
+TEST(StagedFolder, APidReusedByALaterProcessDoesNotBlockTheFolder) {
+  cfear::test::TempFolder dir("reused");
+  const fs::path out = dir.path / "res";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execlp("sleep", "sleep", "30", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_GT(child, 1);
+  const fs::path stage = dir.path / ("res.partial." + hostName() + "." + std::to_string(child));
+  fs::create_directories(stage);
+  fs::last_write_time(stage, fs::last_write_time(stage) - std::chrono::hours(1));
+  std::string error = "no error";
+  std::size_t dead = 0;
+  try {
+    cfear::StagedFolder staged(out.string(), false);
+    dead = staged.deadStages().size();
+  } catch (const cfear::Error& e) {
+    error = e.what();
+  }
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  EXPECT_EQ(error, "no error");
+  EXPECT_EQ(dead, 1u);
 }
 
 TEST(StagedFolder, DestinationEndingInSlashIsTheFolderItself) {

@@ -2,6 +2,7 @@
 // compares files written by one run with files written by another tool, so round trips must
 // not lose a bit, and a malformed file must fail loudly with the file and line.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -274,4 +275,67 @@ TEST_F(TrajectoryIo, SuccessfulWritesLeaveNoTemporaryFiles) {
     EXPECT_NE(e.path().filename().string().rfind(".tmp.", 0), 0u) << "leftover " << e.path();
   }
   EXPECT_EQ(files, 3);
+}
+
+// Reading what is not a trajectory file is an error naming it, never an empty trajectory: a
+// folder, an endless device, a pipe, a file over the size limit (sparse: no disk used), a
+// path with a NUL (it would be cut there). A UTF-8 byte order mark is skipped.
+TEST_F(TrajectoryIo, ReadsOnlyRegularFilesAndSaysWhatElseItWasGiven) {
+  expectErrorContaining([&] { cfear::readTrajectory(dir_.string(), TrajectoryFormat::kKitti); },
+                        "a folder, not a file");
+  expectErrorContaining([&] { cfear::readTrajectory("/dev/zero", TrajectoryFormat::kKitti); },
+                        "/dev/zero: cannot read trajectory file: a device");
+  expectErrorContaining([&] { cfear::detectTrajectoryFormat("/dev/zero"); }, "a device");
+  ASSERT_EQ(::mkfifo(path("pipe").c_str(), 0600), 0);
+  expectErrorContaining([&] { cfear::readTrajectory(path("pipe"), TrajectoryFormat::kKitti); },
+                        "a pipe");
+  { std::ofstream big(path("big.txt")); }
+  fs::resize_file(path("big.txt"), (std::uintmax_t{1} << 30) + 1);
+  expectErrorContaining([&] { cfear::readTrajectory(path("big.txt"), TrajectoryFormat::kKitti); },
+                        "over the limit");
+  const std::string good = writeText("good.txt", kIdentityRows + "\n");
+  expectErrorContaining(
+      [&] { cfear::readTrajectory(good + std::string("\0.x", 3), TrajectoryFormat::kKitti); },
+      "may not hold a NUL");
+  const std::string bom = writeText("bom.txt", "\xEF\xBB\xBF" + kIdentityRows + "\n");
+  EXPECT_EQ(cfear::readTrajectory(bom, TrajectoryFormat::kKitti).size(), 1u);
+  EXPECT_EQ(cfear::detectTrajectoryFormat(bom), TrajectoryFormat::kKitti);
+  // A NUL inside a line shows in the message as \0 instead of ending it there.
+  const std::string nul = writeText("nul.txt", kIdentityRows + std::string("\0x\n", 3));
+  try {
+    cfear::readTrajectory(nul, TrajectoryFormat::kKitti);
+    ADD_FAILURE() << "a line with a NUL was read";
+  } catch (const cfear::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("\\0"), std::string::npos) << e.what();
+  }
+}
+
+// An atomic write renames over its destination: a symbolic link would become a file (and
+// its target left as it was), a device node or a pipe a regular file. Refused, and the link
+// still points where it did; a NaN or infinite pose is not written either.
+TEST_F(TrajectoryIo, WritesNeverReplaceALinkADeviceOrAPipe) {
+  const cfear::Trajectory t = sampleTrajectory();
+  const std::string target = writeText("target.txt", "kept\n");
+  fs::create_symlink(target, path("link.txt"));
+  expectErrorContaining(
+      [&] { cfear::writeTrajectory(path("link.txt"), t, TrajectoryFormat::kKitti); },
+      "is a symbolic link: not replaced");
+  EXPECT_TRUE(fs::is_symlink(path("link.txt")));
+  EXPECT_EQ(readLines(target), std::vector<std::string>{"kept"});
+  ASSERT_EQ(::mkfifo(path("pipe").c_str(), 0600), 0);
+  expectErrorContaining([&] { cfear::writeTrajectory(path("pipe"), t, TrajectoryFormat::kKitti); },
+                        "is a pipe");
+  EXPECT_EQ(fs::status(path("pipe")).type(), fs::file_type::fifo);
+  expectErrorContaining(
+      [&] {
+        cfear::writeTrajectory(path("t.txt") + std::string("\0x", 2), t, TrajectoryFormat::kKitti);
+      },
+      "may not hold a NUL");
+  EXPECT_FALSE(fs::exists(path("t.txt")));
+  cfear::Trajectory bad = t;
+  bad[4].pose(0, 3) = std::numeric_limits<double>::infinity();
+  expectErrorContaining(
+      [&] { cfear::writeTrajectory(path("inf.tum"), bad, TrajectoryFormat::kTum); },
+      "pose 4 holds a NaN or infinite entry");
+  EXPECT_FALSE(fs::exists(path("inf.tum")));
 }

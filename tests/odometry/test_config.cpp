@@ -100,7 +100,7 @@ TEST(OdometryConfig, ErrorsNameTheSourceAndLine) {
   sources.overrides.clear();
   sources.config_file = "/nonexistent/my.cfg";
   EXPECT_EQ(errorOf([&] { cfear::layeredConfig(sources); }),
-            "/nonexistent/my.cfg: cannot open configuration file");
+            "/nonexistent/my.cfg: cannot open configuration file (no such file)");
 }
 
 }  // namespace

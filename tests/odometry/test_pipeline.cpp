@@ -172,6 +172,27 @@ TEST(Pipeline, ImplausibleResultsFallBackAndDegenerateOnesKeepTheirConstrainedPo
   EXPECT_EQ(r.reports[3].reason, cfear::StopReason::kDegenerate);
 }
 
+// A degenerate scan that was slid along its weak direction and converged, but whose step is
+// implausible, falls back to the guess: that guess must not become a keyframe (docs/method.md:
+// "a fallback scan does not become a keyframe"), however far it is from the last one.
+TEST(Pipeline, AnImplausibleDegenerateScanFallsBackAndIsNoKeyframe) {
+  const PipelineRun r = run(
+      [](int call, const Se2& guess) {
+        if (call == 1) return converged(Se2{2.0, 0, 0});
+        cfear::MatchResult slid = converged(guess * Se2{100, 0, 0});  // 400 m/s
+        slid.reason = cfear::StopReason::kDegenerate;
+        return slid;
+      },
+      10, 5);
+  ASSERT_TRUE(r.reports[1].keyframe);
+  for (std::size_t i = 2; i < 5; ++i) {
+    EXPECT_TRUE(r.reports[i].fallback) << i;
+    expectPose(r.reports[i].pose, r.reports[i].guess, "the guess");
+    EXPECT_FALSE(r.reports[i].keyframe) << i << ": the guess, 2 m on, became a keyframe";
+  }
+  EXPECT_EQ(r.matcher->keyframe_poses.size(), 2u);
+}
+
 // Keyframes (step 6): the first scan, then every scan more than 1.5 m or 5 degrees from the
 // last keyframe; a fallback scan never, a degenerate one may.
 TEST(Pipeline, KeyframeRule) {

@@ -2,6 +2,7 @@
 // as the PCL writer's file does, and a PCD file cut short is never taken for a written one.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -100,4 +101,24 @@ TEST(PcdFiles, FilesThatAreNotWholePcdFilesAreRefusedBeforePclReadsThem) {
   EXPECT_EQ(loadError(path),
             path + ": not a PCD file (FIELDS, SIZE, TYPE and COUNT do not name the same fields)");
   EXPECT_EQ(loadError(path + ".missing"), path + ".missing: PCD file not found or not readable");
+  // binary_compressed: PCL allocated the 4 GB the header claims (18.7 s, 4.27 GB) before it
+  // found the data damaged. The sizes are checked against the file and the layout first.
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\nWIDTH 5\nHEIGHT 1\nPOINTS 5\n"
+      "DATA binary_compressed\n";
+  const auto compressed = [&](std::uint32_t packed, std::uint32_t unpacked, std::size_t bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out << header;
+    for (const std::uint32_t v : {packed, unpacked})
+      for (int b = 0; b < 4; ++b) out.put(static_cast<char>((v >> (8 * b)) & 0xff));
+    out << std::string(bytes, '\x01');
+  };
+  compressed(20, 4000000000u, 20);
+  EXPECT_EQ(loadError(path), path +
+                                 ": not a PCD file (its compressed data claims 4000000000 "
+                                 "bytes for 5 points of 8 bytes)");
+  compressed(4000000000u, 40, 20);
+  EXPECT_NE(loadError(path).find("PCD file incomplete"), std::string::npos) << loadError(path);
+  EXPECT_EQ(loadError(dir.path.string()),
+            dir.path.string() + ": not a PCD file: a folder, device or pipe");
 }

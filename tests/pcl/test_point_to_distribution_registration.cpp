@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
@@ -191,6 +192,72 @@ TEST_F(RealOxford, PlainCloudsAndPclConventions) {
   EXPECT_LT(reg.getFitnessScore(), 0.01);
 }
 
+// The class's state as a PCL user drives it: after a good align(), an empty target (or
+// source) must not leave the previous cloud in place (pcl::Registration keeps it and the
+// next align() registered to it, "converged"); clearKeyframes() must not print PCL errors;
+// non-finite points are skipped, not a reason to refuse the cloud.
+TEST_F(RealOxford, EveryOrderOfSetAlignAndClearAnswersForTheCloudsItHolds) {
+  const auto source = cfear::test::surfaceCloud(*scans_, 2);
+  const Eigen::Matrix4f T = planar(1.5, -0.5, 2.0);
+  const auto target = moved(*source, T);
+  const Surface::Ptr empty(new Surface);
+  Registration reg;
+  Surface aligned;
+  const auto alignedNear = [&](const Eigen::Matrix4f& want,
+                               const Eigen::Matrix4f& guess = Eigen::Matrix4f::Identity()) {
+    reg.align(aligned, guess);
+    return reg.hasConverged() &&
+           (reg.getFinalTransformation().topRightCorner<2, 1>() - want.topRightCorner<2, 1>())
+                   .norm() < 0.01;
+  };
+  reg.setInputSource(source);
+  reg.setInputTarget(target);
+  ASSERT_TRUE(alignedNear(T));
+  testing::internal::CaptureStderr();
+  reg.setInputTarget(empty);
+  reg.align(aligned);
+  EXPECT_FALSE(reg.hasConverged());
+  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kInvalidInput);
+  reg.setInputTarget(target);
+  EXPECT_TRUE(alignedNear(T));
+  reg.setInputSource(empty);
+  reg.align(aligned);
+  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kInvalidInput);
+  reg.setInputSource(source);
+  EXPECT_TRUE(alignedNear(T));
+  // Keyframes, then cleared: nothing to register to, and no PCL error on the way.
+  reg.addKeyframe(target, Eigen::Matrix4f::Identity());
+  EXPECT_TRUE(alignedNear(T));
+  reg.clearKeyframes();
+  reg.align(aligned);
+  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kInvalidInput);
+  reg.addKeyframe(target, planar(10, 0, 0));
+  EXPECT_TRUE(alignedNear(planar(10, 0, 0) * T, planar(10, 0, 0)));
+  reg.removeOldestKeyframe();
+  reg.align(aligned);
+  EXPECT_EQ(reg.getStopReason(), cfear::StopReason::kInvalidInput);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed.find("ERROR"), std::string::npos) << printed;
+  // One NaN point in either cloud: the same answer as without it, bit for bit.
+  Registration clean, dirty;
+  clean.setInputSource(source);
+  clean.setInputTarget(target);
+  clean.align(aligned);
+  Surface::Ptr nan_source(new Surface(*source)), nan_target(new Surface(*target));
+  nan_source->push_back((*source)[0]);
+  nan_source->back().x = NAN;
+  nan_source->is_dense = false;
+  nan_target->insert(nan_target->begin() + 5, (*target)[5]);
+  (*nan_target)[5].cov[1] = std::numeric_limits<float>::infinity();
+  nan_target->is_dense = false;
+  dirty.setInputSource(nan_source);
+  dirty.setInputTarget(nan_target);
+  dirty.align(aligned);
+  ASSERT_TRUE(dirty.hasConverged()) << cfear::stopReasonName(dirty.getStopReason());
+  EXPECT_TRUE(dirty.getFinalTransformation() == clean.getFinalTransformation());
+  EXPECT_EQ(dirty.getResult().correspondences, clean.getResult().correspondences);
+}
+
 TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   // Three keyframes: scans 0, 1, 2 placed at their ground-truth poses; scan 3 must come out
   // at its ground-truth pose, in the world frame.
@@ -263,8 +330,14 @@ TEST(RegistrationBadInput, ReportsInsteadOfThrowing) {
   };
   EXPECT_EQ(run(empty, few), cfear::StopReason::kInvalidInput);
   EXPECT_EQ(run(few, empty), cfear::StopReason::kInvalidInput);
-  EXPECT_EQ(run(nan, few), cfear::StopReason::kInvalidInput);
-  EXPECT_EQ(run(few, nan), cfear::StopReason::kInvalidInput);
+  // A NaN point is skipped (as PCL's registrations skip them in clouds that are not dense):
+  // three finite points are left, too few; a cloud of NaN points alone is invalid input.
+  EXPECT_EQ(run(nan, few), cfear::StopReason::kTooFewCorrespondences);
+  EXPECT_EQ(run(few, nan), cfear::StopReason::kTooFewCorrespondences);
+  Surface::Ptr all_nan(new Surface(*nan));
+  for (auto& q : *all_nan) q.y = NAN;
+  EXPECT_EQ(run(all_nan, few), cfear::StopReason::kInvalidInput);
+  EXPECT_EQ(run(few, all_nan), cfear::StopReason::kInvalidInput);
   EXPECT_EQ(run(few, few), cfear::StopReason::kTooFewCorrespondences);  // 4 < 10
 }
 

@@ -2,6 +2,7 @@
 # whole studies end to end: killed and resumed, on a private Slurm, through GNU parallel.
 cfear_test(test_study_file cfear_studies)
 cfear_test(test_published_results cfear_studies)
+cfear_test(test_study_report cfear_studies)
 if(CFEAR_BUILD_TOOLS)
   foreach(script study_resume study_slurm study_parallel)
     add_test(NAME ${script}

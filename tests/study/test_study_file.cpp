@@ -1,8 +1,13 @@
 // Study files: what they accept, what they refuse (with the file and line), and the jobs a
 // grid expands into.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "cfear/error.h"
 #include "cfear/study/cluster_submit.h"
@@ -73,10 +78,57 @@ TEST(StudyFile, SlurmScriptIsAnArrayOfThePendingTasksAsRanges) {
       std::string::npos)
       << script;
   const auto spaced = cfear::study::planStudy(parseStudyText(kGrid, "/tmp/my study/grid.yaml"));
-  EXPECT_NE(cfear::test::errorOf([&] {
-              cfear::study::slurmScript(spaced, "/b", {0});
-            }).find("may not hold a space"),
-            std::string::npos);
+  EXPECT_NE(
+      cfear::test::errorOf([&] { cfear::study::slurmScript(spaced, "/b", {0}); }).find("a space"),
+      std::string::npos);
+}
+
+// Nothing of a study file may reach the shell that runs the Slurm script: a newline in the
+// output would end the #SBATCH comment and run the rest (an output of
+// "out\ntouch${IFS}/some/path;#" ran touch), and the words of the exec line are quoted. The
+// script is run here with a stand-in for cfear_study that records its arguments.
+TEST(StudyFile, SlurmScriptRunsNothingAStudyFileSays) {
+  const fs::path dir = fs::temp_directory_path() / ("cfear-sbatch-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path planted = dir / "planted";
+  const std::string injected =
+      std::string(kGrid) + "output: \"out\\ntouch${IFS}" + planted.string() + ";#\"\n";
+  const auto hostile = cfear::study::planStudy(parseStudyText(injected, (dir / "s.yaml").string()));
+  const std::string error = errorOf([&] { cfear::study::slurmScript(hostile, "/b", {0}); });
+  EXPECT_NE(error.find("may not hold a control character"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+  EXPECT_NE(error.find("out\\ntouch"), std::string::npos) << error;
+
+  // Shell syntax in the study file's own path and the binary's: quoted, so only arguments.
+  const fs::path sub = dir / "it's $(touch planted) `touch planted`";
+  fs::create_directories(sub);
+  const auto plan = cfear::study::planStudy(parseStudyText(kGrid, (sub / "s;#.yaml").string()),
+                                            (dir / "out").string());
+  const fs::path binary = dir / "fake $(touch planted) study";
+  {
+    std::ofstream fake(binary);
+    fake << "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\"; done > \"$(dirname "
+            "\"$0\")/args\"\n";
+  }
+  fs::permissions(binary, fs::perms::owner_all);
+  const fs::path script = dir / "study.sbatch";
+  {
+    std::ofstream out(script);
+    out << cfear::study::slurmScript(plan, binary.string(), {0, 1});
+  }
+  const std::string command = "cd '" + dir.string() + "' && SLURM_ARRAY_TASK_ID=1 sh study.sbatch";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream args(dir / "args");
+  std::vector<std::string> got;
+  for (std::string line; std::getline(args, line);) got.push_back(line);
+  const std::vector<std::string> expected = {
+      "run",    (sub / "s;#.yaml").string(), "--out", (dir / "out").string(), "--task", "1",
+      "--quiet"};
+  EXPECT_EQ(got, expected);
+  EXPECT_FALSE(fs::exists(planted)) << "the script ran a command from a path";
+  EXPECT_FALSE(fs::exists(sub / "planted"));
+  fs::remove_all(dir);
 }
 
 TEST(StudyFile, RangesStepToTheirEndWithoutRoundingNoise) {
@@ -92,6 +144,14 @@ TEST(StudyFile, RangesStepToTheirEndWithoutRoundingNoise) {
       "  keyframe_distance_m: {from: 0.1, to: 0.5, step: 0.1}\n",
       "/tmp/r.yaml");  // 0.1 + 2 * 0.1 is 0.30000000000000004 in binary
   EXPECT_EQ(t.grid[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5"}));
+  // Whole numbers in full: %.1g wrote 10 as "1e+01", which a job folder name cannot hold.
+  const auto whole = parseStudyText(
+      "study: w\nsequences:\n  - dataset: sim\n    take: sim:urban\ngrid:\n"
+      "  max_keyframes: {from: 2, to: 10, step: 2}\n  k: {from: 100, to: 300, step: 100}\n",
+      "/tmp/w.yaml");
+  EXPECT_EQ(whole.grid[0].values, (std::vector<std::string>{"2", "4", "6", "8", "10"}));
+  EXPECT_EQ(whole.grid[1].values, (std::vector<std::string>{"100", "200", "300"}));
+  EXPECT_EQ(cfear::study::planStudy(whole).settings.size(), 15u);
 }
 
 TEST(StudyFile, RefusesWhatItCannotUseNamingFileAndLine) {
@@ -129,6 +189,39 @@ TEST(StudyFile, RefusesWhatItCannotUseNamingFileAndLine) {
   EXPECT_NE(
       error("study: a/b\nsequences:\n  - dataset: sim\n    take: sim:urban\n").find("study name"),
       std::string::npos);
+  // A list as a key gave yaml-cpp's "bad conversion" without the file's name.
+  EXPECT_NE(error(head + "grid:\n  [k, z_min]: [1, 2]\n")
+                .find("/tmp/bad.yaml:6: a key must be a single word"),
+            std::string::npos);
+  EXPECT_NE(error("? [a, b]\n: 1\n").find("/tmp/bad.yaml:1: a key must be a single word"),
+            std::string::npos);
+  // Each range is bounded (1000 values), their product too: three ranges of 1001 values
+  // ran 55 s to 3.6 GB and std::bad_alloc.
+  EXPECT_NE(error(head + "grid:\n  k: {from: 1, to: 1001, step: 1}\n"
+                         "  z_min: {from: 0, to: 250, step: 0.25}\n")
+                .find("/tmp/bad.yaml: the grid makes 1002001 settings, over the limit of 10000"),
+            std::string::npos);
+}
+
+// The study file is read whole: one over 1 MiB is refused before it is parsed (a 100 MB file
+// reached std::bad_alloc at 4.5 GB), as are a folder and a device.
+TEST(StudyFile, ReadsOnlyASmallRegularFile) {
+  const cfear::test::TempFolder dir("study_size");
+  const fs::path big = dir.path / "big.yaml";
+  {
+    std::ofstream out(big);
+    out << "study: big\n# " << std::string(2 << 20, 'x') << "\n";
+  }
+  EXPECT_NE(errorOf([&] { cfear::study::readStudyFile(big.string()); }).find("over the limit"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { cfear::study::readStudyFile(dir.path.string()); }).find("a folder"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { cfear::study::readStudyFile("/dev/zero"); }).find("a device"),
+            std::string::npos);
+  // A byte order mark is not part of the first key.
+  const fs::path bom = dir.path / "bom.yaml";
+  std::ofstream(bom) << "\xEF\xBB\xBFstudy: b\nsequences:\n  - dataset: sim\n    take: sim:urban\n";
+  EXPECT_EQ(cfear::study::readStudyFile(bom.string()).name, "b");
 }
 
 TEST(StudyFile, FindsSequencesInADatasetRootByNamePatternAndSplit) {

@@ -2,8 +2,11 @@
 // protocols, pairing by timestamp, and one clear error line for each kind of bad input.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "cfear/io/trajectory_io.h"
 #include "test_data.h"
@@ -31,6 +34,21 @@ TEST(EvalTool, ReproducesTheAuthorsOxfordFigures) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("sequence,poses,path_m,segments,translation_percent", 0), 0u);
+  // To the digits of result.txt (1.17769, 0.43857, 48.06191; the CSV had 6 significant digits),
+  // and the RPE deviations it prints too.
+  std::string row;
+  std::getline(in, row);
+  std::vector<double> fields;
+  std::stringstream cells(row);
+  for (std::string cell; std::getline(cells, cell, ',');)
+    fields.push_back(cell.empty() ? -1 : std::strtod(cell.c_str(), nullptr));
+  ASSERT_GE(fields.size(), 11u) << row;
+  const double printed[][2] = {{fields[4], 1.17769}, {fields[5], 0.43857}, {fields[6], 48.06191},
+                               {fields[7], 0.04878}, {fields[8], 0.67538}, {fields[9], 0.03855},
+                               {fields[10], 0.89165}};
+  for (const auto& [ours, theirs] : printed)  // result.txt's 5 decimals, rounded from ours
+    EXPECT_NEAR(ours, theirs, 5e-6) << row;
+  EXPECT_NE(header.find("rpe_std_m,rpe_std_deg"), std::string::npos) << header;
   // The Boreas protocol (every 4th frame, 2-D) gives a figure of the same size.
   const Result b =
       evaluate("--protocol boreas --gt " + cfear::test::dataPath(kOxford + "/gt/01.txt") +
@@ -76,6 +94,8 @@ TEST(EvalTool, BadInputIsOneErrorLine) {
   const std::string tiny = (dir.path / "tiny.txt").string();  // 10 poses: a few metres
   cfear::writeTrajectory(tiny, cfear::Trajectory(poses.begin(), poses.begin() + 10),
                          cfear::TrajectoryFormat::kKitti);
+  const std::string empty = (dir.path / "empty.txt").string();
+  std::ofstream(empty).close();
   const std::string nan = (dir.path / "nan.txt").string();
   std::ofstream(nan) << "1 0 0 nan 0 1 0 0 0 0 1 0\n";
   cfear::Trajectory a, b;
@@ -102,6 +122,7 @@ TEST(EvalTool, BadInputIsOneErrorLine) {
            {"--gt " + ta + " --est " + tb, "has no ground-truth pose within"},
            {"--gt " + gt + " --est " + gt + " --protocol euroc", "unknown protocol 'euroc'"},
            {"--est " + gt, "expected --gt and --est"},
+           {"--gt " + empty + " --est " + empty + " --format kitti", "no poses to evaluate"},
        }) {
     const Result r = evaluate(args);
     EXPECT_NE(r.code, 0) << args;

@@ -136,6 +136,8 @@ TEST(OdometryTool, BadInputIsOneErrorLine) {
             "option '--decode-threads' needs a whole number, got 'two'"},
            {"--simulate moon", "unknown scene 'moon'"},
            {"--simulate urban --config " + dir.str() + "/none.cfg", "none.cfg: cannot open"},
+           {"--simulate urban --config " + dir.str(), "cannot read configuration file: a folder"},
+           {"--simulate urban --length-m 1e9", "over the simulator's limit of 100000 m"},
        }) {
     const Result r = odometry(args + " --out " + (dir.path / "o").string());
     EXPECT_NE(r.code, 0) << args;

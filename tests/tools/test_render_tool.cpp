@@ -2,11 +2,15 @@
 // start their own Xvfb, never crash, and the images show what they should.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "test_data.h"
 
@@ -100,6 +104,36 @@ TEST(RenderTool, ScanImageAndBadInput) {
           res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 99", &err),
       0);
   EXPECT_NE(err.find("--index 99 is outside 0..10"), std::string::npos) << err;
+}
+
+// Trajectories the plots cannot place: empty, NaN, or at 1e300 m (VTK's tick placement hung
+// there for over 120 s) are one error line; one pose is a figure without VTK warnings.
+TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) {
+  cfear::test::TempFolder dir("renderbad");
+  const auto folderWith = [&](const std::string& name, const std::string& rows) {
+    const fs::path res = dir.path / name;
+    fs::create_directories(res);
+    std::ofstream(res / "trajectory_kitti.txt") << rows;
+    return res.string();
+  };
+  const std::string identity = "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  std::string err;
+  for (const auto& [name, rows, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"empty", "", "holds no pose"},
+           {"far", identity + "1 0 0 1e300 0 1 0 0 0 0 1 0\n", "estimate pose 1: lies over 1e8 m"},
+           {"zeros", "0 0 0 0 0 0 0 0 0 0 0 0\n", "not orthonormal"},
+       }) {
+    EXPECT_NE(run("cfear_render", folderWith(name, rows), &err), 0) << name;
+    EXPECT_EQ(err.rfind("cfear_render: error: ", 0), 0u) << err;
+    EXPECT_NE(err.find(message), std::string::npos) << name << ": " << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+  const std::string one = folderWith("one", identity);
+  ASSERT_EQ(run("cfear_render", one, &err), 0) << err;
+  EXPECT_EQ(err.find("WARN"), std::string::npos) << err;
+  EXPECT_EQ(err.find("ERR"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(fs::path(one) / "trajectory.png"));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // everything it cannot do.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -66,7 +67,7 @@ TEST(StudyTool, BadInputIsOneErrorLine) {
   const std::string study = (dir.path / "s.yaml").string();
   write(study, "study: bad\nsequences:\n  - dataset: sim\n    take: [sim:urban:200]\n");
   EXPECT_NE(errorLine(runTool("cfear_study", "plan " + dir.str() + "/missing.yaml"))
-                .find("missing.yaml: cannot read the study file"),
+                .find("missing.yaml: cannot open the study file (no such file)"),
             std::string::npos);
   EXPECT_NE(errorLine(runTool("cfear_study", "launch " + study)).find("unknown command 'launch'"),
             std::string::npos);
@@ -91,4 +92,34 @@ TEST(StudyTool, BadInputIsOneErrorLine) {
         "study: bad\nsequences:\n  - dataset: sim\n    take: [sim:urban:200]\ngrid:\n"
         "  z_min: [-5]\n");
   EXPECT_NE(errorLine(runTool("cfear_study", "plan " + study)).find("z_min"), std::string::npos);
+  // Ranges of whole numbers make folder names ("10", not %.1g's "1e+01").
+  write(study,
+        "study: ranges\nmax_scans: 3\nsequences:\n  - dataset: sim\n    take: [sim:urban:200]\n"
+        "grid:\n  max_keyframes: {from: 2, to: 10, step: 2}\n");
+  const auto planned = runTool("cfear_study", "plan " + study);
+  EXPECT_EQ(planned.code, 0) << planned.err;
+  EXPECT_NE(planned.out.find("max_keyframes=10"), std::string::npos) << planned.out;
+}
+
+// Each job of a task keeps its scans.csv open while the settings run in lockstep: with a
+// hard limit of 80 open files, 200 settings in one task failed job by job ("scans.csv: cannot
+// create file", no reason). Now the task is refused up front, saying what to change.
+TEST(StudyTool, ATaskOverTheOpenFileLimitIsRefusedSayingWhy) {
+  cfear::test::TempFolder dir("study_files");
+  const std::string study = (dir.path / "s.yaml").string();
+  write(study,
+        "study: files\nmax_scans: 2\nsettings_per_task: 1000\nsequences:\n  - dataset: sim\n"
+        "    take: [sim:urban:200]\npresets: [cfear-3, cfear-3-p2d]\n"
+        "grid:\n  max_keyframes: {from: 1, to: 100, step: 1}\n");
+  const std::string log = (dir.path / "err").string();
+  const std::string command = "(ulimit -Sn 80 && ulimit -Hn 80 && exec " +
+                              std::string(CFEAR_TOOLS_DIR) + "/cfear_study run " + study +
+                              " --out " + dir.str() + "/out --quiet) > /dev/null 2> " + log;
+  EXPECT_NE(std::system(command.c_str()), 0);
+  std::ifstream in(log);
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("runs 200 settings in lockstep, each with a file open, over the limit of 80 "
+                     "open files (ulimit -n); set settings_per_task to at most 16"),
+            std::string::npos)
+      << err;
 }

@@ -7,6 +7,7 @@
 // trajectories are first expressed relative to their first pose, and poses are inverted with
 // a general 4x4 inverse, as the reference implementation does (it matters for files whose
 // rotations were rounded and are no longer orthonormal).
+#include <limits>
 #include <vector>
 
 #include "cfear/pose.h"
@@ -20,24 +21,29 @@ struct DriftSegment {
   double rotation_error;     // rad per metre
 };
 
+// The figures are NaN when there is no segment (the ground-truth path is shorter than the
+// first length): the drift is undefined there, and a 0 would read as a perfect run.
 struct DriftResult {
-  double translation_percent = 0;      // mean over segments, %
-  double rotation_deg_per_100m = 0;    // mean over segments, deg / 100 m
+  double translation_percent = std::numeric_limits<double>::quiet_NaN();    // mean over segments, %
+  double rotation_deg_per_100m = std::numeric_limits<double>::quiet_NaN();  // deg / 100 m
   std::vector<DriftSegment> segments;  // empty when the path is shorter than the first length
 };
 
-// Throws cfear::Error if the two trajectories differ in length. `planar`: pyboreas' 2-D
-// mode, the segment error projected to the plane (x, y, yaw) before measuring it.
+// Throws cfear::Error if the two trajectories differ in length, a pose is not one
+// checkEvaluatedPoses takes, step < 1, or a length is not within (0, 1e6] m. `planar`:
+// pyboreas' 2-D mode, the segment error projected to the plane (x, y, yaw) before measuring it.
 DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimate, int step = 10,
                        const std::vector<double>& lengths_m = {100, 200, 300, 400, 500, 600, 700,
                                                                800},
                        bool planar = false);
 
 // The overall drift of several sequences: radar_kitti_benchmark pools the segments of all
-// sequences; pyboreas averages the sequences' own figures.
+// sequences; pyboreas averages the sequences' own figures (of those with segments). NaN when
+// no sequence has a segment.
 enum class DriftPooling { kSegments, kSequences };
 struct DriftSummary {
-  double translation_percent = 0, rotation_deg_per_100m = 0;
+  double translation_percent = std::numeric_limits<double>::quiet_NaN();
+  double rotation_deg_per_100m = std::numeric_limits<double>::quiet_NaN();
   std::size_t segments = 0;
 };
 DriftSummary overallDrift(const std::vector<DriftResult>& sequences, DriftPooling pooling);

@@ -12,7 +12,8 @@ struct TrajectoryErrors {
   double rpe_mean_m = 0, rpe_std_m = 0;
   double rpe_mean_deg = 0, rpe_std_deg = 0;
 };
-// Throws cfear::Error if the two trajectories differ in length.
+// Throws cfear::Error if the two trajectories differ in length, are empty, or hold a pose
+// checkEvaluatedPoses refuses (evaluation_input.h).
 TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajectory& estimate);
 
 }  // namespace cfear

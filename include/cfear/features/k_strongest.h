@@ -94,7 +94,14 @@ struct PolarBin {
   int azimuth;
   int bin;
 };
-// Applies the filter to a whole scan; bins come out azimuth by azimuth, nearest first.
+// Throws cfear::Error unless k is within [1, 4096], z_min within [0, 255] and min_distance_m
+// within [0, 1000] m (the bounds of the configuration file, odometry/config_text.h).
+void validateKStrongestParams(const KStrongestParams& params);
+
+// Applies the filter to a whole scan; bins come out azimuth by azimuth, nearest first. Both
+// this and kStrongestPoints throw cfear::Error (naming the scan) for a scan validatePolarScan
+// refuses or parameters validateKStrongestParams refuses: a NaN range or threshold would
+// otherwise reach a float-to-int cast.
 std::vector<PolarBin> kStrongestBins(const PolarScan& scan, const KStrongestParams& params);
 
 // The kept bins as points (x = r cos(theta), y = r sin(theta) at the bin centre's range, the

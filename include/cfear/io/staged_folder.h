@@ -40,6 +40,8 @@ class StagedFolder {
   void commit();
 
   static constexpr const char* kManifest = ".cfear_files";
+  // Every staging folder of `folder` (beside it and hidden inside it), whoever made it.
+  static std::vector<std::filesystem::path> stagesOf(const std::filesystem::path& folder);
 
  private:
   std::filesystem::path final_, stage_;

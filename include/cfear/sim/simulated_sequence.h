@@ -12,6 +12,8 @@
 
 namespace cfear::sim {
 
+constexpr double kMaxSimulatedLength_m = 100000.0;  // a generated drive's length
+
 struct SimulationParams {
   Scene scene = Scene::kUrban;
   double length_m = 2000.0;  // generated drive length (ignored with a trajectory)

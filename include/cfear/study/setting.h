@@ -19,6 +19,8 @@ struct Setting {
 };
 
 // Every preset times every combination of the grid, the first grid key varying slowest.
+// Throws cfear::Error naming the study file when that is over kMaxSettings.
+constexpr long kMaxSettings = 10000;
 std::vector<Setting> expandSettings(const StudyDefinition& study);
 
 // The preset for `dataset` with the setting's values applied and validated like every other

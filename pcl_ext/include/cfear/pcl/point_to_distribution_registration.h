@@ -43,6 +43,7 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   using PointCloudSource = typename Base::PointCloudSource;
   using PointCloudTarget = typename Base::PointCloudTarget;
   using PointCloudTargetConstPtr = typename Base::PointCloudTargetConstPtr;
+  using PointCloudSourceConstPtr = typename Base::PointCloudSourceConstPtr;
   using Ptr = std::shared_ptr<PointToDistributionRegistration<PointSource, PointTarget>>;
   using ConstPtr = std::shared_ptr<const PointToDistributionRegistration<PointSource, PointTarget>>;
 
@@ -60,8 +61,12 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   // keyframes added afterwards.
   void setNeighbourSearch(NeighbourSearch search) { search_ = search; }
 
-  // A single target, at identity (as PCL users expect); clears the keyframes.
+  // A single target, at identity (as PCL users expect); clears the keyframes. An empty or
+  // null cloud is taken too (pcl::Registration keeps its previous cloud then, and the next
+  // align() would register to it): align() then reports invalid input.
   void setInputTarget(const PointCloudTargetConstPtr& cloud) override;
+  // As pcl::Registration's, but an empty or null cloud replaces the previous source too.
+  void setInputSource(const PointCloudSourceConstPtr& cloud) override;
   // Several targets at fixed poses T_world_keyframe: the source is registered to all.
   void addKeyframe(const PointCloudTargetConstPtr& cloud, const Eigen::Matrix4f& pose);
   void clearKeyframes();
@@ -71,6 +76,8 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
 
   // align() as in pcl::Registration; these also report empty or missing clouds (which the
   // base class refuses before any work) as invalid input, with the guess as the result.
+  // Non-finite points are skipped, as PCL's registrations skip them in clouds that are not
+  // dense; a cloud without a finite point is invalid input.
   void align(PointCloudSource& output) { align(output, Matrix4::Identity()); }
   void align(PointCloudSource& output, const Matrix4& guess);
 
@@ -95,7 +102,9 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   using Base::max_iterations_;
   using Base::nr_iterations_;
   using Base::reg_name_;
+  using Base::source_cloud_updated_;
   using Base::target_;
+  using Base::target_cloud_updated_;
   using Base::transformation_;
   using Base::transformation_epsilon_;
   using Base::update_visualizer_;
@@ -110,9 +119,11 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
                                          const Eigen::Matrix4f& pose) const;
   void keyframesChanged();
   typename PointCloudTarget::ConstPtr mergedTarget();
+  // The surface points of a cloud; for a cloud of surface points, also the cloud index of
+  // each (non-finite points are left out).
   template <typename PointT>
-  void extractFeatures(const pcl::PointCloud<PointT>& cloud,
-                       std::vector<SurfaceFeature>& features) const;
+  void extractFeatures(const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features,
+                       std::vector<int>& point_of_feature) const;
 
   RegistrationParams params_;
   SurfaceFeatureParams feature_params_;
@@ -122,6 +133,7 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   bool keyframes_from_target_valid_ = false;
   typename PointCloudTarget::ConstPtr merged_target_;
   std::vector<SurfaceFeature> source_features_;
+  std::vector<int> source_point_of_feature_;
   RegistrationResult result_;
   typename LazyKdTree<PointTarget>::Ptr lazy_tree_;
 };

@@ -40,10 +40,21 @@ class KdTreeFeatureIndex : public FeatureIndex {
 inline Se2 planarOf(const Eigen::Matrix4f& T) { return Se2::fromMatrix(T.cast<double>()); }
 
 template <typename PointT>
-bool allFinite(const pcl::PointCloud<PointT>& cloud) {
+bool finitePoint(const PointT& p) {
+  if constexpr (std::is_same_v<PointT, PointSurface>) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+           std::isfinite(p.normal_x) && std::isfinite(p.normal_y) && std::isfinite(p.cov[0]) &&
+           std::isfinite(p.cov[1]) && std::isfinite(p.cov[2]) && std::isfinite(p.cov[3]);
+  } else {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  }
+}
+
+template <typename PointT>
+bool anyFinite(const pcl::PointCloud<PointT>& cloud) {
   for (const auto& p : cloud)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
-  return true;
+    if (finitePoint(p)) return true;
+  return false;
 }
 
 // Transforms a cloud; surface points also get their normal and covariance rotated.
@@ -64,6 +75,7 @@ struct PointToDistributionRegistration<PointSource, PointTarget>::Keyframe {
   PointCloudTargetConstPtr cloud;
   Eigen::Matrix4f pose;
   std::vector<SurfaceFeature> features;
+  std::vector<int> point_of_feature;  // for a cloud of surface points: its finite ones
   std::unique_ptr<FeatureIndex> index;
 };
 
@@ -108,10 +120,17 @@ PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams
 template <typename PointSource, typename PointTarget>
 template <typename PointT>
 void PointToDistributionRegistration<PointSource, PointTarget>::extractFeatures(
-    const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features) const {
+    const pcl::PointCloud<PointT>& cloud, std::vector<SurfaceFeature>& features,
+    std::vector<int>& point_of_feature) const {
+  point_of_feature.clear();
   if constexpr (std::is_same_v<PointT, PointSurface>) {
-    features = toSurfaceFeatures(cloud);
-  } else {
+    features.clear();
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!detail::finitePoint(cloud[i])) continue;
+      features.push_back(fromPointSurface(cloud[i]));
+      point_of_feature.push_back(static_cast<int>(i));
+    }
+  } else {  // the grid estimation skips non-finite points itself
     GridNormalEstimation<PointT, PointSurface> estimator;
     estimator.setParams(feature_params_);
     // Non-owning pointer: the estimator only reads the cloud during compute().
@@ -129,7 +148,23 @@ void PointToDistributionRegistration<PointSource, PointTarget>::setInputTarget(
   single_target_ = true;
   keyframes_from_target_valid_ = false;  // features are computed at align(), with the settings then
   lazy_tree_->setCloudProvider({});
-  Base::setInputTarget(cloud);
+  if (cloud && !cloud->empty()) {
+    Base::setInputTarget(cloud);
+  } else {  // what the base class refuses (with a PCL_ERROR), and keeps its old cloud for
+    target_ = cloud;
+    target_cloud_updated_ = true;
+  }
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setInputSource(
+    const PointCloudSourceConstPtr& cloud) {
+  if (cloud && !cloud->empty()) {
+    Base::setInputSource(cloud);
+  } else {
+    input_ = cloud;
+    source_cloud_updated_ = true;
+  }
 }
 
 template <typename PointSource, typename PointTarget>
@@ -164,7 +199,7 @@ auto PointToDistributionRegistration<PointSource, PointTarget>::makeKeyframe(
   auto kf = std::make_unique<Keyframe>();
   kf->cloud = cloud;
   kf->pose = pose;
-  if (cloud && detail::allFinite(*cloud)) extractFeatures(*cloud, kf->features);
+  if (cloud) extractFeatures(*cloud, kf->features, kf->point_of_feature);
   if (search_ == NeighbourSearch::kKdTree && !kf->features.empty())
     kf->index = std::make_unique<detail::KdTreeFeatureIndex>(kf->features);
   else
@@ -179,7 +214,8 @@ void PointToDistributionRegistration<PointSource, PointTarget>::keyframesChanged
   static const PointCloudTargetConstPtr kEmpty(new PointCloudTarget);
   const PointCloudTargetConstPtr newest =
       keyframes_.empty() || !keyframes_.back()->cloud ? kEmpty : keyframes_.back()->cloud;
-  Base::setInputTarget(newest);
+  target_ = newest;  // not through the base class, which prints an error for an empty one
+  target_cloud_updated_ = true;
   lazy_tree_->setCloudProvider([this] { return mergedTarget(); });
 }
 
@@ -222,23 +258,16 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
   result_ = RegistrationResult();
   result_.pose = detail::planarOf(guess);
   auto finish = [&]() { detail::transformCloud(*input_, output, final_transformation_); };
-  // An empty target or one with a non-finite point: the single target, or any keyframe.
+  // A target without a finite point: the single target, or all keyframes together.
   bool target_valid = false;
   if (single_target_) {
-    target_valid = target_ && !target_->empty() && detail::allFinite(*target_);
+    target_valid = target_ && detail::anyFinite(*target_);
   } else {
-    std::size_t points = 0;
-    target_valid = true;
     for (const auto& kf : keyframes_)
-      if (kf->cloud) {
-        points += kf->cloud->size();
-        target_valid = target_valid && detail::allFinite(*kf->cloud);
-      }
-    target_valid = target_valid && points > 0;
+      target_valid = target_valid || (kf->cloud && detail::anyFinite(*kf->cloud));
   }
   // Bad input never throws out of align(): it is reported as the stop reason.
-  if (!guess.allFinite() || !input_ || input_->empty() || !detail::allFinite(*input_) ||
-      !target_valid) {
+  if (!guess.allFinite() || !input_ || !detail::anyFinite(*input_) || !target_valid) {
     result_.reason = StopReason::kInvalidInput;
     if (guess.allFinite() && input_) finish();
     return;
@@ -248,11 +277,15 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
     keyframes_.push_back(makeKeyframe(target_, Eigen::Matrix4f::Identity()));
     keyframes_from_target_valid_ = true;
   }
-  extractFeatures(*input_, source_features_);
+  extractFeatures(*input_, source_features_, source_point_of_feature_);
   std::vector<KeyframeView> views;
-  for (const auto& kf : keyframes_)
-    if (!kf->features.empty())
-      views.push_back({&kf->features, detail::planarOf(kf->pose), kf->index.get()});
+  std::vector<std::size_t> keyframe_of_view;
+  for (std::size_t k = 0; k < keyframes_.size(); ++k)
+    if (!keyframes_[k]->features.empty()) {
+      views.push_back({&keyframes_[k]->features, detail::planarOf(keyframes_[k]->pose),
+                       keyframes_[k]->index.get()});
+      keyframe_of_view.push_back(k);
+    }
 
   IterationCallback callback;
   if (update_visualizer_) {
@@ -265,10 +298,13 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
                     std::is_same_v<PointTarget, PointSurface>) {
         std::vector<std::size_t> offset(keyframes_.size(), 0);
         for (std::size_t k = 1; k < keyframes_.size(); ++k)
-          offset[k] = offset[k - 1] + keyframes_[k - 1]->cloud->size();
+          offset[k] =
+              offset[k - 1] + (keyframes_[k - 1]->cloud ? keyframes_[k - 1]->cloud->size() : 0);
         for (const auto& m : matches) {
-          src.push_back(m.source);
-          tgt.push_back(static_cast<int>(offset[m.keyframe] + m.target));
+          const Keyframe& kf = *keyframes_[keyframe_of_view[m.keyframe]];
+          src.push_back(source_point_of_feature_[m.source]);
+          tgt.push_back(static_cast<int>(offset[keyframe_of_view[m.keyframe]] +
+                                         kf.point_of_feature[m.target]));
         }
       }
       update_visualizer_(moved, src, *mergedTarget(), tgt);

@@ -1,0 +1,124 @@
+"""What the module refuses, each from an input that once crashed it or gave a plausible wrong
+answer: NaN offsets and ranges (a segfault in the k-strongest kernel), azimuths in degrees or
+shuffled (the odometry then reported "converged" 20 m off), a drift of 0 % for a path too
+short to have one, read errors read as empty trajectories, writes through symbolic links and
+to paths with a NUL, a timestamp of the wrong type."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import cfear
+
+
+def sweep(azimuths=400, bins=200):
+    intensity = np.zeros((azimuths, bins), dtype=np.uint8)
+    intensity[:, 120] = 200  # one strong echo per azimuth, at 6 m
+    times = 1_547_131_046_000_000 + 625 * np.arange(azimuths, dtype=np.int64)
+    angles = 2 * math.pi * (np.arange(azimuths, dtype=np.float64) + 0.5) / azimuths
+    return intensity, times, angles
+
+
+def scan(**kwargs):
+    intensity, times, angles = sweep()
+    return cfear.PolarScan(intensity, times, angles, 0.05, **kwargs)
+
+
+def test_nan_offset_and_nan_ranges_are_errors_not_a_crash():
+    with pytest.raises(ValueError, match="range offset"):
+        scan(range_offset_m=float("nan"))
+    with pytest.raises(ValueError, match="range offset"):
+        scan(range_offset_m=float("inf"))
+    good = scan()
+    assert len(cfear.k_strongest_points(good)) == 400
+    with pytest.raises(cfear.Error, match="min_distance_m must be within"):
+        cfear.k_strongest_points(good, min_distance_m=float("nan"))
+    for z_min in (1e10, float("inf"), float("nan"), -1.0):
+        with pytest.raises(cfear.Error, match="z_min must be within"):
+            cfear.k_strongest_points(good, z_min=z_min)
+
+
+def test_azimuths_in_degrees_shuffled_or_of_two_sweeps_are_value_errors():
+    intensity, times, angles = sweep()
+    with pytest.raises(ValueError, match=r"outside \[0, 2pi\] \(degrees given for radians\?\)"):
+        cfear.PolarScan(intensity, times, np.degrees(angles), 0.05)
+    shuffled = np.random.default_rng(1).permutation(angles)
+    with pytest.raises(ValueError, match="do not increase at row"):
+        cfear.PolarScan(intensity, times, shuffled, 0.05)
+    with pytest.raises(ValueError, match="cover"):
+        cfear.PolarScan(intensity, times, angles / (2 * math.pi), 0.05)  # turns, not radians
+    # A sweep starting anywhere on the circle, wrapping once, is a sweep.
+    assert cfear.PolarScan(intensity, times, np.roll(angles, 57), 0.05).num_azimuths == 400
+
+
+def test_timestamp_of_the_wrong_type_or_outside_its_sweep_names_the_argument():
+    _, times, _ = sweep()
+    with pytest.raises(TypeError, match="^timestamp_us: expected an int of microseconds, got float$"):
+        scan(timestamp_us=1.5)
+    with pytest.raises(ValueError, match="outside its sweep"):
+        scan(timestamp_us=int(times[0]) // 1_000_000)  # seconds, not microseconds
+    with pytest.raises(ValueError, match="timestamp_us: outside the int64 range"):
+        scan(timestamp_us=2**70)
+    assert scan(timestamp_us=np.int64(times[200])).timestamp_us == times[200]
+
+
+def straight(n, step_m):
+    poses = np.tile(np.eye(4), (n, 1, 1))
+    poses[:, 0, 3] = step_m * np.arange(n)
+    return poses
+
+
+def test_drift_of_a_short_path_is_nan_and_bad_lengths_or_poses_are_errors():
+    gt = straight(100, 0.5)  # 49.5 m: no 100 m segment
+    short = cfear.kitti_drift(gt, gt)
+    assert len(short.segments) == 0
+    assert math.isnan(short.translation_percent) and math.isnan(short.rotation_deg_per_100m)
+    long_gt = straight(500, 0.5)
+    with pytest.raises(cfear.Error, match="segment length 0"):
+        cfear.kitti_drift(long_gt, long_gt, lengths_m=[0])
+    with pytest.raises(cfear.Error, match="not orthonormal"):
+        cfear.kitti_drift(long_gt, np.zeros_like(long_gt))
+    far = long_gt.copy()
+    far[:, 0, 3] += 1e306
+    with pytest.raises(cfear.Error, match="over 1e8 m"):
+        cfear.kitti_drift(long_gt, far)
+    nan = long_gt.copy()
+    nan[10, 1, 3] = float("nan")
+    with pytest.raises((cfear.Error, ValueError), match="(?i)nan|finite"):
+        cfear.trajectory_errors(long_gt, nan)
+
+
+def test_read_errors_are_errors_not_empty_trajectories(tmp_path):
+    with pytest.raises(cfear.Error, match="a folder, not a file"):
+        cfear.read_trajectory(str(tmp_path), "kitti")
+    with pytest.raises(cfear.Error, match="a device"):
+        cfear.read_trajectory("/dev/zero", "kitti")
+    with pytest.raises(cfear.Error, match="a device"):
+        cfear.read_trajectory("/dev/zero")
+
+
+def test_writes_do_not_replace_links_and_paths_with_a_nul_are_refused(tmp_path):
+    poses = straight(5, 1.0)
+    target = tmp_path / "target.txt"
+    target.write_text("kept\n")
+    link = tmp_path / "link.txt"
+    os.symlink(target, link)
+    with pytest.raises(cfear.Error, match="is a symbolic link: not replaced"):
+        cfear.write_trajectory(str(link), None, poses)
+    assert link.is_symlink() and target.read_text() == "kept\n"
+    with pytest.raises(cfear.Error, match="may not hold a NUL"):
+        cfear.write_trajectory(str(tmp_path / "t.txt") + "\0.evil", None, poses)
+    assert not (tmp_path / "t.txt").exists()
+    with pytest.raises(cfear.Error, match="may not hold a NUL"):
+        cfear.read_trajectory(str(target) + "\0x", "kitti")
+
+
+def test_surface_features_of_points_without_intensity_is_a_value_error():
+    points = np.zeros((500, 3))
+    points[:, 0] = np.linspace(-10, 10, 500)
+    points[:, 1] = 5.0 + np.random.default_rng(2).normal(0, 0.05, 500)  # a wall, 10 cm thick
+    with pytest.raises(ValueError, match=r"every intensity \(column 2\) is at most intensity_offset"):
+        cfear.surface_features(points)
+    assert len(cfear.surface_features(points, intensity_weighting=False)["means"]) > 0
