@@ -74,7 +74,8 @@ void writeDictionary(const std::string& target, const std::set<std::string>& tok
   writeFile(out_dir + "/" + target + ".dict", text);
 }
 
-// A scan with Oxford-like metadata: 625 us and 14 encoder counts per azimuth.
+// A scan with Oxford-like metadata: 625 us per azimuth, the encoder counts of a whole turn (14
+// per azimuth for 400), the mid-sweep stamp (validatePolarScan wants all three).
 cfear::PolarScan syntheticScan(int azimuths, int bins) {
   cfear::PolarScan scan;
   scan.num_azimuths = azimuths;
@@ -82,11 +83,12 @@ cfear::PolarScan syntheticScan(int azimuths, int bins) {
   scan.range_resolution_m = 0.0438;
   for (int a = 0; a < azimuths; ++a) {
     scan.azimuth_time_us.push_back(1547131046353776 + 625 * a);
-    scan.azimuth_rad.push_back(2 * M_PI * (14 * a % cfear::kNavtechEncoderCountsPerTurn) /
+    scan.azimuth_rad.push_back(2 * M_PI * (a * cfear::kNavtechEncoderCountsPerTurn / azimuths) /
                                cfear::kNavtechEncoderCountsPerTurn);
     scan.valid.push_back(a % 7 != 3);
     for (int b = 0; b < bins; ++b) scan.intensity.push_back(static_cast<std::uint8_t>(a * 31 + b));
   }
+  scan.timestamp_us = cfear::midSweepTimestamp(scan.azimuth_time_us);
   return scan;
 }
 

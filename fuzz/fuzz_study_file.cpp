@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const cfear::Error&) {
     return 0;  // refused, naming the file: expected
   }
-  if (plan.settings.empty() || plan.settings.size() > static_cast<std::size_t>(cfear::study::kMaxSettings))
+  if (plan.settings.empty() ||
+      plan.settings.size() > static_cast<std::size_t>(cfear::study::kMaxSettings))
     cfear::fuzz::fail("a plan of " + std::to_string(plan.settings.size()) + " settings");
   for (std::size_t s = 0; s < plan.settings.size(); ++s) {
     const std::string name = plan.settings[s].name();

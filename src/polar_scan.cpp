@@ -92,8 +92,9 @@ void validatePolarScan(const PolarScan& scan, const std::string& source) {
       scan.azimuth_rad.size() != rows || scan.azimuth_time_us.size() != rows ||
       scan.valid.size() != rows)
     throw Error(source, "inconsistent scan: per-azimuth arrays do not match the dimensions");
-  if (!(scan.range_resolution_m > 0.0 && scan.range_resolution_m <= kMaxRangeResolution_m))
-    throw Error(source, "range resolution must be within (0, " +
+  if (!(scan.range_resolution_m >= kMinRangeResolution_m &&
+        scan.range_resolution_m <= kMaxRangeResolution_m))
+    throw Error(source, "range resolution must be within [0.001, " +
                             std::to_string(static_cast<int>(kMaxRangeResolution_m)) + "] m");
   if (!(std::abs(scan.range_offset_m) <= kMaxRangeOffset_m))
     throw Error(source, "range offset must be within [-" +
@@ -109,6 +110,13 @@ void validatePolarScan(const PolarScan& scan, const std::string& source) {
                               " (" + std::to_string(scan.azimuth_time_us[a - 1]) + " then " +
                               std::to_string(scan.azimuth_time_us[a]) + ")");
   }
+  // A spinning radar sweeps in under a second (4 Hz for the Navtech sensors): a minute is a
+  // unit mistake or rows of several sweeps, and its motion compensation would be meaningless.
+  const double sweep_s =
+      1e-6 * (static_cast<double>(scan.azimuth_time_us.back()) - scan.azimuth_time_us.front());
+  if (sweep_s > kMaxSweep_s)
+    throw Error(source, "the azimuth timestamps span " + std::to_string(sweep_s) +
+                            " s, over the 60 s a sweep can take (stamps in another unit?)");
   validateAzimuthAngles(scan, source);
   // The scan's own stamp lies within its sweep, give or take one sweep (a stamp in seconds or
   // nanoseconds, or another scan's, would move every point by the motion over the difference).

@@ -180,7 +180,7 @@ int run(int argc, char** argv) {
   const int max_scans = args.integer("--max-scans", 0);
   if (args.has("--max-scans") && max_scans < 2)
     throw cfear::Error("", "--max-scans must be at least 2");
-  const auto seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+  const auto seed = args.seed();
   std::vector<std::string> presets, pcl_methods;
   std::string every;  // CFEAR's presets, then PCL's methods
   for (const auto& name : cfear::presetNames()) every += name + ",";

@@ -52,7 +52,7 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
     cfear::sim::SimulationParams sim;
     sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
     sim.length_m = args.number("--length-m", 200.0);
-    sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+    sim.seed = args.seed();
     return cfear::simulatedInput(sim);
   }
   if (pos.size() != 2)

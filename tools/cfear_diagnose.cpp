@@ -63,9 +63,7 @@ int run(int argc, char** argv) {
   options.sim.length_m = args.number("--length-m", 2000.0);
   if (!(options.sim.length_m > 0 && options.sim.length_m <= 1e5))
     throw cfear::Error("", "--length-m must be within (0, 100000]");
-  const int seed = args.integer("--seed", 7);
-  if (seed < 0) throw cfear::Error("", "--seed must not be negative");
-  options.sim.seed = static_cast<std::uint32_t>(seed);
+  options.sim.seed = args.seed();
   options.sim.radar.scene_traffic = !args.has("--no-traffic");
   for (const std::string& m : splitList(args.text("--without", "")))
     options.sim.without.push_back(cfear::sim::materialFromName(m));
@@ -120,10 +118,11 @@ int run(int argc, char** argv) {
       "| %s %.0f m seed %d, %s%s | %s | %zu | %zu | %zu / %zu | %zu of %zu (%zu of %zu) | %.1f %% "
       "| "
       "%.1f %% | %.4f |\n",
-      cfear::sim::sceneName(options.sim.scene).c_str(), options.sim.length_m, seed,
-      options.config.preset.c_str(), edits.c_str(), drift, r.gross_after_20, r.fallbacks, r.weak,
-      r.slid, r.confidence.flagged, r.confidence.scans, r.confidence.gross_flagged,
-      r.confidence.gross, 100 * r.traffic_points, 100 * r.traffic_matches, r.path_ratio);
+      cfear::sim::sceneName(options.sim.scene).c_str(), options.sim.length_m,
+      static_cast<int>(options.sim.seed), options.config.preset.c_str(), edits.c_str(), drift,
+      r.gross_after_20, r.fallbacks, r.weak, r.slid, r.confidence.flagged, r.confidence.scans,
+      r.confidence.gross_flagged, r.confidence.gross, 100 * r.traffic_points,
+      100 * r.traffic_matches, r.path_ratio);
   for (const std::string& f : r.figures) std::printf("cfear_diagnose: wrote %s\n", f.c_str());
   return 0;
 }

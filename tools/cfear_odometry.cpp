@@ -83,7 +83,7 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
   if (!(sim.length_m > 0)) throw cfear::Error("", "--length-m must be positive");
   if (args.has("--trajectory"))
     cfear::setSimulationRoute(sim, args.text("--trajectory", ""), "--trajectory");
-  sim.seed = static_cast<std::uint32_t>(std::max(0, args.integer("--seed", 7)));
+  sim.seed = args.seed();
   return cfear::simulatedInput(sim);
 }
 

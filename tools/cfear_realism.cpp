@@ -37,7 +37,7 @@ int run(int argc, char** argv) {
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::sceneFromName(args.text("--scene", "urban"));
   params.length_m = 400;
-  params.seed = static_cast<std::uint32_t>(args.integer("--seed", 7));
+  params.seed = args.seed();
   const cfear::sim::SimulatedSequence sim(params);
   cfear::sim::ScanStatistics r, s;
   for (std::size_t i = 0; i < n; ++i) {

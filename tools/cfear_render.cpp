@@ -7,6 +7,7 @@
 
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
+#include "cfear/eval/evaluation_input.h"
 #include "cfear/features/grid_features.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/io/scan_report_csv.h"
@@ -40,9 +41,11 @@ int run(int argc, char** argv) {
     throw cfear::Error(trajectory.string(), "not found (is this a cfear_odometry results folder?)");
   cfear::render::FigureInputs in;
   in.estimate = cfear::readTrajectory(trajectory.string(), cfear::TrajectoryFormat::kKitti);
+  cfear::checkEvaluatedPoses(in.estimate, trajectory.string());  // before any output
   const fs::path gt = results / "ground_truth_kitti.txt";
   if (fs::exists(gt)) {
     in.ground_truth = cfear::readTrajectory(gt.string(), cfear::TrajectoryFormat::kKitti);
+    cfear::checkEvaluatedPoses(*in.ground_truth, gt.string());
     if (in.ground_truth->size() != in.estimate.size())
       throw cfear::Error(gt.string(), "has " + std::to_string(in.ground_truth->size()) +
                                           " poses, the trajectory " +

@@ -54,9 +54,7 @@ int run(int argc, char** argv) {
   params.scene = cfear::sim::sceneFromName(args.text("--scene", "urban"));
   params.length_m = args.number("--length-m", 2000.0);
   if (!(params.length_m > 0)) throw cfear::Error("", "--length-m must be positive");
-  const int seed = args.integer("--seed", 7);
-  if (seed < 0) throw cfear::Error("", "--seed must not be negative");
-  params.seed = static_cast<std::uint32_t>(seed);
+  params.seed = args.seed();
   const auto format = cfear::datasetKindFromName(args.text("--format", "oxford"));
   if (format == cfear::DatasetKind::kAuto || format == cfear::DatasetKind::kRadiate)
     throw cfear::Error("", "--format must be oxford, boreas or mulran");

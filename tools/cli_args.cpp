@@ -73,6 +73,12 @@ std::string Args::text(const std::string& flag, const std::string& fallback) con
   return it == values_.end() ? fallback : it->second;
 }
 
+std::uint32_t Args::seed(int fallback) const {
+  const int value = integer("--seed", fallback);
+  if (value < 0) throw Error("", "--seed must not be negative (got " + std::to_string(value) + ")");
+  return static_cast<std::uint32_t>(value);
+}
+
 int Args::integer(const std::string& flag, int fallback) const {
   const auto it = values_.find(flag);
   if (it == values_.end()) return fallback;

@@ -2,6 +2,7 @@
 // Strict command-line parsing shared by the tools: every flag must be declared, an unknown
 // flag or a bad value is an error (cfear::Error), never ignored. Every tool answers --help
 // (also -h) with its usage and --version with the library version.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ class Args {
   bool has(const std::string& flag) const { return values_.count(flag) > 0; }
   std::string text(const std::string& flag, const std::string& fallback) const;
   int integer(const std::string& flag, int fallback) const;
+  // --seed: a whole number >= 0 (the simulator's seed), or `fallback`.
+  std::uint32_t seed(int fallback = 7) const;
   double number(const std::string& flag, double fallback) const;
   const std::vector<std::string>& positional() const { return positional_; }
 

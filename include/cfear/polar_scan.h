@@ -54,10 +54,12 @@ std::int64_t midSweepTimestamp(const std::vector<std::int64_t>& azimuth_time_us)
 
 // What a scan may hold: larger is a corrupt header or a wrong argument, not a radar.
 constexpr int kMaxAzimuths = 1 << 16, kMaxBins = 1 << 16;
-constexpr double kMaxRangeResolution_m = 100.0, kMaxRangeOffset_m = 1000.0;
+constexpr double kMinRangeResolution_m = 0.001, kMaxRangeResolution_m = 100.0;
+constexpr double kMaxRangeOffset_m = 1000.0;
+constexpr double kMaxSweep_s = 60.0;  // first to last azimuth
 
 // Throws cfear::Error (naming `source`) unless the scan is internally consistent: sizes agree
-// and within the limits above, resolution in (0, 100] m, offset finite within 1 km, azimuth
+// and within the limits above, resolution in [1 mm, 100 m], offset finite within 1 km, azimuth
 // timestamps within +-2^53 us and strictly increasing, the scan's timestamp within its sweep,
 // angles within [0, 2pi] increasing (one wrap) evenly around the whole circle.
 void validatePolarScan(const PolarScan& scan, const std::string& source);

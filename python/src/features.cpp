@@ -79,6 +79,10 @@ std::vector<SurfaceFeature> featuresFromDict(const py::handle& object, const std
     f.mean = {m(i, 0), m(i, 1)};
     f.normal = {nr(i, 0), nr(i, 1)};
     f.covariance << c(i, 0, 0), c(i, 0, 1), c(i, 1, 0), c(i, 1, 1);
+    // A NaN normal or covariance would register to a plausible "converged" pose.
+    if (!f.mean.allFinite() || !f.normal.allFinite() || !f.covariance.allFinite())
+      throw py::value_error(what + ": surface point " + std::to_string(i) +
+                            " has a NaN or infinite mean, normal or covariance");
   }
   if (dict.contains("planarity")) {
     const auto p = checkedArray<double>(dict["planarity"], what + "['planarity']", 1);

@@ -19,8 +19,14 @@ void translateError(std::exception_ptr thrown) {
     if (thrown) std::rethrow_exception(thrown);
   } catch (const cfear::Error& e) {
     py::gil_scoped_acquire gil;
-    py::object error = py::reinterpret_borrow<py::object>(g_error_type)(e.what());
-    error.attr("where") = e.where();
+    // A message quotes file content, which need not be UTF-8: the bytes that are not become
+    // U+FFFD instead of a UnicodeDecodeError that loses the message and the file's name.
+    const auto text = [](const std::string& s) {
+      return py::reinterpret_steal<py::object>(
+          PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace"));
+    };
+    py::object error = py::reinterpret_borrow<py::object>(g_error_type)(text(e.what()));
+    error.attr("where") = text(e.where());
     PyErr_SetObject(g_error_type.ptr(), error.ptr());
   }
 }

@@ -52,7 +52,8 @@ PolarScan scanFromArrays(const py::handle& intensity_object, const py::handle& t
   else if (spin == "counterclockwise")
     scan.spin = SpinDirection::kCounterClockwise;
   else
-    throw py::value_error("spin: '" + spin + "', expected 'clockwise' or 'counterclockwise'");
+    throw py::value_error("spin: '" + Error::oneLine(spin) +
+                          "', expected 'clockwise' or 'counterclockwise'");
   scan.name = name;
   scan.sensor = sensor;
   if (timestamp_us.is_none()) {

@@ -3,6 +3,8 @@
 // the same --set overrides; the result carries its covariance and stop reason.
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "arrays.h"
 #include "bindings.h"
 #include "cfear/odometry/config_text.h"
@@ -50,6 +52,8 @@ void bindRegistration(py::module_& m) {
         const auto source = featuresFromDict(source_object, "source");
         const auto target = featuresFromDict(target_object, "target");
         const Se2 start{std::get<0>(guess), std::get<1>(guess), std::get<2>(guess)};
+        if (!std::isfinite(start.x_m) || !std::isfinite(start.y_m) || !std::isfinite(start.yaw_rad))
+          throw py::value_error("guess: (x, y, yaw) must be finite");
         py::gil_scoped_release nogil;
         const Keyframe keyframe(target, Se2::identity(), config.registration);
         return registerToKeyframes(source, {keyframe.view()}, start, config.registration);

@@ -22,9 +22,10 @@ struct Sequence {
 
   std::size_t index(py::ssize_t i) const {
     const auto n = static_cast<py::ssize_t>(scans->size());
+    const py::ssize_t asked = i;  // the message names the index the caller gave
     if (i < 0) i += n;
     if (i < 0 || i >= n)
-      throw py::index_error("scan index " + std::to_string(i) + " out of range for " +
+      throw py::index_error("scan index " + std::to_string(asked) + " out of range for " +
                             std::to_string(n) + " scans");
     return static_cast<std::size_t>(i);
   }

@@ -122,3 +122,70 @@ def test_surface_features_of_points_without_intensity_is_a_value_error():
     with pytest.raises(ValueError, match=r"every intensity \(column 2\) is at most intensity_offset"):
         cfear.surface_features(points)
     assert len(cfear.surface_features(points, intensity_weighting=False)["means"]) > 0
+
+
+def test_second_round_found_by_a_systematic_attack(tmp_path):
+    # Each from a case of the attack (docs/reliability.md, "The attack, continued").
+    bad_utf8 = tmp_path / "utf16.txt"
+    bad_utf8.write_bytes(b"\xff\xfe1\x00 \x000\x00\n")
+    with pytest.raises(cfear.Error) as error:  # not a UnicodeDecodeError without the file
+        cfear.read_trajectory(str(bad_utf8), "kitti")
+    assert str(bad_utf8) in str(error.value)
+    poses = straight(5, 1.0)
+    stamps = 1_000_000 * np.arange(5, dtype=np.int64)
+    with pytest.raises(cfear.Error, match="does not increase: not written"):
+        cfear.write_trajectory(str(tmp_path / "t.tum"), stamps[::-1].copy(), poses, "tum")
+    scaled = poses.copy()
+    scaled[2, :3, :3] *= 5
+    with pytest.raises(cfear.Error, match="not orthonormal"):
+        cfear.write_trajectory(str(tmp_path / "s.txt"), None, scaled)
+    assert not any(tmp_path.glob("[ts].*"))
+    bottom = straight(500, 0.5)
+    wrong = bottom.copy()
+    wrong[3, 3] = [1, 2, 3, 4]
+    with pytest.raises(cfear.Error, match="bottom row is not 0 0 0 1"):
+        cfear.trajectory_errors(bottom, wrong)
+    with pytest.raises(cfear.Error, match="over 100 segment lengths"):
+        cfear.kitti_drift(bottom, bottom, lengths_m=[100.0] * 1000)
+    points = np.zeros((500, 3))
+    points[:, 0] = np.linspace(-10, 10, 500)
+    points[:, 1] = 5.0 + np.random.default_rng(2).normal(0, 0.05, 500)
+    points[:, 2] = 100
+    with pytest.raises(cfear.Error, match="max_condition must be within"):
+        cfear.surface_features(points, max_condition=float("nan"))
+    features = cfear.surface_features(points)
+    broken = {key: value.copy() for key, value in features.items()}
+    broken["normals"][0, 0] = float("nan")
+    with pytest.raises(ValueError, match=r"source: surface point 0 has a NaN"):
+        cfear.register_features(broken, features)
+    with pytest.raises(ValueError, match="guess: .* must be finite"):
+        cfear.register_features(features, features, (float("nan"), 0.0, 0.0))
+    with pytest.raises(ValueError) as error:
+        scan(spin="a\nb")
+    assert "\n" not in str(error.value)
+    intensity, times, angles = sweep()
+    with pytest.raises(ValueError, match="over the 60 s a sweep can take"):
+        cfear.PolarScan(intensity, times[0] + 200_000 * np.arange(400), angles, 0.05)  # 80 s
+
+
+def test_datasets_refuse_what_they_cannot_use(tmp_path):
+    with pytest.raises(cfear.Error, match="empty path"):
+        cfear.open_dataset("")
+    folder = tmp_path / "oxford"
+    (folder / "radar").mkdir(parents=True)
+    (folder / "radar.timestamps").write_text("")
+    for resolution in (-1.0, float("nan"), float("inf"), 1e308):
+        with pytest.raises(cfear.Error, match="range resolution"):
+            cfear.open_dataset(str(folder), range_resolution_m=resolution)
+
+
+def test_a_ground_truth_folder_where_the_file_should_be_is_an_error(tmp_path):
+    from conftest import data_path
+    real = data_path("oxford_tiny")
+    folder = tmp_path / "seq"
+    folder.mkdir()
+    os.symlink(real / "radar", folder / "radar")
+    os.symlink(real / "radar.timestamps", folder / "radar.timestamps")
+    (folder / "gt" / "radar_odometry.csv").mkdir(parents=True)  # was: opened without truth
+    with pytest.raises(cfear.Error, match="radar_odometry.csv: is a folder or device, not a file"):
+        cfear.open_dataset(str(folder))

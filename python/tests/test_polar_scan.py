@@ -29,6 +29,11 @@ def test_round_trip_keeps_every_value():
     # Mid-sweep, rounded half up (polar_scan.h): (t_first + t_last) / 2.
     assert scan.timestamp_us == 1_000_000 + (399 * 625 + 1) // 2
     assert scan.ranges_m[0] == pytest.approx(0.0438 * 0.5)
+    # A mask of azimuths the sensor interpolated is kept as given.
+    valid = np.ones(400, np.uint8)
+    valid[[3, 77, 398]] = 0
+    masked = cfear.PolarScan(intensity, times, angles, 0.0438, valid=valid)
+    assert np.array_equal(masked.valid, valid)
 
 
 def test_views_are_zero_copy_and_read_only():
@@ -99,7 +104,7 @@ def test_decreasing_timestamps_and_bad_values_are_value_errors():
         f"PolarScan: azimuth timestamps not strictly increasing at row 5 "
         f"({times[4]} then {times[5]})")
     _, times, _ = sweep()
-    with pytest.raises(ValueError, match=r"^PolarScan: range resolution must be within \(0, 100\] m$"):
+    with pytest.raises(ValueError, match=r"^PolarScan: range resolution must be within \[0.001, 100\] m$"):
         cfear.PolarScan(intensity, times, angles, 0.0)
     with pytest.raises(ValueError, match=r"^spin: 'up'"):
         cfear.PolarScan(intensity, times, angles, 0.05, spin="up")

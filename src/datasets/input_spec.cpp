@@ -15,6 +15,7 @@ namespace cfear {
 
 InputSpec folderInput(const std::string& folder, DatasetKind dataset,
                       const SequenceOptions& options) {
+  if (folder.empty()) throw Error("", "no dataset folder given (an empty path)");
   InputSpec spec;
   spec.folder = folder;
   spec.dataset = dataset;

@@ -47,7 +47,12 @@ bool isDirectory(const std::string& path) {
 
 bool isFile(const std::string& path) {
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) return false;
+  // A folder where a dataset has a file (gt/radar_odometry.csv) is a broken dataset, not a
+  // missing file: said, instead of opening without ground truth.
+  if (!fs::is_regular_file(status)) throw Error(path, "is a folder or device, not a file");
+  return true;
 }
 
 std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::string& extension,
@@ -104,6 +109,12 @@ DatasetKind detectDatasetKind(const std::string& folder) {
 
 std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, DatasetKind kind,
                                                const SequenceOptions& options) {
+  if (folder.empty()) throw Error("", "no dataset folder given (an empty path)");
+  // 0 keeps each dataset's own resolution; anything else must be one a scan can have.
+  if (options.range_resolution_m != 0 && !(options.range_resolution_m >= kMinRangeResolution_m &&
+                                           options.range_resolution_m <= kMaxRangeResolution_m))
+    throw Error(folder, "range resolution " + std::to_string(options.range_resolution_m) +
+                            " m is not within [0.001, 100] m (0: the dataset's own)");
   if (kind == DatasetKind::kAuto) kind = detectDatasetKind(folder);
   std::unique_ptr<ScanSequence> sequence;
   switch (kind) {

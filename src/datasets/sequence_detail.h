@@ -14,6 +14,7 @@ namespace cfear::detail {
 std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::string& extension,
                                         std::int64_t stamp_units_per_us);
 bool isDirectory(const std::string& path);
+// Throws cfear::Error naming `path` if it exists but is not a regular file.
 bool isFile(const std::string& path);
 
 // A polar PNG stored range x azimuth (MulRan, RADIATE: `bins` rows, `azimuths` columns, no

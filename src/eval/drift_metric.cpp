@@ -21,6 +21,7 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
   if (ground_truth.empty()) throw Error("", "no poses to evaluate");
   if (step < 1) throw Error("", "the segment step must be at least 1 frame");
   if (lengths_m.empty()) throw Error("", "no segment length given");
+  if (lengths_m.size() > 100) throw Error("", "over 100 segment lengths (KITTI uses 8)");
   for (const double length : lengths_m)
     if (!(length > 0 && length <= 1e6))
       throw Error("", "segment length " + std::to_string(length) + " m is not within (0, 1e6] m");

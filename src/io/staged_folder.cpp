@@ -146,6 +146,18 @@ void StagedFolder::commit() {
   writeTextFileAtomically((stage_ / kManifest).string(), [&](std::ostream& out) {
     for (const auto& name : written) out << name << '\n';
   });
+  if (final_existed_) {  // what would stop the moves halfway is refused before the first
+    for (const auto& item : fs::directory_iterator(stage_, ec)) {
+      const fs::path target = final_ / item.path().filename();
+      std::error_code missing;
+      const fs::file_status there = fs::symlink_status(target, missing);
+      if (fs::exists(there) && fs::is_directory(there) != item.is_directory())
+        throw Error(target.string(),
+                    std::string("is ") + (fs::is_directory(there) ? "a folder" : "not a folder") +
+                        " where the run writes " + (item.is_directory() ? "a folder" : "a file") +
+                        "; nothing was moved");
+    }
+  }
   if (!final_existed_) {
     fs::rename(stage_, final_, ec);
   } else {

@@ -145,11 +145,27 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
 
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format) {
-  // A file of "inf" or "nan" would read back as an error at best, or be plotted as nothing.
-  for (std::size_t i = 0; i < trajectory.size(); ++i)
-    if (!trajectory[i].pose.allFinite())
-      throw Error(path,
-                  "pose " + std::to_string(i) + " holds a NaN or infinite entry: not written");
+  // Only what readTrajectory reads back: a file of "inf", a scaled rotation or stamps that do
+  // not increase would be refused there at best, or be read as something else.
+  if (trajectory.size() > kMaxTrajectoryPoses)
+    throw Error(path, std::to_string(trajectory.size()) + " poses, over the limit of " +
+                          std::to_string(kMaxTrajectoryPoses) + ": not written");
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const std::string what = "pose " + std::to_string(i);
+    const Eigen::Matrix4d& T = trajectory[i].pose;
+    if (!T.allFinite()) throw Error(path, what + " holds a NaN or infinite entry: not written");
+    if (!(T.topRightCorner<3, 1>().norm() <= kMaxPoseTranslation_m))
+      throw Error(path, what + " lies over 1e8 m from the origin: not written");
+    requireRigid(T, path + ": " + what);
+    if (format == TrajectoryFormat::kKitti) continue;  // no stamps
+    const std::int64_t t = trajectory[i].timestamp_us;
+    if (!isPlausibleTimestamp_us(t) || (format == TrajectoryFormat::kBoreas && t < 0))
+      throw Error(path, what + " has timestamp " + std::to_string(t) +
+                            " us, outside what the format holds: not written");
+    if (i > 0 && t <= trajectory[i - 1].timestamp_us)
+      throw Error(
+          path, what + "'s timestamp " + std::to_string(t) + " us does not increase: not written");
+  }
   writeTextFileAtomically(path, [&](std::ostream& out) {
     for (const auto& p : trajectory) {
       switch (format) {
@@ -215,7 +231,9 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
       case TrajectoryFormat::kBoreas: {
         p.timestamp_us = parseMicroseconds(first);
         if (p.timestamp_us < 0 || !isPlausibleTimestamp_us(p.timestamp_us))
-          throw Error(where, "timestamp '" + first + "' is not an integer within +-2^53 us");
+          throw Error(where, "timestamp '" + first +
+                                 "' is not an integer within [0, 2^53] us (the Boreas layout "
+                                 "has no negative stamps)");
         p.pose = matrixFromTopRows(values.data() + 1);
         requireRigid(p.pose, where);
         p.pose = p.pose.inverse().eval();
@@ -232,6 +250,8 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat format) {
         break;
       }
     }
+    if (!(p.pose.topRightCorner<3, 1>().norm() <= kMaxPoseTranslation_m))
+      throw Error(where, "the pose lies over 1e8 m from the origin");
     if (format != TrajectoryFormat::kKitti && !trajectory.empty() &&
         p.timestamp_us <= trajectory.back().timestamp_us)
       throw Error(where, "timestamp " + std::to_string(p.timestamp_us) +
@@ -257,6 +277,9 @@ void requireRigid(const Eigen::Matrix4d& T, const std::string& where) {
     throw Error(where, "the rotation is not orthonormal (R^T R differs from I by " +
                            std::to_string(off) + ", determinant " +
                            std::to_string(R.determinant()) + ")");
+  // A 4x4 from an array: its bottom row is part of every product the evaluation takes.
+  if (!(T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).isZero(1e-9))
+    throw Error(where, "the bottom row is not 0 0 0 1");
 }
 
 }  // namespace cfear

@@ -67,8 +67,10 @@ struct Chart {
     chart->GetTitleProperties()->SetFontSize(18);
     chart->SetShowLegend(true);
   }
+  // A line through the table's rows; a single row is a point (VTK prints an error for a line
+  // of one point: a drift plot of a path with only 100 m segments has one row).
   vtkPlot* line(vtkTable* t, int x, int y, const unsigned char rgb[3], float width) {
-    vtkPlot* p = chart->AddPlot(vtkChart::LINE);
+    vtkPlot* p = chart->AddPlot(t->GetNumberOfRows() < 2 ? vtkChart::POINTS : vtkChart::LINE);
     p->SetInputData(t, x, y);
     p->SetColor(rgb[0], rgb[1], rgb[2], 255);
     p->SetWidth(width);

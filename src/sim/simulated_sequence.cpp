@@ -1,5 +1,6 @@
 #include "cfear/sim/simulated_sequence.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cfear/error.h"
@@ -12,6 +13,8 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     : ScanSequence(sensorPreset(params.sensor).format, "simulated:" + sceneName(params.scene)),
       params_(params) {
   const SensorPreset& sensor = sensorPreset(params.sensor);
+  if (params.radar.moving_vehicles < 0 || params.radar.moving_vehicles > 10000)
+    throw Error("", "moving vehicles must be within [0, 10000]");
   if (params.trajectory_file.empty()) {
     if (!(params.length_m > 0) || !std::isfinite(params.length_m))
       throw Error("", "drive length must be a positive number of metres");
@@ -23,6 +26,23 @@ SimulatedSequence::SimulatedSequence(const SimulationParams& params)
     profile_ = generateDrive(driveParamsFor(params.scene, params.length_m, params.seed));
   } else {
     profile_ = profileFromRouteFile(params.trajectory_file, params.radar.sweep_s, params.max_scans);
+    // The world is built along the whole route: a pose 5e7 m away (or one jump there) filled
+    // 4 GB before the first scan. The same limit as a generated drive, and no step between
+    // samples faster than 200 m/s.
+    if (!(profile_.length_m() <= kMaxSimulatedLength_m))
+      throw Error(params.trajectory_file, "the route is " + std::to_string(profile_.length_m()) +
+                                              " m long, over the simulator's limit of 100000 m");
+    const auto& samples = profile_.samples();
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      const double dt = samples[i].t_s - samples[i - 1].t_s;
+      const double step_m =
+          std::hypot(samples[i].x_m - samples[i - 1].x_m, samples[i].y_m - samples[i - 1].y_m);
+      if (!(step_m <= 200.0 * std::max(dt, 1e-3)))
+        throw Error(params.trajectory_file, "the route jumps " + std::to_string(step_m) + " m in " +
+                                                std::to_string(dt) + " s near " +
+                                                std::to_string(samples[i].t_s) +
+                                                " s, faster than 200 m/s: not a drive");
+    }
   }
   world_ = buildWorld(params.scene, profile_, params.seed);
   if (!params.without.empty()) world_ = withoutMaterials(world_, params.without, true);

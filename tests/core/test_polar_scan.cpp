@@ -163,6 +163,10 @@ TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
   EXPECT_NE(with([](auto& s) { s.range_offset_m = 1e9; }).find("range offset"), std::string::npos);
   EXPECT_NE(with([](auto& s) { s.range_resolution_m = 1e308; }).find("range resolution"),
             std::string::npos);
+  // fuzz_polar_scan's finding: a resolution of 1e-300 m made the azimuth peaks' gap in bins
+  // overflow an int (UBSan).
+  EXPECT_NE(with([](auto& s) { s.range_resolution_m = 1e-300; }).find("range resolution"),
+            std::string::npos);
   // The scan's own stamp: in seconds, or at the int64 limit, it lies outside its sweep.
   EXPECT_NE(with([](auto& s) { s.timestamp_us /= 1'000'000; }).find("outside its sweep"),
             std::string::npos);

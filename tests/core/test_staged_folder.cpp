@@ -136,6 +136,31 @@ TEST(StagedFolder, APidReusedByALaterProcessDoesNotBlockTheFolder) {
   EXPECT_EQ(dead, 1u);
 }
 
+// A folder where the run writes a file (out/trajectory_kitti.txt made by hand): the moves
+// would stop halfway, leaving the new scans.csv beside the old results. Refused before the
+// first move.
+TEST(StagedFolder, AConflictingEntryMovesNothing) {
+  cfear::test::TempFolder dir("conflict");
+  const fs::path out = dir.path / "res";
+  fs::create_directories(out / "trajectory_kitti.txt");
+  std::ofstream(out / "notes.txt") << "mine\n";
+  std::string error = "no error";
+  try {
+    cfear::StagedFolder staged(out.string(), true);
+    const fs::path stage = staged.begin();
+    std::ofstream(stage / "scans.csv") << "t\n";
+    std::ofstream(stage / "trajectory_kitti.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n";
+    staged.commit();
+  } catch (const cfear::Error& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, (out / "trajectory_kitti.txt").string() +
+                       ": is a folder where the run writes a file; nothing was moved");
+  EXPECT_FALSE(fs::exists(out / "scans.csv"));
+  EXPECT_TRUE(fs::is_directory(out / "trajectory_kitti.txt"));
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+}
+
 TEST(StagedFolder, DestinationEndingInSlashIsTheFolderItself) {
   cfear::test::TempFolder dir("slashout");
   cfear::StagedFolder staged((dir.path / "res").string() + "/", false);

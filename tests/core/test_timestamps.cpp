@@ -30,11 +30,6 @@ using cfear::test::errorOf;
 constexpr std::int64_t kInt64Max = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kInt64Min = std::numeric_limits<std::int64_t>::min();
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 }  // namespace
 
 TEST(Timestamps, MidSweepStampDoesNotOverflowNearTheLimits) {
@@ -64,9 +59,16 @@ TEST(Timestamps, TumWriterHandlesTheMostNegativeStamp) {
   const fs::path path = dir.path / "t.tum";
   cfear::Trajectory t(1);
   t[0].timestamp_us = kInt64Min;
-  cfear::writeTrajectory(path.string(), t, cfear::TrajectoryFormat::kTum);
-  EXPECT_EQ(slurp(path).substr(0, 22), "-9223372036854.775808 ");
-  // ... and the reader refuses it rather than computing with it.
+  // The writer writes only what the reader takes back (within +-2^53 us): it refuses the
+  // stamp, without the overflow its text once had ...
+  EXPECT_EQ(
+      errorOf([&] { cfear::writeTrajectory(path.string(), t, cfear::TrajectoryFormat::kTum); }),
+      path.string() +
+          ": pose 0 has timestamp -9223372036854775808 us, outside what the "
+          "format holds: not written");
+  EXPECT_FALSE(fs::exists(path));
+  // ... and the reader refuses such a stamp written by another program.
+  std::ofstream(path) << "-9223372036854.775808 0 0 0 0 0 0 1\n";
   EXPECT_NE(errorOf([&] {
               cfear::readTrajectory(path.string(), cfear::TrajectoryFormat::kTum);
             }).find(path.string() + ":1: timestamp -9223372036854.775808 s is outside"),
@@ -79,11 +81,12 @@ TEST(Timestamps, PairingFilesWithExtremeStampsIsAnErrorNotAnOverflow) {
   const std::string pose = " 1 0 0 0 0 1 0 0 0 0 1 0\n";
   std::ofstream(gt) << "0" << pose << "1000" << pose;
   std::ofstream(est) << "0" << pose << "9223372036854775807" << pose;
-  EXPECT_EQ(
-      errorOf([&] {
-        cfear::readPairedTrajectories({gt.string(), est.string()});
-      }),
-      est.string() + ":2: timestamp '9223372036854775807' is not an integer within +-2^53 us");
+  EXPECT_EQ(errorOf([&] {
+              cfear::readPairedTrajectories({gt.string(), est.string()});
+            }),
+            est.string() +
+                ":2: timestamp '9223372036854775807' is not an integer within [0, 2^53] us "
+                "(the Boreas layout has no negative stamps)");
 }
 
 TEST(Timestamps, TwoFileNamesForTheSameStampAreRefused) {

@@ -126,6 +126,13 @@ TEST(OdometryTool, SimulatedDriveReportsDrift) {
 
 TEST(OdometryTool, BadInputIsOneErrorLine) {
   cfear::test::TempFolder dir("odobad");
+  // A route whose line 51 jumps 5e7 m (the simulator built a world along it to 3 GB).
+  const std::string jump = (dir.path / "jump.txt").string();
+  {
+    std::ofstream route(jump);
+    for (int i = 0; i < 60; ++i)
+      route << "1 0 0 " << (i == 50 ? 5e7 : 0.5 * i) << " 0 1 0 0 0 0 1 0\n";
+  }
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {dir.str() + "/missing", "does not exist"},
            {"--simulate urban --preset cfear-9", "unknown preset 'cfear-9'"},
@@ -138,6 +145,9 @@ TEST(OdometryTool, BadInputIsOneErrorLine) {
            {"--simulate urban --config " + dir.str() + "/none.cfg", "none.cfg: cannot open"},
            {"--simulate urban --config " + dir.str(), "cannot read configuration file: a folder"},
            {"--simulate urban --length-m 1e9", "over the simulator's limit of 100000 m"},
+           {"--simulate urban --seed -1", "--seed must not be negative"},
+           {"--simulate urban --trajectory " + jump,
+            "jump.txt: the route is 99999978.500000 m long"},
        }) {
     const Result r = odometry(args + " --out " + (dir.path / "o").string());
     EXPECT_NE(r.code, 0) << args;

@@ -121,7 +121,8 @@ TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) 
   for (const auto& [name, rows, message] :
        std::vector<std::tuple<std::string, std::string, std::string>>{
            {"empty", "", "holds no pose"},
-           {"far", identity + "1 0 0 1e300 0 1 0 0 0 0 1 0\n", "estimate pose 1: lies over 1e8 m"},
+           {"far", identity + "1 0 0 1e300 0 1 0 0 0 0 1 0\n",
+            "trajectory_kitti.txt:2: the pose lies over 1e8 m"},
            {"zeros", "0 0 0 0 0 0 0 0 0 0 0 0\n", "not orthonormal"},
        }) {
     EXPECT_NE(run("cfear_render", folderWith(name, rows), &err), 0) << name;
@@ -134,6 +135,14 @@ TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) 
   EXPECT_EQ(err.find("WARN"), std::string::npos) << err;
   EXPECT_EQ(err.find("ERR"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(fs::path(one) / "trajectory.png"));
+  // A 150 m drive has drift segments of 100 m only: one point per curve of the drift plot,
+  // which VTK drew as a line ("Attempted to paint a line with <2 points").
+  const fs::path res = dir.path / "res150";
+  ASSERT_EQ(run("cfear_odometry", "--simulate urban --length-m 150 --quiet --out " + res.string()),
+            0);
+  ASSERT_EQ(run("cfear_render", res.string(), &err), 0) << err;
+  EXPECT_EQ(err.find("ERR"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(res / "drift.png"));
 }
 
 }  // namespace

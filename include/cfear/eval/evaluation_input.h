@@ -8,7 +8,7 @@
 
 namespace cfear {
 
-constexpr double kMaxEvaluatedTranslation_m = 1e8;
+constexpr double kMaxEvaluatedTranslation_m = 1e8;  // as the readers' kMaxPoseTranslation_m
 
 // Throws cfear::Error naming `what` ("ground truth", "estimate") and the pose's index.
 void checkEvaluatedPoses(const Trajectory& trajectory, const std::string& what);

@@ -31,6 +31,10 @@ class GridFeatureExtractor {
   SurfaceFeatureAccumulator accumulator_;
 };
 
+// Throws cfear::Error unless the parameters are within the configuration file's bounds;
+// GridFeatureExtractor::extract and gridSurfaceFeatures call it.
+void validateSurfaceFeatureParams(const SurfaceFeatureParams& params);
+
 // The same, for a single call.
 std::vector<SurfaceFeature> gridSurfaceFeatures(const RadarPoints& points,
                                                 const SurfaceFeatureParams& params);

@@ -31,14 +31,17 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
 TrajectoryFormat detectTrajectoryFormat(const std::string& path);
 
 // Throws cfear::Error naming `where` unless the pose's rotation block is orthonormal (to 1e-2,
-// files printed with 3 decimals pass) with determinant +1: an all-zero, scaled or sheared
-// matrix is not a pose.
+// files printed with 3 decimals pass) with determinant +1 and its bottom row 0 0 0 1: an
+// all-zero, scaled or sheared matrix is not a pose.
 void requireRigid(const Eigen::Matrix4d& pose, const std::string& where);
 
 // Throws cfear::Error naming the file and line on a malformed line, non-finite value,
 // or (TUM, Boreas) timestamps that do not increase. KITTI poses get timestamp 0.
-// At most kMaxTrajectoryPoses poses (a larger file is refused, not read into memory).
+// At most kMaxTrajectoryPoses poses (a larger file is refused, not read into memory), each
+// within kMaxPoseTranslation_m of the origin. writeTrajectory writes only what this reads
+// back: rigid poses within those limits, and for TUM and Boreas increasing stamps.
 constexpr std::size_t kMaxTrajectoryPoses = 2000000;
+constexpr double kMaxPoseTranslation_m = 1e8;
 Trajectory readTrajectory(const std::string& path, TrajectoryFormat format);
 
 }  // namespace cfear
