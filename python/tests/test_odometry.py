@@ -44,6 +44,14 @@ def test_simulated_trajectory_equals_the_tool(tmp_path):
     assert np.array_equal(poses[:, :3, :], tool_poses[:, :3, :])
 
 
+def se2_from(x, y, yaw):
+    return np.array([[np.cos(yaw), -np.sin(yaw), x], [np.sin(yaw), np.cos(yaw), y], [0, 0, 1]])
+
+
+def se2(report):
+    return se2_from(report.x, report.y, report.yaw)
+
+
 def test_report_fields():
     scans = cfear.open_dataset(str(data_path("oxford_tiny")))
     _, reports = run_python(scans)
@@ -67,6 +75,15 @@ def test_report_fields():
         assert c.shape == (3, 3) and np.allclose(c, c.T, rtol=1e-9, atol=0)
         assert np.linalg.eigvalsh(c).min() > 0
         assert np.sqrt(c[0, 0]) < 0.1 and np.sqrt(c[2, 2]) < np.radians(1)
+    # The guess is the constant-velocity one the registration started from, not its result: no
+    # motion yet for the second scan (its pose is metres on), then the last step carried on.
+    assert reports[1].guess == (0.0, 0.0, 0.0) and np.hypot(reports[1].x, reports[1].y) > 1
+    for prev2, prev, r in zip(reports, reports[1:], reports[2:]):
+        step = np.linalg.inv(se2(prev2)) @ se2(prev)
+        dt = (r.timestamp_us - prev.timestamp_us) / (prev.timestamp_us - prev2.timestamp_us)
+        predicted = se2(prev) @ se2_from(step[0, 2] * dt, step[1, 2] * dt,
+                                         np.arctan2(step[1, 0], step[0, 0]) * dt)
+        assert np.hypot(r.guess[0] - predicted[0, 2], r.guess[1] - predicted[1, 2]) < 0.05
     # The estimate follows Oxford's ground truth over the 11 scans (some 19 m) within 0.5 m.
     assert np.hypot(last.x - scans.ground_truth[-1][0, 3],
                     last.y - scans.ground_truth[-1][1, 3]) < 0.5

@@ -70,6 +70,29 @@ TEST(PngDecoder, UndoesEveryRowFilter) {
   }
 }
 
+// The Paeth predictor's ties, which the smooth synthetic rows above never make: where the
+// up and up-left predictions are equally near (left 110, up 80, up-left 100: p = 90, both 10
+// away, left 20), the standard takes up. A decoder taking up-left passes every other test.
+TEST(PngDecoder, PaethTiesGoToUpThenUpLeft) {
+  cfear::test::TempFolder dir("png_paeth");
+  cfear::test::PngSpec spec;
+  spec.width = cfear::kOxfordBins + 11;
+  spec.height = 4;
+  spec.pixels = cfear::test::navtechPixels(4, cfear::kOxfordBins, 1547131046353776, 625);
+  for (int x = 20; x + 1 < static_cast<int>(spec.width); x += 7) {
+    const auto at = [&](int row, int column) -> std::uint8_t& {
+      return spec.pixels[static_cast<std::size_t>(row) * spec.width + column];
+    };
+    at(2, x) = 100, at(2, x + 1) = 80;  // up-left and up
+    at(3, x) = 110;                     // left of the predicted byte at (3, x + 1)
+    at(3, x + 1) = static_cast<std::uint8_t>(x);
+  }
+  spec.filter = 4;
+  const std::string path = (dir.path / "paeth.png").string();
+  cfear::test::writePng(path, spec);
+  expectSameAsOpenCv(cfear::decodeOxfordScan(path), path);
+}
+
 // Scans keep their image data in one IDAT chunk; other writers split it (libpng every 8 KB):
 // the chunks are joined before inflating, and the image is the same.
 TEST(PngDecoder, ImageDataSplitOverSeveralChunks) {

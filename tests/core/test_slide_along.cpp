@@ -4,7 +4,9 @@
 // to the truth; with the rail alone nothing fixes it and it must say so, also when the rail is
 // sampled as a radar samples it (at its azimuths, so that its points sit at places fixed to
 // the sensor); and a car that drives along with the sensor must not win over static structure
-// when the keyframes are of different ages.
+// when the keyframes are of different ages; and where two groups of points agree on two
+// shifts less than a metre apart (traffic that moved, or structure repeated along the road),
+// the slide must not pick one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,6 +179,53 @@ TEST(SlideAlong, StaticStructureWinsOverACarDrivingAlongWithTheSensor) {
       cfear::slideAlong(scan, targets, start, Eigen::Vector2d::UnitX(), params);
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.shift_m, 0.9, 0.06);
+}
+
+// Clutter blobs (poles: short across the road, points along it) seen by the keyframe; in the scan,
+// `moved_share` of them have moved `moved_m` along the road (cars, or a repeated structure seen one
+// period on): two peaks of the score, the truth and the truth plus the move.
+struct TwoGroups {
+  Road keyframe, scan;
+};
+TwoGroups twoGroups(int blobs, int moved_every, double moved_m) {
+  TwoGroups out;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> along(-40, 40), across(8, 35);
+  for (int i = 0; i < blobs; ++i) {
+    const Eigen::Vector2d c(along(rng), (i % 2 ? 1 : -1) * across(rng));
+    const Eigen::Vector2d moved = c + Eigen::Vector2d(i % moved_every == 0 ? moved_m : 0, 0);
+    for (const double d : {-0.1, 0.0, 0.1}) {
+      out.keyframe.world.push_back(c + Eigen::Vector2d(0, d));
+      out.scan.world.push_back(moved + Eigen::Vector2d(0, d));
+    }
+  }
+  return out;
+}
+
+cfear::SlideResult slideOnTwoGroups(const TwoGroups& groups, double error_m) {
+  const cfear::SlideParams params;
+  const cfear::PointField keyframe = keyframeBitmap(groups.keyframe, params);
+  return cfear::slideAlong(groups.scan.seenFrom(kTruth), {{&keyframe, kKeyframePose}},
+                           Se2{kTruth.x_m + error_m, 0, 0}, Eigen::Vector2d::UnitX(), params);
+}
+
+TEST(SlideAlong, TwoEqualPeaksCloseTogetherDoNotSlide) {
+  // Half the blobs moved 0.8 m: as many points say "shift by -0.3 m" as say "by -1.1 m". A
+  // peak only five rings from the best is still a rival (the rule looks past four rings).
+  for (const double moved_m : {0.8, -0.8, -1.4}) {
+    const cfear::SlideResult r = slideOnTwoGroups(twoGroups(40, 2, moved_m), 0.3);
+    EXPECT_FALSE(r.found) << "moved " << moved_m << " m: slid by " << r.shift_m;
+    EXPECT_LT(r.prominence, cfear::SlideParams{}.min_prominence) << moved_m;
+    EXPECT_GT(r.informative, 60) << moved_m;  // the points were scored, and disagreed
+  }
+}
+
+TEST(SlideAlong, AWeakRivalPeakCloseByStillLetsTheTruthWin) {
+  // One blob in four moved 0.8 m: the truth's peak holds three times the points of the rival.
+  const cfear::SlideResult r = slideOnTwoGroups(twoGroups(40, 4, 0.8), 0.3);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.shift_m, -0.3, 0.15);  // a pole scores alike within one ring of it
+  EXPECT_GT(r.prominence, 0.4);
 }
 
 }  // namespace

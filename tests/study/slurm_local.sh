@@ -63,15 +63,23 @@ CONF
   return 1
 }
 
+# The pid a daemon wrote, if it is a real one: never 0 or negative (kill 0 would signal this
+# whole process group, ctest included), never an empty or damaged file.
+daemon_pid() {
+  local pid
+  pid=$(cat "$SLURM_SCRATCH/$1.pid" 2>/dev/null) || return 1
+  [[ "$pid" =~ ^[1-9][0-9]*$ ]] && echo "$pid"
+}
+
 slurm_stop() {
-  local f
+  local f pid
   for f in slurmd slurmctld; do
-    [ -f "$SLURM_SCRATCH/$f.pid" ] && kill "$(cat "$SLURM_SCRATCH/$f.pid")" 2>/dev/null
+    pid=$(daemon_pid "$f") && kill "$pid" 2>/dev/null
   done
-  [ -n "${SLURM_MUNGE_PID:-}" ] && kill "$SLURM_MUNGE_PID" 2>/dev/null
+  [[ "${SLURM_MUNGE_PID:-}" =~ ^[1-9][0-9]*$ ]] && kill "$SLURM_MUNGE_PID" 2>/dev/null
   for f in slurmd slurmctld; do  # wait, so a next test can reuse the ports
     for _ in $(seq 1 40); do
-      [ -f "$SLURM_SCRATCH/$f.pid" ] && kill -0 "$(cat "$SLURM_SCRATCH/$f.pid")" 2>/dev/null || break
+      pid=$(daemon_pid "$f") && kill -0 "$pid" 2>/dev/null || break
       sleep 0.25
     done
   done

@@ -138,6 +138,7 @@ TEST(ResultsIntegrity, InterruptedRunKeepsEveryPoseAndSaysSo) {
                           out.string() + " > " + log + " 2>&1 & echo $! > " + log + ".pid";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const pid_t pid = std::stoi(slurp(log + ".pid"));
+  ASSERT_GT(pid, 1) << "never signal pid 0 or -1: that is the whole process group, ctest included";
   fs::path staged;
   for (int i = 0; i < 600 && staged.empty(); ++i) {
     for (const auto& e : fs::directory_iterator(dir.path))
@@ -146,6 +147,7 @@ TEST(ResultsIntegrity, InterruptedRunKeepsEveryPoseAndSaysSo) {
         staged = e.path();
     usleep(50000);
   }
+  if (staged.empty()) ::kill(pid, SIGKILL);  // the run this test started, not left behind
   ASSERT_FALSE(staged.empty()) << "no staged scans.csv appeared";
   ::kill(pid, SIGINT);
   for (int i = 0; i < 600 && ::kill(pid, 0) == 0; ++i) usleep(50000);
