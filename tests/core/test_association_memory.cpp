@@ -133,4 +133,35 @@ TEST(AssociationMemory, FeaturesAtTheirOwnPlaceNeedNoSearch) {
   EXPECT_EQ(fresh.remembered, features.size());  // inside the empty 4 m discs
 }
 
+// The search's tie rule is the lower index: a query exactly as near to two features gets the
+// first. The memory that last answered the second must not keep it then (it did when a
+// neighbour as near as its remembered answer counted as farther).
+TEST(AssociationMemory, ATieGoesToTheLowerIndexAsInTheSearch) {
+  const auto feature = [](double x) {
+    SurfaceFeature f;
+    f.mean = {x, 0};
+    f.normal = Eigen::Vector2d::UnitX();
+    f.covariance = 0.05 * Eigen::Matrix2d::Identity();
+    f.num_points = 10;
+    f.planarity = 1;
+    return f;
+  };
+  const RegistrationParams params;
+  const cfear::Keyframe keyframe({feature(1.0), feature(-1.0)}, Se2{}, params);
+  const std::vector<cfear::KeyframeView> keyframes = {keyframe.view()};
+  const std::vector<const std::vector<cfear::TargetFeature>*> targets = {keyframe.view().targets};
+  const std::vector<SurfaceFeature> source = {feature(0.0)};
+  AssociationMemory memory;
+  for (const double x_m : {-0.5, 0.0}) {  // nearest feature 1, then both at 1 m: feature 0
+    const Eigen::Vector3d x(x_m, 0, 0);
+    Association want, got;
+    cfear::associate(source, keyframes, targets, x, 2.0, params, want);
+    cfear::associate(source, keyframes, targets, x, 2.0, params, got, &memory);
+    ASSERT_EQ(want.matches.size(), 1u);
+    EXPECT_EQ(want.matches[0].target, x_m < 0 ? 1 : 0);
+    expectSameAssociation(got, want, x_m < 0 ? "first query" : "the tie");
+  }
+  EXPECT_EQ(memory.searched + memory.remembered, 2u);
+}
+
 }  // namespace

@@ -109,4 +109,21 @@ TEST(AzimuthPeaks, RefusesParametersOutsideTheirRange) {
   EXPECT_THROW(cfear::validateAzimuthPeakParams({6, 60, 1.0, INFINITY}), cfear::Error);
 }
 
+// The pre-scan reads 64 bins at a time and the rest of the row one by one: an echo exactly at
+// z_min counts in both parts alike (the one-by-one tail once wanted more than z_min).
+TEST(AzimuthPeaks, AnEchoAtExactlyZminCountsWhereverTheRowEnds) {
+  const cfear::AzimuthPeakParams params;    // z_min 60, 1 m apart, from 2.5 m (bin 57)
+  for (const int bins : {200, 190, 130}) {  // 57 + 64 = 121: the last bins are the tail
+    cfear::PolarScan scan = scanOfRows(4, bins);
+    for (int a = 0; a < 4; ++a) {
+      scan.row(a)[70] = 60;        // in the first block of 64
+      scan.row(a)[bins - 2] = 60;  // in the tail
+    }
+    cfear::RadarPoints points;
+    cfear::AzimuthPeakScratch scratch;
+    cfear::azimuthPeaks(scan, params, points, scratch);
+    EXPECT_EQ(points.size(), 8u) << bins << " bins";
+  }
+}
+
 }  // namespace

@@ -77,6 +77,24 @@ TEST(DriftMetric, KnownAnswers) {
       cfear::overallDrift({short_drift}, cfear::DriftPooling::kSegments).translation_percent));
 }
 
+// Pooled over one sequence, both ways of pooling give that sequence's own figures, in its
+// units (% and deg/100m): an estimate turning 0.1 degree more every 10 m than the truth.
+TEST(DriftMetric, PoolingOneSequenceGivesItsOwnFigures) {
+  cfear::Trajectory gt, est;
+  for (int i = 0; i <= 5000; ++i) {
+    gt.push_back({i, cfear::Se2{0.1 * i, 0, 0}.matrix()});
+    est.push_back({i, cfear::Se2{0.1 * i, 0, 1e-4 * M_PI / 180 * i}.matrix()});
+  }
+  const auto d = cfear::kittiDrift(gt, est);
+  ASSERT_GT(d.rotation_deg_per_100m, 0.05);
+  for (const auto pooling : {cfear::DriftPooling::kSegments, cfear::DriftPooling::kSequences}) {
+    const auto all = cfear::overallDrift({d}, pooling);
+    EXPECT_NEAR(all.translation_percent, d.translation_percent, 1e-12);
+    EXPECT_NEAR(all.rotation_deg_per_100m, d.rotation_deg_per_100m, 1e-12);
+    EXPECT_EQ(all.segments, d.segments.size());
+  }
+}
+
 // What the evaluation refuses: each of these gave NaN, inf or a plausible number.
 TEST(DriftMetric, RefusesWhatIsNotATrajectoryOrASegment) {
   cfear::Trajectory gt;

@@ -1,8 +1,9 @@
 // A keyframe recycled from the odometry's FIFO (Keyframe::rebuild) must be the keyframe a fresh
 // construction gives, bit for bit: its surface points, its world-frame targets, its hash grid's
 // answers and its neighbour lists. Rebuilt from a smaller set than it held, a keyframe that
-// kept its previous use's tail still registers, only wrongly (with such a bug at 36bc9d0, highway 2 km seed 8
-// went from 0.64 % to 53.8 % drift), so the sizes and the bits are checked in both directions.
+// kept its previous use's tail still registers, only wrongly (with such a bug at 36bc9d0, highway 2
+// km seed 8 went from 0.64 % to 53.8 % drift), so the sizes and the bits are checked in both
+// directions.
 #include <gtest/gtest.h>
 
 #include <cstring>

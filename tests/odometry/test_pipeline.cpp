@@ -329,6 +329,20 @@ TEST(Pipeline, ConfidenceOfEachStepIsTheSmallerOfItsTwoScans) {
   EXPECT_NEAR(spans[0].from_s, 0.5, 1e-9);
   EXPECT_NEAR(spans[0].to_s, 1.25, 1e-9);
   EXPECT_EQ(cfear::confidenceSummary(r.reports), "8 scans, 4 of them low confidence: 0.5-1.2 s");
+  // Two runs of low scans with a confident one between are two spans, not one.
+  std::vector<cfear::ScanReport> reports(7);
+  const double confidence[] = {1.0, 0.2, 0.2, 0.9, 0.1, 1.0, 0.3};
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    reports[i].timestamp_us = 250000 * static_cast<std::int64_t>(i);
+    reports[i].confidence = confidence[i];
+  }
+  const auto split = cfear::lowConfidenceSpans(reports);
+  ASSERT_EQ(split.size(), 3u);
+  EXPECT_EQ(split[0].scans, 2u);
+  EXPECT_NEAR(split[1].from_s, 1.0, 1e-9);
+  EXPECT_EQ(split[2].scans, 1u);
+  EXPECT_EQ(cfear::confidenceSummary(reports),
+            "7 scans, 4 of them low confidence: 0.2-0.5 s, 1.0 s, 1.5 s");
 }
 
 // After a weakly constrained scan the guess moves on at the mean velocity of the last four
