@@ -70,6 +70,14 @@ While the run goes on, its files are in <results folder>.partial.<host>.<pid>.
 )";
 
 cfear::InputSpec inputOf(const cfear::cli::Args& args) {
+  // Flags that would be ignored are refused: the run would not be the one asked for.
+  if (args.has("--simulate") && args.has("--dataset"))
+    throw cfear::Error("", "--dataset names a folder's layout; --simulate takes none");
+  if (args.has("--trajectory") && args.has("--length-m"))
+    throw cfear::Error("", "--trajectory sets the drive; --length-m cannot be given with it");
+  for (const char* flag : {"--length-m", "--trajectory", "--seed"})
+    if (!args.has("--simulate") && args.has(flag))
+      throw cfear::Error("", std::string(flag) + " is for --simulate");
   if (!args.has("--simulate")) {
     if (args.positional().size() != 1)
       throw cfear::Error("", "expected one dataset folder (see --help)");
@@ -149,6 +157,9 @@ int run(int argc, char** argv) {
   sources.dataset = sequence.kind();
   sources.config_file = args.text("--config", "");
   sources.overrides = args.text("--set", "");
+  for (const char* flag : {"--config", "--set"})  // an empty value would change nothing
+    if (args.has(flag) && args.text(flag, "").empty())
+      throw cfear::Error("", std::string(flag) + " needs a value");
   std::vector<std::string> notices;
   const cfear::OdometryConfig config = cfear::layeredConfig(sources, &notices);
   for (const auto& notice : notices) cfear::cli::say(notice);

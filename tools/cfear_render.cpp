@@ -57,6 +57,8 @@ int run(int argc, char** argv) {
   if (fs::exists(results / "keyframe_map.pcd"))
     in.keyframe_map = cfear::loadSurfacePcd((results / "keyframe_map.pcd").string());
   cfear::PolarScan scan;
+  if (args.has("--index") && !args.has("--scan"))
+    throw cfear::Error("", "--index picks a scan of --scan's dataset; give --scan too");
   if (args.has("--scan")) {
     const auto sequence = cfear::openScanSequence(args.text("--scan", ""));
     const int index = args.integer("--index", 0);

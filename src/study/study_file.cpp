@@ -35,8 +35,11 @@ std::string keyText(const std::string& file, const YAML::Node& key) {
 void requireKeys(const std::string& file, const YAML::Node& map, const std::set<std::string>& known,
                  const char* what) {
   if (!map.IsMap()) throw Error(at(file, map), std::string(what) + " must be a mapping");
+  std::set<std::string> seen;  // yaml-cpp keeps the first of two equal keys, silently
   for (const auto& item : map) {
     const std::string key = keyText(file, item.first);
+    if (!seen.insert(key).second)
+      throw Error(at(file, item.first), "'" + key + "' is given twice in " + what);
     if (!known.count(key)) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -232,6 +235,9 @@ StudyDefinition studyOf(const YAML::Node& root, const std::string& file) {
     for (const auto& item : root["grid"]) {
       GridAxis axis;
       axis.key = keyText(file, item.first);
+      for (const GridAxis& earlier : s.grid)
+        if (earlier.key == axis.key)
+          throw Error(at(file, item.first), "'" + axis.key + "' is given twice in the grid");
       axis.where = at(file, item.first);
       axis.values = item.second.IsMap() ? range(file, item.second, axis.key)
                                         : list(file, item.second, axis.key);

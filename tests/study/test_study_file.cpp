@@ -189,6 +189,11 @@ TEST(StudyFile, RefusesWhatItCannotUseNamingFileAndLine) {
   EXPECT_NE(
       error("study: a/b\nsequences:\n  - dataset: sim\n    take: sim:urban\n").find("study name"),
       std::string::npos);
+  // A key given twice: yaml-cpp kept the first and said nothing.
+  EXPECT_NE(error(head + "study: again\n").find("/tmp/bad.yaml:5: 'study' is given twice"),
+            std::string::npos);
+  EXPECT_NE(error(head + "grid:\n  k: [8]\n  k: [12]\n").find("'k' is given twice"),
+            std::string::npos);
   // A list as a key gave yaml-cpp's "bad conversion" without the file's name.
   EXPECT_NE(error(head + "grid:\n  [k, z_min]: [1, 2]\n")
                 .find("/tmp/bad.yaml:6: a key must be a single word"),

@@ -146,6 +146,11 @@ TEST(OdometryTool, BadInputIsOneErrorLine) {
            {"--simulate urban --config " + dir.str(), "cannot read configuration file: a folder"},
            {"--simulate urban --length-m 1e9", "over the simulator's limit of 100000 m"},
            {"--simulate urban --seed -1", "--seed must not be negative"},
+           {"--simulate urban --dataset oxford", "--simulate takes none"},
+           {"--simulate urban --length-m 20 --trajectory " + jump, "--length-m cannot be given"},
+           {dir.str() + " --seed 3", "--seed is for --simulate"},
+           {"--simulate urban --set ''", "--set needs a value"},
+           {"--simulate urban --config ''", "--config needs a value"},
            {"--simulate urban --trajectory " + jump,
             "jump.txt: the route is 99999978.500000 m long"},
        }) {

@@ -104,6 +104,8 @@ TEST(RenderTool, ScanImageAndBadInput) {
           res.string() + " --scan " + cfear::test::dataPath("oxford_tiny") + " --index 99", &err),
       0);
   EXPECT_NE(err.find("--index 99 is outside 0..10"), std::string::npos) << err;
+  EXPECT_NE(run("cfear_render", res.string() + " --index 3", &err), 0);  // was ignored
+  EXPECT_NE(err.find("give --scan too"), std::string::npos) << err;
 }
 
 // Trajectories the plots cannot place: empty, NaN, or at 1e300 m (VTK's tick placement hung
