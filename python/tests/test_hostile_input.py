@@ -189,3 +189,22 @@ def test_a_ground_truth_folder_where_the_file_should_be_is_an_error(tmp_path):
     (folder / "gt" / "radar_odometry.csv").mkdir(parents=True)  # was: opened without truth
     with pytest.raises(cfear.Error, match="radar_odometry.csv: is a folder or device, not a file"):
         cfear.open_dataset(str(folder))
+
+
+def test_an_argument_of_the_wrong_type_is_named_in_one_line():
+    # pybind11's own message was several lines, listed the whole call and named no argument.
+    good = scan()
+    cases = [
+        (lambda: cfear.k_strongest_points(good, k=1.5),
+         "k_strongest_points(): argument k must be int, not float"),
+        (lambda: cfear.k_strongest_points(good, k=2**31),
+         "k_strongest_points(): argument k = 2147483648 is outside what it can hold"),
+        (lambda: cfear.simulate("urban", "far"), "simulate(): argument length_m must be float, not str"),
+        (lambda: cfear.open_dataset(3), "open_dataset(): argument path must be str, not int"),
+        (lambda: cfear.register_features({}, {}, (1.0, 2.0)),
+         "register_features(): argument guess must be Tuple[float, float, float], not tuple"),
+    ]
+    for call, message in cases:
+        with pytest.raises(TypeError) as error:
+            call()
+        assert str(error.value) == message
