@@ -90,6 +90,10 @@ def _fits(value, annotation):
     if annotation.startswith(("Tuple[float", "tuple[float")):
         return (isinstance(value, (tuple, list)) and len(value) == annotation.count("float")
                 and all(_fits(v, "float") for v in value))
+    if annotation.startswith("cfear._cfear."):
+        from . import _cfear
+        kind = getattr(_cfear, annotation.split(".")[-1], None)
+        return kind is None or isinstance(value, kind)
     if annotation.startswith(("List[float]", "list[float]")):
         return all(_fits(v, "float") for v in value) if hasattr(value, "__iter__") else False
     return True  # arrays, scans, handles: the function checks those itself, by name
@@ -97,7 +101,7 @@ def _fits(value, annotation):
 
 def _one_line(name, message, args, kwargs):
     import re
-    found = re.search(r"1\. \((.*)\) ->", message)
+    found = re.search(r"1\. [\w.]*\((.*)\)(?: ->|\n|$)", message)
     if not found:
         return f"{name}(): the arguments do not match its signature"
     names, annotations = [], {}
@@ -108,6 +112,8 @@ def _one_line(name, message, args, kwargs):
         key = key.strip()
         names.append(key)
         annotations[key] = annotation.split("=")[0].strip()
+    if args and names[:1] != ["self"] and hasattr(args[0], "__class__") and name[:1].isupper():
+        args = args[1:]  # a constructor's signature leaves out the instance it is given
     given = list(zip(names, args)) + list(kwargs.items())
     for key, value in given:
         annotation = annotations.get(key)
@@ -119,7 +125,7 @@ def _one_line(name, message, args, kwargs):
     return f"{name}(): the arguments do not match its signature ({found.group(1)})"
 
 
-def _named_type_errors(function):
+def _named_type_errors(function, name=None):
     import functools
 
     @functools.wraps(function)
@@ -127,9 +133,11 @@ def _named_type_errors(function):
         try:
             return function(*args, **kwargs)
         except TypeError as error:
-            if "incompatible function arguments" not in str(error):
+            if not any(what in str(error) for what in ("incompatible function arguments",
+                                                       "incompatible constructor arguments")):
                 raise
-            raise TypeError(_one_line(function.__name__, str(error), args, kwargs)) from None
+            raise TypeError(_one_line(name or function.__name__, str(error), args,
+                                      kwargs)) from None
     return call
 
 
@@ -138,3 +146,8 @@ for _name in ("k_strongest_points", "kitti_drift", "open_dataset", "overall_drif
               "trajectory_errors", "write_trajectory"):
     globals()[_name] = _named_type_errors(globals()[_name])
 del _name
+# The classes' constructors and methods, with `self` as their first argument.
+PolarScan.__init__ = _named_type_errors(PolarScan.__init__, "PolarScan")
+RadarOdometry.__init__ = _named_type_errors(RadarOdometry.__init__, "RadarOdometry")
+RadarOdometry.process = _named_type_errors(RadarOdometry.process, "RadarOdometry.process")
+Sequence.__getitem__ = _named_type_errors(Sequence.__getitem__, "Sequence.__getitem__")

@@ -203,6 +203,13 @@ def test_an_argument_of_the_wrong_type_is_named_in_one_line():
         (lambda: cfear.open_dataset(3), "open_dataset(): argument path must be str, not int"),
         (lambda: cfear.register_features({}, {}, (1.0, 2.0)),
          "register_features(): argument guess must be Tuple[float, float, float], not tuple"),
+        (lambda: cfear.PolarScan(1, 2, 3, "x"),
+         "PolarScan(): argument range_resolution_m must be float, not str"),
+        (lambda: cfear.RadarOdometry(preset=3), "RadarOdometry(): argument preset must be str, not int"),
+        (lambda: cfear.RadarOdometry().process(3),
+         "RadarOdometry.process(): argument scan must be cfear._cfear.PolarScan, not int"),
+        (lambda: cfear.simulate("urban", 100, max_scans=2)["a"],
+         "Sequence.__getitem__(): argument index must be int, not str"),
     ]
     for call, message in cases:
         with pytest.raises(TypeError) as error:
