@@ -115,16 +115,22 @@ std::vector<ScanReport> readScanReports(const std::string& path) {
     r.pose = {number("x_m"), number("y_m"), number("yaw_rad")};
     r.points = count("points");
     r.features = count("features");
-    r.filter_ms = number("filter_ms");
-    r.compensation_ms = number("compensation_ms");
-    r.features_ms = number("features_ms");
-    r.registration_ms = number("registration_ms");
-    const auto optional_number = [&](const char* name) {
-      return column.count(name) ? number(name) : 0.0;
+    // A stage's time: not negative, and under a day (1e300 ms was drawn in a timing figure).
+    const auto milliseconds = [&](const char* name) {
+      const double v = column.count(name) ? number(name) : 0.0;
+      if (!(v >= 0 && v <= 86400e3))
+        detail::failAt(
+            path, n,
+            "'" + f[column[name]] + "' in column " + name + " is not a time of 0 to 1 day");
+      return v;
     };
-    r.keyframe_ms = optional_number("keyframe_ms");
-    r.process_ms = optional_number("process_ms");
-    r.decode_ms = optional_number("decode_ms");
+    r.filter_ms = milliseconds("filter_ms");
+    r.compensation_ms = milliseconds("compensation_ms");
+    r.features_ms = milliseconds("features_ms");
+    r.registration_ms = milliseconds("registration_ms");
+    r.keyframe_ms = milliseconds("keyframe_ms");  // the last three: older files lack them
+    r.process_ms = milliseconds("process_ms");
+    r.decode_ms = milliseconds("decode_ms");
     r.outer_iterations = count("outer_iterations");
     r.inner_iterations = count("inner_iterations");
     r.correspondences = count("correspondences");

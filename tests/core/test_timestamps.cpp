@@ -210,6 +210,17 @@ TEST(FuzzFindings, ScanReportCountsAboveInt32AreRefused) {
             path.string() +
                 ":2: '4294967297' in column points is not a count (a whole number within "
                 "0..2^31-1)");  // was read as 1
+  // A stage's time of 1e300 ms or a negative one was read, and drawn in the timing figure.
+  for (const char* time : {"1e300", "-1e308"}) {
+    std::ofstream(path) << "timestamp_us,x_m,y_m,yaw_rad,points,features,filter_ms,compensation_ms,"
+                           "features_ms,registration_ms,outer_iterations,inner_iterations,"
+                           "correspondences,stop_reason,fallback,keyframe\n"
+                           "1547131046480285,0,0,0,4000,300,0.3,0.05,0.29,"
+                        << time << ",3,12,250,converged,0,1\n";
+    EXPECT_EQ(
+        errorOf([&] { cfear::readScanReports(path.string()); }),
+        path.string() + ":2: '" + time + "' in column registration_ms is not a time of 0 to 1 day");
+  }
 }
 
 TEST(FuzzFindings, MulranStampsWhoseDifferenceOverflowsAreRefused) {
