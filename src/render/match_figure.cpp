@@ -66,11 +66,7 @@ void text(vtkRenderer* renderer, const std::string& s, int x, int y, const unsig
 
 void renderMatchFigure(const MatchFigure& f, const std::string& path, int width, int height) {
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1, 1, 1);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
+  const auto window = offscreenWindow(renderer, width, height);
   // Back to front: keyframes, the scan's points, its surface points (matched ones large).
   Layer keyframes, static_points, traffic_points, unmatched, matched_static, matched_traffic;
   for (const auto& p : f.keyframe_features) keyframes.add(p, 0.0);

@@ -196,11 +196,7 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
 void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajectory& trajectory,
                        const std::string& path, int width, int height) {
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1, 1, 1);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
+  const auto window = offscreenWindow(renderer, width, height);
   // Surface points as dots, normals as 1.5 m strokes.
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> verts, lines;

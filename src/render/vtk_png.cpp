@@ -10,6 +10,15 @@
 
 namespace cfear::render {
 
+vtkSmartPointer<vtkRenderWindow> offscreenWindow(vtkRenderer* renderer, int width, int height) {
+  renderer->SetBackground(1, 1, 1);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  return window;
+}
+
 void savePng(vtkRenderWindow* window, const std::string& path) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;

@@ -8,11 +8,9 @@
 #include <cmath>
 #include <random>
 
-#include "cfear/features/grid_features.h"
-#include "cfear/features/k_strongest.h"
 #include "cfear/registration/association.h"
 #include "cfear/registration/keyframe.h"
-#include "cfear/sim/simulated_sequence.h"
+#include "simulated_features.h"
 
 namespace {
 
@@ -22,11 +20,7 @@ using cfear::RegistrationParams;
 using cfear::Se2;
 using cfear::SurfaceFeature;
 
-std::vector<SurfaceFeature> surfacePoints(const cfear::sim::SimulatedSequence& sim, int scan) {
-  cfear::RadarPoints points;
-  cfear::kStrongestPoints(sim.read(scan), {}, points);
-  return cfear::gridSurfaceFeatures(points, {});
-}
+using cfear::test::surfacePointsOf;
 
 void expectSameAssociation(const Association& got, const Association& want, const char* what) {
   ASSERT_EQ(got.matches.size(), want.matches.size()) << what;
@@ -47,7 +41,7 @@ TEST(AssociationMemory, AnswersExactlyAsTheSearchDoes) {
   const auto& gt = *sim.groundTruth();
   const RegistrationParams params;  // radii 4, 2 (and 1.5 for the fine stage)
   // Three keyframes; the first gets exact duplicates and near twins of some of its features.
-  std::vector<SurfaceFeature> first = surfacePoints(sim, 30);
+  std::vector<SurfaceFeature> first = surfacePointsOf(sim, 30);
   const std::size_t original = first.size();
   for (std::size_t i = 0; i < original; i += 7) first.push_back(first[i]);
   for (std::size_t i = 3; i < original; i += 11) {
@@ -56,12 +50,12 @@ TEST(AssociationMemory, AnswersExactlyAsTheSearchDoes) {
     first.push_back(twin);
   }
   const cfear::Keyframe k0(first, Se2::fromMatrix(gt[30].pose), params);
-  const cfear::Keyframe k1(surfacePoints(sim, 33), Se2::fromMatrix(gt[33].pose), params);
-  const cfear::Keyframe k2(surfacePoints(sim, 36), Se2::fromMatrix(gt[36].pose), params);
+  const cfear::Keyframe k1(surfacePointsOf(sim, 33), Se2::fromMatrix(gt[33].pose), params);
+  const cfear::Keyframe k2(surfacePointsOf(sim, 36), Se2::fromMatrix(gt[36].pose), params);
   const std::vector<cfear::KeyframeView> keyframes = {k0.view(), k1.view(), k2.view()};
   const std::vector<const std::vector<cfear::TargetFeature>*> targets = {
       keyframes[0].targets, keyframes[1].targets, keyframes[2].targets};
-  const std::vector<SurfaceFeature> source = surfacePoints(sim, 38);
+  const std::vector<SurfaceFeature> source = surfacePointsOf(sim, 38);
   const Se2 truth = Se2::fromMatrix(gt[38].pose);
 
   std::mt19937 rng(5);
@@ -102,7 +96,7 @@ TEST(AssociationMemory, FeaturesAtTheirOwnPlaceNeedNoSearch) {
   sp.length_m = 200;
   sp.max_scans = 12;
   const cfear::sim::SimulatedSequence sim(sp);
-  const std::vector<SurfaceFeature> features = surfacePoints(sim, 10);
+  const std::vector<SurfaceFeature> features = surfacePointsOf(sim, 10);
   const RegistrationParams params;
   const cfear::Keyframe keyframe(features, Se2{}, params);
   const std::vector<cfear::KeyframeView> keyframes = {keyframe.view()};

@@ -9,10 +9,8 @@
 #include <cstring>
 #include <vector>
 
-#include "cfear/features/grid_features.h"
-#include "cfear/features/k_strongest.h"
 #include "cfear/registration/keyframe.h"
-#include "cfear/sim/simulated_sequence.h"
+#include "simulated_features.h"
 
 namespace {
 
@@ -20,12 +18,6 @@ using cfear::Keyframe;
 using cfear::RegistrationParams;
 using cfear::Se2;
 using cfear::SurfaceFeature;
-
-std::vector<SurfaceFeature> featuresOfScan(const cfear::sim::SimulatedSequence& sim, int scan) {
-  cfear::RadarPoints points;
-  cfear::kStrongestPoints(sim.read(scan), {}, points);
-  return cfear::gridSurfaceFeatures(points, {});
-}
 
 bool sameBits(const SurfaceFeature& a, const SurfaceFeature& b) {
   return a.mean == b.mean && a.normal == b.normal && a.covariance == b.covariance &&
@@ -94,9 +86,9 @@ Sets twoSets() {
   params.max_scans = 40;
   const cfear::sim::SimulatedSequence sim(params);
   Sets sets;
-  sets.large = featuresOfScan(sim, 30);
+  sets.large = cfear::test::surfacePointsOf(sim, 30);
   // Another scan's surface points, cut to well under the first's count.
-  sets.small = featuresOfScan(sim, 38);
+  sets.small = cfear::test::surfacePointsOf(sim, 38);
   sets.small.resize(sets.large.size() / 3);
   return sets;
 }

@@ -18,6 +18,7 @@
 #include "cfear/registration/scan_to_keyframes.h"
 #include "cfear/registration/schedule.h"
 #include "cfear/sim/simulated_sequence.h"
+#include "simulated_features.h"
 
 namespace {
 
@@ -193,11 +194,8 @@ ScanPair simulatedPair() {
   params.max_scans = 32;
   const cfear::sim::SimulatedSequence sim(params);
   ScanPair pair;
-  cfear::RadarPoints points;
-  cfear::kStrongestPoints(sim.read(30), {}, points);
-  pair.target = cfear::gridSurfaceFeatures(points, {});
-  cfear::kStrongestPoints(sim.read(31), {}, points);
-  pair.source = cfear::gridSurfaceFeatures(points, {});
+  pair.target = cfear::test::surfacePointsOf(sim, 30);
+  pair.source = cfear::test::surfacePointsOf(sim, 31);
   const auto& gt = *sim.groundTruth();
   pair.motion = Se2::fromMatrix(cfear::rigidInverse(gt[30].pose) * gt[31].pose);
   return pair;
