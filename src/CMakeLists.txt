@@ -39,6 +39,7 @@ add_library(cfear_core
   registration/correspondence_weight.cpp
   registration/schedule.cpp
   registration/slide_along.cpp
+  registration/weak_slide.cpp
   registration/keyframe_view.cpp
   registration/keyframe.cpp
   registration/association.cpp

@@ -69,8 +69,7 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
     result_ = registerToKeyframes(scan.features, views_, guess, params_, scratch_, callback_);
     if (result_.converged) out.pose = result_.pose;
     const bool degenerate = result_.reason == StopReason::kDegenerate;
-    const bool weak =
-        degenerate || (result_.converged && result_.normal_spread < params_.slide_max_spread);
+    const bool weak = isWeak(result_, params_);
     out.weak = weak;
     ++matches_;
     if (weak) {
@@ -87,17 +86,10 @@ MatchResult CfearMatcher::match(const MatcherScan& scan, const Se2& guess) {
         kf.drawn = true;
         slide_targets_.push_back({&kf.field, kf.pose});
       }
-      const Se2 start = degenerate ? result_.constrained_pose : result_.pose;
       const RadarPoints& points = scan.peaks ? scan.peaks() : scan.points;
       slide_result_ =
-          slideAlong(points, slide_targets_, start, result_.weak_direction, slide_, slide_scratch_);
-      if (slide_result_.found) {
-        const Eigen::Vector2d t =
-            start.translation() + slide_result_.shift_m * result_.weak_direction;
-        result_.pose = {t.x(), t.y(), start.yaw_rad};
-        result_.converged = true;
-        out.pose = result_.pose;
-      }
+          slideWeakRegistration(result_, points, slide_targets_, slide_, slide_scratch_);
+      if (slide_result_.found) out.pose = result_.pose;
     }
     out.guessed_along = degenerate && !slide_result_.found;
     out.confidence = weakConfidence(weak, slide_result_);

@@ -54,20 +54,13 @@ void HashGridFeatureIndex::rebuild(const std::vector<SurfaceFeature>& features,
 Keyframe::Keyframe(std::vector<SurfaceFeature> features, const Se2& pose, double grid_cell_m)
     : features_(std::move(features)), pose_(pose), index_(features_, grid_cell_m) {}
 
-namespace {
-
-// Cells a little over twice the widest association radius (the fast path needs the disc, with
-// its rounding slack, strictly inside half a cell): every query of the registration reads the
-// 2 x 2 cells around its quarter of a cell (HashGrid::nearestWithin's fast path).
-double keyframeCell_m(const RegistrationParams& params) {
+double keyframeGridCell_m(const RegistrationParams& params) {
   return 2.1 * std::max({params.first_radius_m, params.radius_m, params.fine_radius_m});
 }
 
-}  // namespace
-
 Keyframe::Keyframe(const std::vector<SurfaceFeature>& features, const Se2& pose,
                    const RegistrationParams& params)
-    : features_(features), pose_(pose), index_(features_, keyframeCell_m(params)) {
+    : features_(features), pose_(pose), index_(features_, keyframeGridCell_m(params)) {
   targetFeaturesInWorld(view(), params, targets_);
   has_targets_ = true;
 }
@@ -78,7 +71,7 @@ void Keyframe::rebuild(const std::vector<SurfaceFeature>& features, const Se2& p
   if (features_.capacity() < features.size()) features_.reserve(features.size() * 3 / 2);
   features_.assign(features.begin(), features.end());
   pose_ = pose;
-  index_.rebuild(features_, keyframeCell_m(params));
+  index_.rebuild(features_, keyframeGridCell_m(params));
   has_targets_ = false;
   targetFeaturesInWorld(view(), params, targets_);
   has_targets_ = true;

@@ -6,6 +6,7 @@
 #include "cfear/registration/covariance.h"
 #include "cfear/registration/degeneracy.h"
 #include "cfear/registration/levenberg_marquardt.h"
+#include "cfear/registration/registration_scratch.h"
 #include "cfear/registration/schedule.h"
 
 namespace cfear {

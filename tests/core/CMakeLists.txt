@@ -4,7 +4,7 @@ foreach(test test_pose test_trajectory_io test_ground_truth test_polar_scan test
         test_drift_metric test_simulator test_k_strongest test_motion_compensation test_registration
         test_png_decoder test_timestamps test_staged_folder test_route_profile
         test_radiate_reader test_association_memory test_motorway_scene
-        test_slide_along test_azimuth_peaks test_keyframe)
+        test_slide_along test_azimuth_peaks test_keyframe test_hash_grid)
   cfear_test(${test} cfear_core opencv_core opencv_imgcodecs)
 endforeach()
 find_package(ZLIB REQUIRED)

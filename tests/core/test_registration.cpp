@@ -14,6 +14,7 @@
 #include "cfear/registration/correspondence_weight.h"
 #include "cfear/registration/covariance.h"
 #include "cfear/registration/keyframe.h"
+#include "cfear/registration/registration_scratch.h"
 #include "cfear/registration/robust_loss.h"
 #include "cfear/registration/scan_to_keyframes.h"
 #include "cfear/registration/schedule.h"

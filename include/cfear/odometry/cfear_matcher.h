@@ -7,8 +7,10 @@
 
 #include "cfear/odometry/scan_matcher.h"
 #include "cfear/registration/keyframe.h"
+#include "cfear/registration/registration_scratch.h"
 #include "cfear/registration/scan_to_keyframes.h"
 #include "cfear/registration/slide_along.h"
+#include "cfear/registration/weak_slide.h"
 
 namespace cfear {
 
@@ -22,11 +24,8 @@ double weakConfidence(bool weak, const SlideResult& slide);
 
 class CfearMatcher : public ScanMatcher {
  public:
-  explicit CfearMatcher(const RegistrationParams& params) : params_(params) {
-    slide_.min_prominence = params.slide_min_prominence;
-    slide_.min_gain_share = params.slide_min_gain;
-    slide_.window_m = params.slide_window_m;
-  }
+  explicit CfearMatcher(const RegistrationParams& params)
+      : params_(params), slide_(slideParamsOf(params)) {}
   std::string name() const override { return "cfear"; }
   bool usesSurfacePoints() const override { return true; }
   bool usesPeaks() const override { return params_.slide_along_points; }

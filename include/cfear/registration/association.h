@@ -7,14 +7,11 @@
 #include <vector>
 
 #include "cfear/features/surface_feature.h"
+#include "cfear/registration/correspondence.h"
 #include "cfear/registration/keyframe_view.h"
 #include "cfear/registration/registration_params.h"
 
 namespace cfear {
-
-struct Correspondence {
-  int source, keyframe, target;  // indices into the source, the keyframes, their features
-};
 
 // A correspondence with everything the cost needs, precomputed in the world frame.
 struct ResidualTerm {

@@ -41,6 +41,12 @@ class HashGridFeatureIndex : public FeatureIndex {
   std::vector<std::pair<float, int>> list_;  // one list while it is sorted
 };
 
+// The hash grid's cell for keyframes registered with `params`: a little over twice the widest
+// association radius (the fast path needs the disc, with its rounding slack, strictly inside
+// half a cell), so that every query reads the 2 x 2 cells around its quarter of a cell
+// (HashGrid::nearestWithin's fast path).
+double keyframeGridCell_m(const RegistrationParams& params);
+
 class Keyframe {
  public:
   // The registration computes the world-frame targets at every call.

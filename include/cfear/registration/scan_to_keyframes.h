@@ -15,7 +15,7 @@
 
 #include "cfear/features/surface_feature.h"
 #include "cfear/pose.h"
-#include "cfear/registration/association.h"
+#include "cfear/registration/correspondence.h"
 #include "cfear/registration/keyframe_view.h"
 #include "cfear/registration/registration_params.h"
 
@@ -40,14 +40,8 @@ struct RegistrationResult {
 // Called after each outer iteration with the estimate and the correspondences used.
 using IterationCallback = std::function<void(const Se2&, const std::vector<Correspondence>&)>;
 
-// The buffers one registration fills, kept by a caller that registers scan after scan so
-// that the per-scan loop allocates nothing once warm.
-struct RegistrationScratch {
-  Association association;
-  AssociationMemory memory;  // what the outer iterations' associations share
-  std::vector<const std::vector<TargetFeature>*> targets;  // per keyframe, cached or computed
-  std::vector<std::vector<TargetFeature>> computed;        // for keyframes without a cache
-};
+// The buffers one registration fills (registration_scratch.h, not installed: internals).
+struct RegistrationScratch;
 
 RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source,
                                        const std::vector<KeyframeView>& keyframes, const Se2& guess,
