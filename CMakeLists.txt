@@ -55,6 +55,14 @@ if(CFEAR_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+# Which headers are installed (the API the docs describe), and a function that installs a list.
+include(cmake/installed_headers.cmake)
+function(cfear_install_headers root)
+  foreach(header IN LISTS ARGN)
+    get_filename_component(folder ${header} DIRECTORY)
+    install(FILES ${root}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${folder})
+  endforeach()
+endfunction()
 set(CFEAR_WARNINGS -Wall -Wextra -Wpedantic)
 # Installed programs find the libraries beside them, wherever the prefix is copied to.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -107,7 +115,7 @@ endif()
 # targets (Eigen3::Eigen, PCL's pcl_* targets), which the package's config file finds again on
 # the consumer's machine, so the installed prefix can be copied elsewhere.
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/cfear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN render EXCLUDE)
+cfear_install_headers(${PROJECT_SOURCE_DIR}/include ${CFEAR_CORE_HEADERS})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/cfear/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
 install(EXPORT cfearTargets NAMESPACE cfear:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
@@ -118,6 +126,12 @@ endif()
 if(CFEAR_BUILD_PCL)
   list(APPEND CFEAR_COMPONENTS pcl baselines)
 endif()
+# cfear::cfear in this build too (add_subdirectory users), as the installed config makes it.
+add_library(cfear_all INTERFACE)
+foreach(component IN LISTS CFEAR_COMPONENTS)
+  target_link_libraries(cfear_all INTERFACE cfear::${component})
+endforeach()
+add_library(cfear::cfear ALIAS cfear_all)
 configure_package_config_file(cmake/cfearConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/cfearConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)

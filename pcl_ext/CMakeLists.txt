@@ -29,6 +29,6 @@ target_compile_options(cfear_pcl PRIVATE ${CFEAR_WARNINGS})
 install(TARGETS cfear_pcl EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/cfear/pcl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
+cfear_install_headers(${CMAKE_CURRENT_SOURCE_DIR}/include ${CFEAR_PCL_HEADERS})
 
 add_subdirectory(src/baselines)

@@ -11,3 +11,6 @@ template class cfear::GridNormalEstimation<cfear::PointRadar, cfear::PointSurfac
 template class cfear::GridNormalEstimation<pcl::PointXYZI, cfear::PointSurface>;
 template class cfear::GridNormalEstimation<pcl::PointXYZ, cfear::PointSurface>;
 template class cfear::GridNormalEstimation<cfear::PointSurface, cfear::PointSurface>;
+template class cfear::GridNormalEstimation<pcl::PointXYZINormal, cfear::PointSurface>;
+template class cfear::GridNormalEstimation<pcl::PointNormal, cfear::PointSurface>;
+template class cfear::GridNormalEstimation<pcl::PointXYZRGB, cfear::PointSurface>;

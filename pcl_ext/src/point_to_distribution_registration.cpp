@@ -18,3 +18,8 @@ template class cfear::PointToDistributionRegistration<cfear::PointSurface, cfear
 template class cfear::PointToDistributionRegistration<cfear::PointRadar, cfear::PointRadar>;
 template class cfear::PointToDistributionRegistration<pcl::PointXYZI, pcl::PointXYZI>;
 template class cfear::PointToDistributionRegistration<pcl::PointXYZ, pcl::PointXYZ>;
+// PCL's other common types with x, y, z (docs/pcl.md); any other type takes the header-only
+// path (PCL_NO_PRECOMPILE).
+template class cfear::PointToDistributionRegistration<pcl::PointXYZINormal, pcl::PointXYZINormal>;
+template class cfear::PointToDistributionRegistration<pcl::PointNormal, pcl::PointNormal>;
+template class cfear::PointToDistributionRegistration<pcl::PointXYZRGB, pcl::PointXYZRGB>;

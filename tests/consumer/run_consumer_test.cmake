@@ -1,7 +1,8 @@
 # Installs the built project into a scratch prefix, moves the prefix elsewhere (an installed
 # package must not depend on where it was installed), checks that the exported targets name
 # no file of this machine, then configures, builds and runs two consumer projects against
-# the moved prefix: one of cfear::core alone (no PCL anywhere), one of cfear::pcl; the Python
+# the moved prefix: one of cfear::core alone (no PCL anywhere), one of cfear::pcl (a C++-only
+# project, with an ICP and an NDT user's code ported by the type name); the Python
 # package, if built, imports from there. Any failing step fails the test.
 file(REMOVE_RECURSE "${WORK_DIR}")
 function(step)
@@ -30,6 +31,22 @@ foreach(file IN LISTS exports)
   endforeach()
 endforeach()
 
+# Every installed header's own includes are installed too (cmake/installed_headers.cmake lists
+# the API; an internal header included by it would break every user's build).
+file(GLOB_RECURSE installed_headers RELATIVE "${prefix}/include" "${prefix}/include/cfear/*")
+foreach(header IN LISTS installed_headers)
+  file(STRINGS "${prefix}/include/${header}" includes REGEX "^#include \"cfear/")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" included "${line}")
+    if(NOT EXISTS "${prefix}/include/${included}")
+      message(FATAL_ERROR "installed ${header} includes ${included}, which is not installed "
+                          "(add it to cmake/installed_headers.cmake)")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH installed_headers installed_count)
+message(STATUS "${installed_count} installed headers, each including only installed ones")
+
 # A sanitizer build of the library needs the sanitizer runtime in the consumers too.
 set(flags "")
 if(SANITIZE)
@@ -47,6 +64,11 @@ foreach(consumer IN LISTS consumers)
   step(${CMAKE_COMMAND} --build "${WORK_DIR}/${consumer}")
   step("${WORK_DIR}/${consumer}/${consumer}_consumer" "${DATA_DIR}")
 endforeach()
+# A PCL user's ICP and NDT code, ported by the type name alone, recovers the known motion.
+if(WITH_PCL)
+  step("${WORK_DIR}/pcl/icp_port_cfear")
+  step("${WORK_DIR}/pcl/ndt_port_cfear")
+endif()
 # The installed tools find their libraries in the moved prefix too.
 if(EXISTS "${prefix}/bin/cfear_eval")
   step("${prefix}/bin/cfear_eval" --version)

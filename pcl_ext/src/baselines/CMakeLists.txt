@@ -11,5 +11,4 @@ target_compile_options(cfear_baselines PRIVATE ${CFEAR_WARNINGS} -Wno-array-boun
 install(TARGETS cfear_baselines EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../include/cfear/baselines
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
+cfear_install_headers(${CMAKE_CURRENT_SOURCE_DIR}/../../include ${CFEAR_BASELINES_HEADERS})

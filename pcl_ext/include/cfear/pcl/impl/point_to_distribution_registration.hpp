@@ -2,13 +2,16 @@
 #include <pcl/common/transforms.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
-#include "cfear/pcl/grid_normal_estimation.h"
+#include "cfear/pcl/impl/grid_normal_estimation.hpp"
+#include "cfear/pcl/impl/point_fields.hpp"
 #include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/pcl/surface_cloud.h"
 #include "cfear/registration/keyframe.h"
+#include "cfear/registration/weak_slide.h"
 
 namespace cfear {
 namespace detail {
@@ -68,6 +71,34 @@ void transformCloud(const pcl::PointCloud<PointT>& in, pcl::PointCloud<PointT>& 
   }
 }
 
+// A cloud's finite points in the plane, as the slide scores them (intensity when it has one).
+template <typename PointT>
+RadarPoints radarPointsOf(const pcl::PointCloud<PointT>& cloud) {
+  RadarPoints points;
+  points.reserve(cloud.size());
+  for (const auto& p : cloud) {
+    if (!finitePoint(p)) continue;
+    RadarPoint q;
+    q.x_m = p.x;
+    q.y_m = p.y;
+    if constexpr (HasIntensity<PointT>::value) q.intensity = p.intensity;
+    points.push_back(q);
+  }
+  return points;
+}
+
+// The settings of pcl::Registration, ICP and NDT that this class does not use, one bit each
+// for warnIgnoredOnce.
+enum IgnoredSetting : unsigned {
+  kStepSize = 1u << 0,
+  kOutlierRatio = 1u << 1,
+  kReciprocal = 1u << 2,
+  kRejector = 1u << 3,
+  kCorrespondenceEstimation = 1u << 4,
+  kTransformationEstimation = 1u << 5,
+  kRansac = 1u << 6,
+};
+
 }  // namespace detail
 
 template <typename PointSource, typename PointTarget>
@@ -77,6 +108,7 @@ struct PointToDistributionRegistration<PointSource, PointTarget>::Keyframe {
   std::vector<SurfaceFeature> features;
   std::vector<int> point_of_feature;  // for a cloud of surface points: its finite ones
   std::unique_ptr<FeatureIndex> index;
+  std::unique_ptr<PointField> slide_field;  // its points for the slide, drawn when first needed
 };
 
 template <typename PointSource, typename PointTarget>
@@ -114,7 +146,111 @@ PointToDistributionRegistration<PointSource, PointTarget>::getRegistrationParams
   p.fine_radius_m = params_.fine_radius_m * scale;
   p.relative_cost_epsilon = euclidean_fitness_epsilon_;
   p.translation_epsilon_m = std::sqrt(std::max(transformation_epsilon_, 0.0));
+  // PCL's rotation epsilon is the cosine of the smallest rotation that goes on (ICP's
+  // convergence criteria): 0, its default, keeps ours.
+  if (transformation_rotation_epsilon_ > 0 && transformation_rotation_epsilon_ <= 1)
+    p.rotation_epsilon_rad = std::acos(transformation_rotation_epsilon_);
   return p;
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::warnIgnoredOnce(
+    unsigned bit, const char* what) const {
+  if (warned_ & bit) return;
+  warned_ |= bit;
+  PCL_WARN("[cfear::%s] %s\n", reg_name_.c_str(), what);
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setStepSize(double step_size) {
+  step_size_ = step_size;
+  warnIgnoredOnce(detail::kStepSize,
+                  "setStepSize is ignored: Levenberg-Marquardt takes no line-search step");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setOulierRatio(double ratio) {
+  outlier_ratio_ = ratio;
+  warnIgnoredOnce(detail::kOutlierRatio,
+                  "setOulierRatio is ignored: the Huber or Cauchy loss weighs outliers down");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setUseReciprocalCorrespondences(
+    bool use) {
+  reciprocal_ = use;
+  if (use)
+    warnIgnoredOnce(detail::kReciprocal,
+                    "setUseReciprocalCorrespondences(true) is ignored: each surface point "
+                    "matches its nearest in every keyframe");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::addCorrespondenceRejector(
+    const CorrespondenceRejectorPtr&) {
+  warnIgnoredOnce(detail::kRejector,
+                  "correspondence rejectors are refused and not used: CFEAR weighs its "
+                  "correspondences itself (robust loss and similarity weights)");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setCorrespondenceEstimation(
+    const CorrespondenceEstimationPtr&) {
+  warnIgnoredOnce(detail::kCorrespondenceEstimation,
+                  "a correspondence estimation is refused and not used: the association "
+                  "is CFEAR's (nearest surface point within the radius schedule)");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::setTransformationEstimation(
+    const TransformationEstimationPtr&) {
+  warnIgnoredOnce(detail::kTransformationEstimation,
+                  "a transformation estimation is refused and not used: the solver is "
+                  "CFEAR's (Levenberg-Marquardt over point-to-distribution costs)");
+}
+
+// What was set through a pcl::Registration pointer, which the refusing setters above do not see.
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::warnIgnoredBaseSettings() const {
+  if (!correspondence_rejectors_.empty())
+    warnIgnoredOnce(detail::kRejector,
+                    "correspondence rejectors are refused and not used: CFEAR weighs its "
+                    "correspondences itself (robust loss and similarity weights)");
+  if (correspondence_estimation_)
+    warnIgnoredOnce(detail::kCorrespondenceEstimation,
+                    "a correspondence estimation is refused and not used: the association "
+                    "is CFEAR's (nearest surface point within the radius schedule)");
+  if (transformation_estimation_)
+    warnIgnoredOnce(detail::kTransformationEstimation,
+                    "a transformation estimation is refused and not used: the solver is "
+                    "CFEAR's (Levenberg-Marquardt over point-to-distribution costs)");
+  if (ransac_iterations_ != 0 || inlier_threshold_ != 0.05)
+    warnIgnoredOnce(detail::kRansac,
+                    "the RANSAC settings are ignored: outliers are weighed down by the robust "
+                    "loss, not rejected");
+}
+
+template <typename PointSource, typename PointTarget>
+void PointToDistributionRegistration<PointSource, PointTarget>::slideIfWeak(
+    const PointCloudSource& source, const RegistrationParams& params) {
+  slide_result_ = SlideResult();
+  if (!slide_along_ || !isWeak(result_, params)) return;
+  const SlideParams slide = slideParamsOf(params);
+  std::vector<SlideTarget> targets;  // newest first: the newest decides what is informative
+  const std::size_t n =
+      std::min(keyframes_.size(), static_cast<std::size_t>(std::max(params.slide_keyframes, 1)));
+  for (std::size_t age = 0; age < n; ++age) {
+    Keyframe& kf = *keyframes_[keyframes_.size() - 1 - age];
+    if (!kf.cloud) continue;
+    if (!kf.slide_field) {
+      kf.slide_field = std::make_unique<PointField>();
+      kf.slide_field->build(detail::radarPointsOf(*kf.cloud), slide);
+    }
+    targets.push_back({kf.slide_field.get(), detail::planarOf(kf.pose)});
+  }
+  if (targets.empty()) return;
+  slide_result_ =
+      slideWeakRegistration(result_, detail::radarPointsOf(source), targets, slide, slide_scratch_);
 }
 
 template <typename PointSource, typename PointTarget>
@@ -203,8 +339,8 @@ auto PointToDistributionRegistration<PointSource, PointTarget>::makeKeyframe(
   if (search_ == NeighbourSearch::kKdTree && !kf->features.empty())
     kf->index = std::make_unique<detail::KdTreeFeatureIndex>(kf->features);
   else
-    kf->index = std::make_unique<HashGridFeatureIndex>(kf->features,
-                                                       static_cast<float>(params_.first_radius_m));
+    kf->index = std::make_unique<HashGridFeatureIndex>(  // the odometry's cell: its fast path
+        kf->features, keyframeGridCell_m(getRegistrationParams()));
   return kf;
 }
 
@@ -257,7 +393,12 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
   nr_iterations_ = 0;
   result_ = RegistrationResult();
   result_.pose = detail::planarOf(guess);
-  auto finish = [&]() { detail::transformCloud(*input_, output, final_transformation_); };
+  warnIgnoredBaseSettings();
+  // setIndices(): the base class copied the selected points into output; those are the source.
+  PointCloudSourceConstPtr source = input_;
+  if (input_ && indices_ && indices_->size() != input_->size())
+    source = std::make_shared<const PointCloudSource>(output);
+  auto finish = [&]() { detail::transformCloud(*source, output, final_transformation_); };
   // A target without a finite point: the single target, or all keyframes together.
   bool target_valid = false;
   if (single_target_) {
@@ -267,9 +408,9 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
       target_valid = target_valid || (kf->cloud && detail::anyFinite(*kf->cloud));
   }
   // Bad input never throws out of align(): it is reported as the stop reason.
-  if (!guess.allFinite() || !input_ || !detail::anyFinite(*input_) || !target_valid) {
+  if (!guess.allFinite() || !source || !detail::anyFinite(*source) || !target_valid) {
     result_.reason = StopReason::kInvalidInput;
-    if (guess.allFinite() && input_) finish();
+    if (guess.allFinite() && source) finish();
     return;
   }
   if (single_target_ && !keyframes_from_target_valid_) {
@@ -277,7 +418,7 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
     keyframes_.push_back(makeKeyframe(target_, Eigen::Matrix4f::Identity()));
     keyframes_from_target_valid_ = true;
   }
-  extractFeatures(*input_, source_features_, source_point_of_feature_);
+  extractFeatures(*source, source_features_, source_point_of_feature_);
   std::vector<KeyframeView> views;
   std::vector<std::size_t> keyframe_of_view;
   for (std::size_t k = 0; k < keyframes_.size(); ++k)
@@ -291,7 +432,7 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
   if (update_visualizer_) {
     callback = [&](const Se2& x, const std::vector<Correspondence>& matches) {
       PointCloudSource moved;
-      detail::transformCloud(*input_, moved, x.matrix().cast<float>());
+      detail::transformCloud(*source, moved, x.matrix().cast<float>());
       pcl::Indices src, tgt;
       // Indices name points of the clouds only when the clouds are the features themselves.
       if constexpr (std::is_same_v<PointSource, PointSurface> &&
@@ -315,8 +456,9 @@ void PointToDistributionRegistration<PointSource, PointTarget>::computeTransform
     finish();
     return;
   }
-  result_ = registerToKeyframes(source_features_, views, detail::planarOf(guess),
-                                getRegistrationParams(), callback);
+  const RegistrationParams params = getRegistrationParams();
+  result_ = registerToKeyframes(source_features_, views, detail::planarOf(guess), params, callback);
+  slideIfWeak(*source, params);
   nr_iterations_ = result_.outer_iterations;
   converged_ = result_.converged;
   if (converged_) {
