@@ -96,7 +96,9 @@ def _fits(value, annotation):
         return kind is None or isinstance(value, kind)
     if annotation.startswith(("List[float]", "list[float]")):
         return all(_fits(v, "float") for v in value) if hasattr(value, "__iter__") else False
-    return True  # arrays, scans, handles: the function checks those itself, by name
+    # numpy.ndarray[...], Optional[...], Union[...], Dict[str, numpy.ndarray], Optional[int]:
+    # the function checks those itself and says what is wrong, by name (python/src/arrays.h).
+    return True
 
 
 def _one_line(name, message, args, kwargs):

@@ -1,6 +1,6 @@
 """Type stubs of the cfear package (the compiled extension cfear._cfear)."""
 
-from typing import Any, Dict, Iterator, List, Optional, Sequence as _Seq, Tuple
+from typing import Any, Dict, Iterator, List, Optional, Sequence as _Seq, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -177,7 +177,7 @@ def k_strongest_points(
     scan: PolarScan, k: int = 12, z_min: float = 60.0, min_distance_m: float = 2.5
 ) -> npt.NDArray[np.float32]: ...
 def surface_features(
-    points: np.ndarray,
+    points: Union[npt.NDArray[np.float32], npt.NDArray[np.float64]],
     grid_resolution_m: float = 3.0,
     min_points_per_cell: int = 6,
     intensity_weighting: bool = True,

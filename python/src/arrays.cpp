@@ -71,8 +71,8 @@ py::array_t<std::int64_t> timestampsToArray(const Trajectory& trajectory) {
   return stamps;
 }
 
-py::tuple trajectoryToArrays(const Trajectory& trajectory) {
-  return py::make_tuple(timestampsToArray(trajectory), posesToArray(trajectory));
+TrajectoryArrays trajectoryToArrays(const Trajectory& trajectory) {
+  return {timestampsToArray(trajectory), posesToArray(trajectory)};
 }
 
 Trajectory trajectoryFromArrays(const py::handle& poses_object, const py::handle& timestamps_us,

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cfear/pose.h"
@@ -45,8 +46,10 @@ py::array_t<T> readOnlyView(const T* data, std::vector<py::ssize_t> shape, py::h
   return view;
 }
 
-// A trajectory as (timestamps int64 (N,), poses float64 (N,4,4)).
-py::tuple trajectoryToArrays(const Trajectory& trajectory);
+// A trajectory as (timestamps int64 (N,), poses float64 (N,4,4)); a std::tuple of array_t so
+// that signatures print both arrays' types.
+using TrajectoryArrays = std::tuple<py::array_t<std::int64_t>, py::array_t<double>>;
+TrajectoryArrays trajectoryToArrays(const Trajectory& trajectory);
 py::array_t<double> matrixToArray(const Eigen::Matrix4d& pose);            // (4, 4)
 py::array_t<double> covarianceToArray(const Eigen::Matrix3d& covariance);  // (3, 3)
 // A Python keyword value as the text of a --set value: bools as true/false, numbers as

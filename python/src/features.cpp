@@ -12,7 +12,7 @@ namespace cfear::python {
 // A RadarPoint is four floats, so the point vector is the (N, 4) array as it stands.
 static_assert(sizeof(RadarPoint) == 4 * sizeof(float), "RadarPoint must be 4 packed floats");
 
-py::array pointsToArray(RadarPoints&& points) {
+py::array_t<float> pointsToArray(RadarPoints&& points) {
   auto* owned = new RadarPoints(std::move(points));
   py::capsule owner(owned, [](void* p) { delete static_cast<RadarPoints*>(p); });
   const auto n = static_cast<py::ssize_t>(owned->size());
@@ -20,7 +20,7 @@ py::array pointsToArray(RadarPoints&& points) {
                             owner);
 }
 
-py::dict featuresToDict(const std::vector<SurfaceFeature>& features) {
+Printed<ArrayDict> featuresToDict(const std::vector<SurfaceFeature>& features) {
   const auto n = static_cast<py::ssize_t>(features.size());
   py::array_t<double> means({n, py::ssize_t{2}}), normals({n, py::ssize_t{2}}),
       covariances({n, py::ssize_t{2}, py::ssize_t{2}}), planarity(n), mean_intensity(n);
@@ -49,7 +49,7 @@ py::dict featuresToDict(const std::vector<SurfaceFeature>& features) {
   out["num_points"] = num_points;
   out["planarity"] = planarity;
   out["mean_intensity"] = mean_intensity;
-  return out;
+  return Printed<ArrayDict>(std::move(out));
 }
 
 std::vector<SurfaceFeature> featuresFromDict(const py::handle& object, const std::string& what) {
@@ -148,14 +148,16 @@ void bindFeatures(py::module_& m) {
       py::arg("min_distance_m") = filter.min_distance_m,
       "CFEAR's k-strongest filter: per azimuth the k strongest bins of intensity >= z_min at "
       "range >= min_distance_m, as float32 (N, 4): x, y (m, sensor frame), intensity, time "
-      "offset from mid-sweep (s). No motion compensation.");
+      "offset from mid-sweep (s). No motion compensation. Raises ValueError for k < 1, "
+      "cfear.Error for k over 4096, z_min outside [0, 255] or min_distance_m outside "
+      "[0, 1000] m.");
 
   const SurfaceFeatureParams features;
   m.def(
       "surface_features",
-      [](const py::handle& points_object, double grid_resolution_m, int min_points_per_cell,
-         bool intensity_weighting, double intensity_offset, double max_condition,
-         double min_eigen_product) {
+      [](const Printed<Float32Or64Array>& points_object, double grid_resolution_m,
+         int min_points_per_cell, bool intensity_weighting, double intensity_offset,
+         double max_condition, double min_eigen_product) {
         if (!(grid_resolution_m > 0)) throw py::value_error("grid_resolution_m must be positive");
         const RadarPoints points = pointsFromArray(points_object);
         // Weighted by intensity, points no stronger than the offset weigh nothing: all of
@@ -185,13 +187,21 @@ void bindFeatures(py::module_& m) {
       },
       py::arg("points"), py::arg("grid_resolution_m") = features.grid_resolution_m,
       py::arg("min_points_per_cell") = features.min_points_per_cell,
-      py::arg("intensity_weighting") = features.intensity_weighting,
+      // noconvert: pybind11 would read None (or 0, 2.5, an array) as a bool by its truth.
+      py::arg("intensity_weighting").noconvert() = features.intensity_weighting,
       py::arg("intensity_offset") = features.intensity_offset,
       py::arg("max_condition") = features.max_condition,
       py::arg("min_eigen_product") = features.min_eigen_product,
-      "CFEAR's oriented surface points of (N, 3|4) points (x, y, intensity[, t]): a dict of "
-      "arrays 'means' (M, 2), 'normals' (M, 2), 'covariances' (M, 2, 2), 'num_points' (M,), "
-      "'planarity' (M,), 'mean_intensity' (M,). Normals face the sensor at the origin.");
+      "CFEAR's oriented surface points of points float32 or float64 (N, 3) or (N, 4) (x m, y m, "
+      "intensity[, time offset s], as k_strongest_points returns them): a dict of float64 "
+      "arrays 'means' (M, 2) m, 'normals' (M, 2), 'covariances' (M, 2, 2) m^2, 'num_points' "
+      "(M,) int32, 'planarity' (M,), 'mean_intensity' (M,). A grid of grid_resolution_m (m) "
+      "cells, each needing min_points_per_cell points; intensity_weighting weighs each point by "
+      "max(intensity - intensity_offset, 0); a cell is kept while its covariance's condition is "
+      "at most max_condition and its eigenvalues' product above min_eigen_product. Normals "
+      "face the sensor at the origin. Raises TypeError or ValueError naming `points` for a "
+      "wrong dtype or shape, ValueError when weighting leaves every point weightless, "
+      "cfear.Error for a parameter outside the configuration's bounds.");
 }
 
 }  // namespace cfear::python

@@ -7,6 +7,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "cfear/error.h"
+#include "printed_types.h"
 
 namespace cfear::python {
 
@@ -15,10 +16,11 @@ namespace {
 // The sweep's arrays into a PolarScan (one copy into its vectors: a PolarScan owns them), then
 // the library's own consistency check, whose cfear::Error becomes a ValueError here: at this
 // point the caller's arrays, not a file, are at fault.
-PolarScan scanFromArrays(const py::handle& intensity_object, const py::handle& time_object,
-                         const py::handle& angle_object, double range_resolution_m,
-                         double range_offset_m, const py::handle& valid_object,
-                         const std::string& spin, const py::handle& timestamp_us,
+PolarScan scanFromArrays(const ArrayArg<std::uint8_t>& intensity_object,
+                         const ArrayArg<std::int64_t>& time_object,
+                         const ArrayArg<double>& angle_object, double range_resolution_m,
+                         double range_offset_m, const OptionalArrayArg<std::uint8_t>& valid_object,
+                         const std::string& spin, const Printed<OptionalInt>& timestamp_us,
                          const std::string& name, const std::string& sensor) {
   const auto intensity = checkedArray<std::uint8_t>(intensity_object, "intensity", 2);
   const py::ssize_t azimuths = intensity.shape(0), bins = intensity.shape(1);
@@ -79,6 +81,13 @@ PolarScan scanFromArrays(const py::handle& intensity_object, const py::handle& t
   return scan;
 }
 
+// The Python object that holds `scan`, for a view to keep alive: pybind11 finds the instance
+// a registered pointer belongs to. (Taking `py::object self` instead would print `object` as
+// the getter's type in help().)
+py::object owner(const PolarScan& scan) {
+  return py::cast(&scan, py::return_value_policy::reference);
+}
+
 }  // namespace
 
 void bindPolarScan(py::module_& m) {
@@ -93,49 +102,56 @@ void bindPolarScan(py::module_& m) {
            "A scan from C-contiguous arrays: intensity uint8 (azimuths, bins), azimuth_time_us "
            "int64 (azimuths,) strictly increasing, azimuth_rad float64 (azimuths,) in [0, 2pi), "
            "valid uint8 (azimuths,) (default all 1). timestamp_us defaults to mid-sweep. The "
-           "arrays are copied once; TypeError for a wrong dtype, ValueError for a wrong shape, a "
-           "non-contiguous array or inconsistent values.")
+           "arrays are copied once. range_resolution_m: metres per bin (0.001 to 100); "
+           "range_offset_m: added to every range (m); spin: 'clockwise' or 'counterclockwise'; "
+           "timestamp_us: an int of us. Raises TypeError for a wrong dtype or type (naming the "
+           "argument), ValueError for a wrong shape, a non-contiguous array or inconsistent "
+           "values (times not increasing, an angle outside [0, 2pi), ...).")
       .def_property_readonly(
           "intensity",
-          [](py::object self) {
-            const auto& s = self.cast<const PolarScan&>();
-            return readOnlyView(s.intensity.data(), {s.num_azimuths, s.num_bins}, self);
+          [](const PolarScan& s) {
+            return readOnlyView(s.intensity.data(), {s.num_azimuths, s.num_bins}, owner(s));
           },
           "uint8 (azimuths, bins), a read-only view of the scan (no copy)")
       .def_property_readonly(
           "azimuth_time_us",
-          [](py::object self) {
-            const auto& s = self.cast<const PolarScan&>();
-            return readOnlyView(s.azimuth_time_us.data(), {s.num_azimuths}, self);
+          [](const PolarScan& s) {
+            return readOnlyView(s.azimuth_time_us.data(), {s.num_azimuths}, owner(s));
           },
           "int64 (azimuths,), each azimuth's acquisition time in us (read-only view)")
       .def_property_readonly(
           "azimuth_rad",
-          [](py::object self) {
-            const auto& s = self.cast<const PolarScan&>();
-            return readOnlyView(s.azimuth_rad.data(), {s.num_azimuths}, self);
+          [](const PolarScan& s) {
+            return readOnlyView(s.azimuth_rad.data(), {s.num_azimuths}, owner(s));
           },
           "float64 (azimuths,), each azimuth's angle in rad (read-only view)")
       .def_property_readonly(
           "valid",
-          [](py::object self) {
-            const auto& s = self.cast<const PolarScan&>();
-            return readOnlyView(s.valid.data(), {s.num_azimuths}, self);
+          [](const PolarScan& s) {
+            return readOnlyView(s.valid.data(), {s.num_azimuths}, owner(s));
           },
           "uint8 (azimuths,), 1 where measured, 0 where the sensor interpolated (read-only view)")
-      .def_readonly("num_azimuths", &PolarScan::num_azimuths)
-      .def_readonly("num_bins", &PolarScan::num_bins)
-      .def_readonly("range_resolution_m", &PolarScan::range_resolution_m)
-      .def_readonly("range_offset_m", &PolarScan::range_offset_m)
-      .def_readonly("timestamp_us", &PolarScan::timestamp_us, "mid-sweep time in us")
+      .def_readonly("num_azimuths", &PolarScan::num_azimuths,
+                    "int, the azimuths of the sweep (rows of intensity)")
+      .def_readonly("num_bins", &PolarScan::num_bins, "int, range bins per azimuth (columns)")
+      .def_readonly("range_resolution_m", &PolarScan::range_resolution_m,
+                    "float, metres per range bin")
+      .def_readonly("range_offset_m", &PolarScan::range_offset_m,
+                    "float, metres added to every range (Boreas: -0.31 m, as pyboreas)")
+      .def_readonly("timestamp_us", &PolarScan::timestamp_us,
+                    "int, the scan's time in us (mid-sweep unless given)")
       .def_readonly("name", &PolarScan::name, "the dataset's own name for the scan (file stem)")
-      .def_readonly("sensor", &PolarScan::sensor)
-      .def_property_readonly("spin",
-                             [](const PolarScan& s) {
-                               return s.spin == SpinDirection::kClockwise ? "clockwise"
-                                                                          : "counterclockwise";
-                             })
-      .def_property_readonly("sweep_duration_s", &PolarScan::sweepDuration_s)
+      .def_readonly("sensor", &PolarScan::sensor,
+                    "the radar's model, e.g. 'CTS350-X' ('' if unknown)")
+      .def_property_readonly(
+          "spin",
+          [](const PolarScan& s) {
+            return s.spin == SpinDirection::kClockwise ? "clockwise" : "counterclockwise";
+          },
+          "'clockwise' or 'counterclockwise': the direction the azimuth angle advances")
+      .def_property_readonly("sweep_duration_s", &PolarScan::sweepDuration_s,
+                             "float, the time of one full sweep in s (first to last azimuth, "
+                             "extended by one azimuth's share; 0 for fewer than 2 azimuths)")
       .def_property_readonly(
           "ranges_m",
           [](const PolarScan& s) {
@@ -145,12 +161,15 @@ void bindPolarScan(py::module_& m) {
             return ranges;
           },
           "float64 (bins,), the range of each bin centre in m (a new array)")
-      .def("__repr__", [](const PolarScan& s) {
-        return "<cfear.PolarScan " + (s.name.empty() ? std::string() : s.name + " ") +
-               std::to_string(s.num_azimuths) + " x " + std::to_string(s.num_bins) + ", " +
-               std::to_string(s.range_resolution_m) +
-               " m/bin, t=" + std::to_string(s.timestamp_us) + " us>";
-      });
+      .def(
+          "__repr__",
+          [](const PolarScan& s) {
+            return "<cfear.PolarScan " + (s.name.empty() ? std::string() : s.name + " ") +
+                   std::to_string(s.num_azimuths) + " x " + std::to_string(s.num_bins) + ", " +
+                   std::to_string(s.range_resolution_m) +
+                   " m/bin, t=" + std::to_string(s.timestamp_us) + " us>";
+          },
+          "'<cfear.PolarScan NAME AZIMUTHS x BINS, RES m/bin, t=US us>'");
 }
 
 }  // namespace cfear::python

@@ -11,38 +11,57 @@
 #include "cfear/registration/keyframe.h"
 #include "cfear/registration/scan_to_keyframes.h"
 #include "features.h"
+#include "printed_types.h"
 
 namespace cfear::python {
 
 void bindRegistration(py::module_& m) {
   py::class_<RegistrationResult>(m, "RegistrationResult",
                                  "The pose of the source in the target's frame and how the "
-                                 "registration got there.")
-      .def_property_readonly("x", [](const RegistrationResult& r) { return r.pose.x_m; })
-      .def_property_readonly("y", [](const RegistrationResult& r) { return r.pose.y_m; })
-      .def_property_readonly("yaw", [](const RegistrationResult& r) { return r.pose.yaw_rad; })
+                                 "registration got there, as register_features returns it (not "
+                                 "made directly).")
+      .def_property_readonly(
+          "x", [](const RegistrationResult& r) { return r.pose.x_m; },
+          "float, x of T_target_source in m")
+      .def_property_readonly(
+          "y", [](const RegistrationResult& r) { return r.pose.y_m; },
+          "float, y of T_target_source in m")
+      .def_property_readonly(
+          "yaw", [](const RegistrationResult& r) { return r.pose.yaw_rad; },
+          "float, the rotation of T_target_source in rad")
       .def_property_readonly(
           "pose", [](const RegistrationResult& r) { return matrixToArray(r.pose.matrix()); },
-          "float64 (4, 4), T_target_source")
-      .def_readonly("converged", &RegistrationResult::converged)
-      .def_property_readonly("stop_reason",
-                             [](const RegistrationResult& r) { return stopReasonName(r.reason); })
+          "float64 (4, 4), T_target_source as a homogeneous matrix (translation in m)")
+      .def_readonly("converged", &RegistrationResult::converged,
+                    "bool, the registration converged (else the pose is the guess)")
+      .def_property_readonly(
+          "stop_reason", [](const RegistrationResult& r) { return stopReasonName(r.reason); },
+          "why it stopped: 'converged', 'iteration limit', 'too few correspondences', "
+          "'degenerate geometry', 'invalid input' or 'not run'")
       .def_property_readonly(
           "covariance", [](const RegistrationResult& r) { return covarianceToArray(r.covariance); },
-          "float64 (3, 3), of (x, y, yaw)")
-      .def_readonly("outer_iterations", &RegistrationResult::outer_iterations)
-      .def_readonly("inner_iterations", &RegistrationResult::inner_iterations)
-      .def_readonly("correspondences", &RegistrationResult::correspondences)
-      .def_readonly("cost", &RegistrationResult::cost)
-      .def("__repr__", [](const RegistrationResult& r) {
-        return "<cfear.RegistrationResult x=" + std::to_string(r.pose.x_m) +
-               " y=" + std::to_string(r.pose.y_m) + " yaw=" + std::to_string(r.pose.yaw_rad) + " " +
-               stopReasonName(r.reason) + ">";
-      });
+          "float64 (3, 3), the covariance of (x, y, yaw) (m^2, m rad, rad^2)")
+      .def_readonly("outer_iterations", &RegistrationResult::outer_iterations,
+                    "int, the re-associations")
+      .def_readonly("inner_iterations", &RegistrationResult::inner_iterations,
+                    "int, the Levenberg-Marquardt steps, over all outer iterations")
+      .def_readonly("correspondences", &RegistrationResult::correspondences,
+                    "int, the matched surface-point pairs of the last outer iteration")
+      .def_readonly("cost", &RegistrationResult::cost,
+                    "float, the final cost, 1/2 sum of w L(s) over the correspondences (w their "
+                    "weights, L the robust loss, s the residuals)")
+      .def(
+          "__repr__",
+          [](const RegistrationResult& r) {
+            return "<cfear.RegistrationResult x=" + std::to_string(r.pose.x_m) +
+                   " y=" + std::to_string(r.pose.y_m) + " yaw=" + std::to_string(r.pose.yaw_rad) +
+                   " " + stopReasonName(r.reason) + ">";
+          },
+          "'<cfear.RegistrationResult x=M y=M yaw=RAD STOP_REASON>'");
 
   m.def(
       "register_features",
-      [](const py::handle& source_object, const py::handle& target_object,
+      [](const Printed<ArrayDict>& source_object, const Printed<ArrayDict>& target_object,
          const std::tuple<double, double, double>& guess, const std::string& preset,
          const std::string& dataset, const py::kwargs& overrides) {
         OdometryConfig config = presetConfig(preset, datasetKindFromName(dataset));
@@ -62,7 +81,11 @@ void bindRegistration(py::module_& m) {
       py::kw_only(), py::arg("preset") = "cfear-ctf-s10", py::arg("dataset") = "oxford",
       "Registers the surface points `source` to `target` (dicts as surface_features returns), "
       "from guess (x, y, yaw) of the source in the target's frame, with the registration "
-      "settings of the preset and keyword overrides (the --set keys: cost='p2l', ...).");
+      "settings of the preset and keyword overrides (the --set keys: cost='p2l', ...); guess "
+      "in m, m, rad. Returns a RegistrationResult. Raises TypeError or ValueError naming "
+      "source or target for a dict without 'means', 'normals', 'covariances' of matching "
+      "shapes or with NaN entries, ValueError for a guess that is not finite, cfear.Error for "
+      "an unknown preset or key or a value out of range.");
 }
 
 }  // namespace cfear::python

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -47,21 +48,48 @@ struct SequenceIterator {
 }  // namespace
 
 void bindSequences(py::module_& m) {
+  // Registered before Sequence: a signature names a class by its Python name only if the class
+  // is known when the method is defined (else its C++ name shows in help(Sequence.__iter__)).
+  py::class_<SequenceIterator>(m, "SequenceIterator",
+                               "iter(sequence): its scans from the first, each decoded when "
+                               "next() reaches it (the GIL released meanwhile). Made by "
+                               "Sequence.__iter__, not directly.")
+      .def(
+          "__iter__", [](SequenceIterator& it) -> SequenceIterator& { return it; },
+          "the iterator itself")
+      .def(
+          "__next__",
+          [](SequenceIterator& it) {
+            if (it.next >= it.sequence.scans->size()) throw py::stop_iteration();
+            return it.sequence.read(it.next++);
+          },
+          "the next scan as a PolarScan; raises StopIteration after the last, cfear.Error "
+          "naming the file for a scan that cannot be decoded");
+
   py::class_<Sequence>(m, "Sequence",
                        "The scans of a dataset folder or a simulated drive, read on demand: "
                        "len(), [i] (negative from the end), iteration; each item a PolarScan.")
-      .def("__len__", [](const Sequence& s) { return s.scans->size(); })
+      .def(
+          "__len__", [](const Sequence& s) { return s.scans->size(); }, "the number of scans")
       .def(
           "__getitem__", [](const Sequence& s, py::ssize_t i) { return s.read(s.index(i)); },
-          py::arg("index"))
-      .def("__iter__", [](const Sequence& s) { return SequenceIterator{s}; })
+          py::arg("index"),
+          "scan `index` (negative: from the end), decoded now, as a PolarScan; raises "
+          "IndexError outside the sequence, cfear.Error naming the file for a scan that cannot "
+          "be decoded")
+      .def(
+          "__iter__", [](const Sequence& s) { return SequenceIterator{s}; },
+          "a SequenceIterator over the scans, from the first")
       .def_readonly("name", &Sequence::label,
                     "the name results are filed under (the folder's name, sim_urban_200m, ...)")
-      .def_readonly("description", &Sequence::description)
+      .def_readonly("description", &Sequence::description,
+                    "what the input is, e.g. 'real oxford scans', 'simulated urban drive'")
       .def_property_readonly(
           "kind", [](const Sequence& s) { return datasetKindName(s.scans->kind()); },
           "'oxford', 'boreas', 'mulran' or 'radiate' (a simulated drive reads as oxford)")
-      .def_property_readonly("folder", [](const Sequence& s) { return s.scans->folder(); })
+      .def_property_readonly(
+          "folder", [](const Sequence& s) { return s.scans->folder(); },
+          "the dataset folder ('simulated:SCENE' for a simulated drive)")
       .def_property_readonly(
           "scan_names",
           [](const Sequence& s) {
@@ -82,42 +110,42 @@ void bindSequences(py::module_& m) {
           },
           "int64 (N,), each scan's file stamp in us: what the Boreas benchmark format names scans "
           "by (Oxford: first azimuth, Boreas: azimuth 199, MulRan: last azimuth)")
-      .def_property_readonly("scan_paths",
-                             [](const Sequence& s) {
-                               std::vector<std::string> paths;
-                               for (std::size_t i = 0; i < s.scans->size(); ++i)
-                                 paths.push_back(s.scans->entry(i).path);
-                               return paths;
-                             })
-      .def_property_readonly("has_ground_truth",
-                             [](const Sequence& s) { return s.scans->groundTruth().has_value(); })
+      .def_property_readonly(
+          "scan_paths",
+          [](const Sequence& s) {
+            std::vector<std::string> paths;
+            for (std::size_t i = 0; i < s.scans->size(); ++i)
+              paths.push_back(s.scans->entry(i).path);
+            return paths;
+          },
+          "each scan's image file (a .png; '' for a simulated scan)")
+      .def_property_readonly(
+          "has_ground_truth", [](const Sequence& s) { return s.scans->groundTruth().has_value(); },
+          "whether ground_truth holds poses (False if there was none, or load_ground_truth=False)")
       .def_property_readonly(
           "ground_truth",
-          [](const Sequence& s) -> py::object {
-            if (!s.scans->groundTruth()) return py::none();
+          [](const Sequence& s) -> std::optional<py::array_t<double>> {
+            if (!s.scans->groundTruth()) return std::nullopt;
             return posesToArray(*s.scans->groundTruth());
           },
           "float64 (N, 4, 4), one pose per scan relative to the first (T_first_scan), or None")
       .def_property_readonly(
           "ground_truth_timestamps_us",
-          [](const Sequence& s) -> py::object {
-            if (!s.scans->groundTruth()) return py::none();
+          [](const Sequence& s) -> std::optional<py::array_t<std::int64_t>> {
+            if (!s.scans->groundTruth()) return std::nullopt;
             return timestampsToArray(*s.scans->groundTruth());
           },
           "int64 (N,), the scan timestamps (mid-sweep, us) of the ground-truth poses, or None")
-      .def_property_readonly("ground_truth_path",
-                             [](const Sequence& s) { return s.scans->groundTruthPath(); })
-      .def("__repr__", [](const Sequence& s) {
-        return "<cfear.Sequence " + s.label + ": " + std::to_string(s.scans->size()) + " scans, " +
-               s.description + ">";
-      });
-
-  py::class_<SequenceIterator>(m, "SequenceIterator")
-      .def("__iter__", [](SequenceIterator& it) -> SequenceIterator& { return it; })
-      .def("__next__", [](SequenceIterator& it) {
-        if (it.next >= it.sequence.scans->size()) throw py::stop_iteration();
-        return it.sequence.read(it.next++);
-      });
+      .def_property_readonly(
+          "ground_truth_path", [](const Sequence& s) { return s.scans->groundTruthPath(); },
+          "the file the ground truth was read from ('' if none; 'simulator' when simulated)")
+      .def(
+          "__repr__",
+          [](const Sequence& s) {
+            return "<cfear.Sequence " + s.label + ": " + std::to_string(s.scans->size()) +
+                   " scans, " + s.description + ">";
+          },
+          "'<cfear.Sequence NAME: N scans, DESCRIPTION>'");
 
   m.def(
       "open_dataset",
@@ -129,10 +157,14 @@ void bindSequences(py::module_& m) {
         py::gil_scoped_release nogil;  // listing a folder of thousands of scans
         return sequenceOf(openInput(folderInput(path, datasetKindFromName(dataset), options)));
       },
+      // noconvert: pybind11 would read None, 0 or 2.5 as a bool (by its truth), not refuse it.
       py::arg("path"), py::arg("dataset") = "auto", py::kw_only(),
-      py::arg("load_ground_truth") = true, py::arg("range_resolution_m") = 0.0,
-      "A dataset folder (Oxford, Boreas, MulRan, RADIATE; 'auto' detects the layout as the "
-      "tools do) as a Sequence. Raises cfear.Error naming the folder for an unknown layout.");
+      py::arg("load_ground_truth").noconvert() = true, py::arg("range_resolution_m") = 0.0,
+      "A dataset folder as a Sequence, its scans read on demand. dataset: 'auto' (the layout "
+      "detected as the tools do), 'oxford', 'boreas', 'mulran' or 'radiate'; "
+      "load_ground_truth=False ignores the ground-truth files; range_resolution_m > 0 "
+      "replaces the dataset's metres per bin (0: the dataset's). Raises cfear.Error naming the "
+      "folder or file for a missing folder, an unknown layout or a bad ground-truth file.");
 
   m.def(
       "simulate",
@@ -150,10 +182,12 @@ void bindSequences(py::module_& m) {
       },
       py::arg("scene") = "urban", py::arg("length_m") = 2000.0, py::arg("seed") = 7, py::kw_only(),
       py::arg("sensor") = "oxford", py::arg("max_scans") = 0,
-      "A simulated drive (scenes urban, suburban, highway, forest, corridor, motorway) as a "
-      "Sequence: the "
-      "scans of cfear_odometry --simulate SCENE --length-m L --seed S, rendered on demand, with "
-      "the exact ground truth.");
+      "A simulated drive as a Sequence: the scans of cfear_odometry --simulate SCENE --length-m "
+      "L --seed S, rendered on demand, with the exact ground truth. scene: urban, suburban, "
+      "highway, forest, corridor or motorway; length_m: the path length in m; sensor: "
+      "'oxford', 'boreas', 'boreas-rt' or 'mulran'; max_scans: at most this many scans (0: "
+      "the whole drive). Raises ValueError for length_m <= 0, cfear.Error for an unknown scene "
+      "or sensor.");
 }
 
 }  // namespace cfear::python

@@ -215,3 +215,65 @@ def test_an_argument_of_the_wrong_type_is_named_in_one_line():
         with pytest.raises(TypeError) as error:
             call()
         assert str(error.value) == message
+
+
+def test_a_bool_argument_of_another_type_is_named_not_read_by_its_truth():
+    # pybind11 read None (and 0, 2.5, an array) as a bool by its truth: intensity_weighting=None
+    # silently meant False. Only True, False and numpy.bool_ are bools now.
+    points = np.array([[10.0, 0.0, 200.0], [10.0, 0.5, 200.0], [10.0, 1.0, 200.0],
+                       [10.2, 0.2, 200.0], [10.2, 0.7, 200.0], [10.1, 1.2, 200.0]])
+    gt = np.tile(np.eye(4), (3, 1, 1))
+    cases = [
+        (lambda: cfear.surface_features(points, intensity_weighting=None),
+         "surface_features(): argument intensity_weighting must be bool, not NoneType"),
+        (lambda: cfear.surface_features(points, 3.0, 6, 0),
+         "surface_features(): argument intensity_weighting must be bool, not int"),
+        (lambda: cfear.kitti_drift(gt, gt, planar=None),
+         "kitti_drift(): argument planar must be bool, not NoneType"),
+        (lambda: cfear.open_dataset("nowhere", load_ground_truth=None),
+         "open_dataset(): argument load_ground_truth must be bool, not NoneType"),
+        (lambda: cfear.open_dataset("nowhere", load_ground_truth=np.array([1])),
+         "open_dataset(): argument load_ground_truth must be bool, not ndarray"),
+    ]
+    for call, message in cases:
+        with pytest.raises(TypeError) as error:
+            call()
+        assert str(error.value) == message
+    # numpy's bool is a bool: the same answer as Python's.
+    plain = cfear.surface_features(points, min_points_per_cell=6, intensity_weighting=False)
+    numpy_bool = cfear.surface_features(points, min_points_per_cell=6,
+                                        intensity_weighting=np.bool_(False))
+    assert len(plain["means"]) == 1
+    assert np.array_equal(plain["means"], numpy_bool["means"])
+
+
+def test_typed_signatures_still_name_the_argument_of_the_wrong_type():
+    # The signatures now print numpy.ndarray[...], Optional[...] and Dict[str, ...] (brackets
+    # and commas inside a parameter): python/cfear/__init__.py still finds the argument.
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    intensity, times, angles = sweep()
+    cases = [
+        (lambda: cfear.write_trajectory("x.txt", None, poses, format=3),
+         "write_trajectory(): argument format must be str, not int"),
+        (lambda: cfear.kitti_drift(poses, poses, step=1.5),
+         "kitti_drift(): argument step must be int, not float"),
+        (lambda: cfear.PolarScan(intensity, times, angles, 0.05, valid=None, spin=3),
+         "PolarScan(): argument spin must be str, not int"),
+        (lambda: cfear.surface_features(np.zeros((3, 3)), grid_resolution_m="3"),
+         "surface_features(): argument grid_resolution_m must be float, not str"),
+        (lambda: cfear.register_features({}, {}, preset=3),
+         "register_features(): argument preset must be str, not int"),
+    ]
+    for call, message in cases:
+        with pytest.raises(TypeError) as error:
+            call()
+        assert str(error.value) == message
+    # The arrays are still checked by the module itself, with its own one-line messages.
+    with pytest.raises(TypeError, match=r"^intensity: dtype float64, expected uint8$"):
+        cfear.PolarScan(intensity.astype(np.float64), times, angles, 0.05)
+    with pytest.raises(TypeError, match=r"^points: expected a numpy array, got list$"):
+        cfear.surface_features([[1.0, 2.0, 3.0]])
+    with pytest.raises(TypeError, match=r"^poses timestamps: dtype float64, expected int64$"):
+        cfear.write_trajectory("x.txt", np.zeros(2), poses)
+    with pytest.raises(TypeError, match=r"^timestamp_us: expected an int of microseconds"):
+        cfear.PolarScan(intensity, times, angles, 0.05, timestamp_us=1.5)

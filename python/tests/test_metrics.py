@@ -112,3 +112,16 @@ def test_trajectory_files_round_trip(tmp_path):
         cfear.write_trajectory(str(tmp_path / "x.txt"), stamps, poses, "csv")
     with pytest.raises(ValueError, match="3 timestamps for 2 poses"):
         cfear.write_trajectory(str(tmp_path / "x.txt"), stamps, poses[:2])
+
+
+def test_writing_no_poses_is_an_error_naming_the_file_and_writes_nothing(tmp_path):
+    # The reader refuses an empty file ("empty trajectory file"); the writer no longer makes one.
+    for fmt, stamps in (("kitti", None), ("tum", np.zeros(0, dtype=np.int64)),
+                        ("boreas", np.zeros(0, dtype=np.int64))):
+        path = tmp_path / f"empty.{fmt}"
+        with pytest.raises(cfear.Error) as error:
+            cfear.write_trajectory(str(path), stamps, np.zeros((0, 4, 4)), fmt)
+        assert str(error.value) == f"{path}: no poses: not written"
+        assert error.value.where == str(path)
+        assert not path.exists()
+    assert list(tmp_path.iterdir()) == []

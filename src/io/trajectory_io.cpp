@@ -146,7 +146,9 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format) {
   // Only what readTrajectory reads back: a file of "inf", a scaled rotation or stamps that do
-  // not increase would be refused there at best, or be read as something else.
+  // not increase would be refused there at best, or be read as something else. So would an
+  // empty file ("empty trajectory file"): the error belongs to the writer, not the reader.
+  if (trajectory.empty()) throw Error(path, "no poses: not written");
   if (trajectory.size() > kMaxTrajectoryPoses)
     throw Error(path, std::to_string(trajectory.size()) + " poses, over the limit of " +
                           std::to_string(kMaxTrajectoryPoses) + ": not written");

@@ -339,3 +339,26 @@ TEST_F(TrajectoryIo, WritesNeverReplaceALinkADeviceOrAPipe) {
       "pose 4 holds a NaN or infinite entry");
   EXPECT_FALSE(fs::exists(path("inf.tum")));
 }
+
+// The reader refuses an empty file ("empty trajectory file"), so the writer refuses to make
+// one: no file appears, and a file already there keeps its poses.
+TEST_F(TrajectoryIo, WritingNoPosesIsAnErrorAndWritesNothing) {
+  for (auto f : {TrajectoryFormat::kKitti, TrajectoryFormat::kTum, TrajectoryFormat::kBoreas}) {
+    const auto p = path("empty_" + cfear::trajectoryFormatName(f) + ".txt");
+    try {
+      cfear::writeTrajectory(p, cfear::Trajectory{}, f);
+      ADD_FAILURE() << "an empty trajectory was written to " << p;
+    } catch (const cfear::Error& e) {
+      EXPECT_EQ(std::string(e.what()), p + ": no poses: not written");
+      EXPECT_EQ(e.where(), p);
+    }
+    EXPECT_FALSE(fs::exists(p));
+  }
+  EXPECT_TRUE(fs::is_empty(dir_)) << "something was left in " << dir_;
+
+  const auto kept = path("kept.txt");
+  cfear::writeTrajectory(kept, sampleTrajectory(), TrajectoryFormat::kKitti);
+  EXPECT_THROW(cfear::writeTrajectory(kept, {}, TrajectoryFormat::kKitti), cfear::Error);
+  EXPECT_EQ(cfear::readTrajectory(kept, TrajectoryFormat::kKitti).size(),
+            sampleTrajectory().size());
+}

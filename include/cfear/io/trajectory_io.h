@@ -39,7 +39,8 @@ void requireRigid(const Eigen::Matrix4d& pose, const std::string& where);
 // or (TUM, Boreas) timestamps that do not increase. KITTI poses get timestamp 0.
 // At most kMaxTrajectoryPoses poses (a larger file is refused, not read into memory), each
 // within kMaxPoseTranslation_m of the origin. writeTrajectory writes only what this reads
-// back: rigid poses within those limits, and for TUM and Boreas increasing stamps.
+// back: at least one pose, rigid poses within those limits, and for TUM and Boreas increasing
+// stamps.
 constexpr std::size_t kMaxTrajectoryPoses = 2000000;
 constexpr double kMaxPoseTranslation_m = 1e8;
 Trajectory readTrajectory(const std::string& path, TrajectoryFormat format);
