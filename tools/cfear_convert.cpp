@@ -20,8 +20,9 @@ void onSignal(int) { g_interrupted = 1; }
 const char* kUsage = R"(usage: cfear_convert <dataset folder> <output folder> [options]
        cfear_convert --simulate SCENE <output folder> [--length-m M] [--seed N] [options]
 
-Writes <output folder>/<scan name>.pcd for every scan (binary PCD, PointRadar fields
-x y z intensity time_offset_s) and, when the dataset has ground truth,
+Writes <output folder>/<scan stamp>.pcd for every scan (binary PCD, PointRadar fields
+x y z intensity time_offset_s), named as the dataset names its scans (RADIATE, whose files
+are frame numbers: by the frame's time in microseconds) and, when the dataset has ground truth,
 ground_truth.tum (TUM) and ground_truth_kitti.txt (KITTI), one pose per scan.
 
 options:

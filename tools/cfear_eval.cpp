@@ -32,8 +32,9 @@ const char* kUsage = R"(usage: cfear_eval --gt <ground truth> --est <estimate> [
     scans by their file stamps, so a run with --max-scans or one that was interrupted pairs
     with exactly the scans it covered; such a run is marked partial);
   a folder of results folders, one per sequence of a dataset root.
-Folders of trajectory files are paired by file name (gt/01.txt with est/01.txt), estimates
-with a dataset's sequences by sequence name. Formats are recognised from the numbers on a
+Folders of trajectory files are paired by file name (gt/01.txt with est/01.txt; also the
+seed authors' gt/<sequence>01.txt with est/<sequence>.txt, and a results folder with the
+ground-truth file of its sequence), estimates with a dataset's sequences by sequence name. Formats are recognised from the numbers on a
 line (12 KITTI, 13 Boreas benchmark, 8 TUM) unless --format is given; with timestamps on both
 sides poses are paired by time, otherwise by line. A results folder against a trajectory
 file gives its trajectory in the file's format.

@@ -76,6 +76,10 @@ int run(int argc, char** argv) {
   fs::create_directories(out);
   for (const auto& f : cfear::render::writeFigures(in, out))
     std::printf("cfear_render: wrote %s\n", f.c_str());
+  const std::string no_drift = cfear::render::whyNoDriftFigure(in);
+  if (!no_drift.empty())
+    std::printf("cfear_render: no drift.png: %s%s\n", no_drift.c_str(),
+                in.ground_truth ? "" : (" (no " + gt.string() + ")").c_str());
   return 0;
 }
 

@@ -88,6 +88,14 @@ std::vector<SurfaceFeature> loadSurfacePcd(const std::string& path) {
   return toSurfaceFeatures(cloud);
 }
 
+std::string pcdFileStem(const ScanSequence& sequence, std::size_t i, const PolarScan& scan) {
+  // A RADIATE file name is a frame number; its time is only in Navtech_Polar.txt (the entry's
+  // stamp, floored to microseconds as Oxford's and Boreas' names are).
+  if (sequence.kind() == DatasetKind::kRadiate)
+    return std::to_string(sequence.entry(i).name_stamp_us);
+  return scan.name;
+}
+
 std::size_t writeScansAsPcd(const ScanSequence& sequence, std::size_t scans,
                             const std::filesystem::path& folder, const PcdConversion& conversion,
                             const std::function<void(std::size_t)>& after_scan) {
@@ -102,7 +110,8 @@ std::size_t writeScansAsPcd(const ScanSequence& sequence, std::size_t scans,
     else
       filter.filterScan(scan, cloud);
     points += cloud.size();
-    savePcdAtomically((folder / (scan.name + ".pcd")).string(), cloud, conversion.encoding);
+    savePcdAtomically((folder / (pcdFileStem(sequence, i, scan) + ".pcd")).string(), cloud,
+                      conversion.encoding);
     if (after_scan) after_scan(i);
   }
   if (sequence.groundTruth()) {

@@ -172,6 +172,15 @@ std::vector<EvaluationJob> planEvaluation(const std::string& gt, const std::stri
     const TrajectoryFormat gt_format = format ? *format : detectTrajectoryFormat(gt);
     return {{run.sequence_name, gt, false, runTrajectoryIn(run, gt_format), statusNote(run)}};
   }
+  if (est_layout == Layout::kRun && gt_layout == Layout::kTrajectoryFolder) {
+    // A folder of ground-truth files, such as the seed authors' gt/boreas/: the run's own.
+    const RunResultsFolder run = readRunResultsFolder(est);
+    const std::string file = groundTruthFileFor(gt, run.sequence_name + ".txt");
+    if (!file.empty()) {
+      const TrajectoryFormat gt_format = format ? *format : detectTrajectoryFormat(file);
+      return {{run.sequence_name, file, false, runTrajectoryIn(run, gt_format), statusNote(run)}};
+    }
+  }
   if (est_layout == Layout::kRun || est_layout == Layout::kRuns) {
     if (gt_layout == Layout::kFile)
       throw Error(gt, "--est is a folder of results folders, so --gt must be a dataset root");

@@ -1,14 +1,26 @@
 #include "cfear/eval/trajectory_pairing.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
-#include <map>
+#include <tuple>
 
 #include "cfear/error.h"
 
 namespace fs = std::filesystem;
 
 namespace cfear {
+
+std::string groundTruthFileFor(const std::string& ground_truth_folder,
+                               const std::string& estimate_name) {
+  const fs::path name(estimate_name);
+  std::error_code ec;
+  for (const fs::path& candidate :
+       {fs::path(ground_truth_folder) / name,
+        fs::path(ground_truth_folder) / (name.stem().string() + "01" + name.extension().string())})
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+  return "";
+}
 
 std::vector<TrajectoryFilePair> findTrajectoryPairs(const std::string& ground_truth,
                                                     const std::string& estimate) {
@@ -17,19 +29,17 @@ std::vector<TrajectoryFilePair> findTrajectoryPairs(const std::string& ground_tr
   if (fs::is_directory(estimate, ec)) {
     if (!fs::is_directory(ground_truth, ec))
       throw Error(ground_truth, "--est is a folder, so --gt must be one too");
-    std::map<std::string, fs::path> gts;
-    for (const auto& f : fs::directory_iterator(ground_truth))
-      if (f.is_regular_file()) gts[f.path().filename().string()] = f.path();
     for (const auto& f : fs::directory_iterator(estimate)) {
       if (!f.is_regular_file()) continue;
-      const auto it = gts.find(f.path().filename().string());
-      if (it != gts.end()) pairs.push_back({it->second.string(), f.path().string()});
+      const std::string gt = groundTruthFileFor(ground_truth, f.path().filename().string());
+      if (!gt.empty()) pairs.push_back({gt, f.path().string()});
     }
     std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
       return std::tie(a.ground_truth, a.estimate) < std::tie(b.ground_truth, b.estimate);
     });
     if (pairs.empty())
-      throw Error(estimate, "no file with the same name as one in " + ground_truth);
+      throw Error(estimate, "no file with the same name as one in " + ground_truth +
+                                " (nor, as the seed authors name ground truth, <name>01.txt)");
     return pairs;
   }
   if (!fs::exists(estimate, ec)) throw Error(estimate, "trajectory file not found");

@@ -4,7 +4,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ChartsCore V
   RenderingCore RenderingOpenGL2 RenderingContextOpenGL2 RenderingFreeType RenderingAnnotation
   IOImage InteractionStyle)
 find_package(X11 REQUIRED)
-add_library(cfear_vtk x_display.cpp vtk_png.cpp plots.cpp match_figure.cpp figures.cpp)
+add_library(cfear_vtk x_display.cpp vtk_png.cpp plot_scales.cpp plots.cpp keyframe_map.cpp
+  match_figure.cpp figures.cpp)
 add_library(cfear::vtk ALIAS cfear_vtk)
 set_target_properties(cfear_vtk PROPERTIES EXPORT_NAME vtk POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -14,4 +15,4 @@ vtk_module_autoinit(TARGETS cfear_vtk MODULES ${VTK_LIBRARIES})
 install(TARGETS cfear_vtk EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cfear/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
+cfear_install_headers(${PROJECT_SOURCE_DIR}/include ${CFEAR_VTK_HEADERS})

@@ -1,9 +1,6 @@
 #include "cfear/render/plots.h"
 
-#include <vtkActor.h>
 #include <vtkAxis.h>
-#include <vtkCamera.h>
-#include <vtkCellArray.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
@@ -15,15 +12,10 @@
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -34,6 +26,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
+#include "cfear/render/plot_scales.h"
 #include "vtk_png.h"
 
 namespace cfear::render {
@@ -77,6 +70,19 @@ struct Chart {
     return p;
   }
 };
+
+// Our ticks instead of VTK's. A log axis places them at log10 of the values (VTK's plot
+// coordinates when its log scale is active).
+void setTicks(vtkAxis* axis, const AxisTicks& ticks, bool log_scale = false) {
+  if (ticks.positions.empty()) return;  // an axis we cannot tick: VTK's own
+  vtkNew<vtkDoubleArray> positions;
+  vtkNew<vtkStringArray> labels;
+  for (std::size_t i = 0; i < ticks.positions.size(); ++i) {
+    positions->InsertNextValue(log_scale ? std::log10(ticks.positions[i]) : ticks.positions[i]);
+    labels->InsertNextValue(ticks.labels[i]);
+  }
+  axis->SetCustomTickPositions(positions, labels);
+}
 
 }  // namespace
 
@@ -178,7 +184,10 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
     total.push_back(times.filter_ms[i] + times.compensation_ms[i] + times.features_ms[i] +
                     times.registration_ms[i]);
   }
-  Chart c(width, height, "Time per scan, stage by stage");
+  // A scan the scheduler preempted takes 10-100 times the others: a y range up to it leaves
+  // the bulk a flat line at the bottom. The title says how many were cut off.
+  const BulkRange range = bulkRange(total);
+  Chart c(width, height, timingTitle(range, total.size()));
   auto data = table({{"scan", index},
                      {"k-strongest filter", times.filter_ms},
                      {"motion compensation", times.compensation_ms},
@@ -189,69 +198,12 @@ void renderTimingPlot(const StageTimes& times, const std::string& path, int widt
       {77, 175, 74}, {152, 78, 163}, {255, 127, 0}, {31, 100, 200}, {40, 40, 40}};
   for (int k = 0; k < 5; ++k) c.line(data, 0, k + 1, colours[k], k == 4 ? 2.0f : 1.5f);
   c.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("scan");
-  c.chart->GetAxis(vtkAxis::LEFT)->SetTitle("ms");
+  vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
+  left->SetTitle("ms");
+  left->SetBehavior(vtkAxis::FIXED);
+  left->SetRange(0, range.top);
+  setTicks(left, linearTicks(0, range.top, false));
   savePng(c.view->GetRenderWindow(), path);
-}
-
-void renderKeyframeMap(const std::vector<SurfaceFeature>& features, const Trajectory& trajectory,
-                       const std::string& path, int width, int height) {
-  vtkNew<vtkRenderer> renderer;
-  const auto window = offscreenWindow(renderer, width, height);
-  // Surface points as dots, normals as 1.5 m strokes.
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> verts, lines;
-  for (const auto& f : features) {
-    const vtkIdType a = points->InsertNextPoint(f.mean.x(), f.mean.y(), 0.0);
-    const vtkIdType b = points->InsertNextPoint(f.mean.x() + 1.5 * f.normal.x(),
-                                                f.mean.y() + 1.5 * f.normal.y(), 0.0);
-    verts->InsertNextCell(1, &a);
-    const vtkIdType seg[2] = {a, b};
-    lines->InsertNextCell(2, seg);
-  }
-  auto actorOf = [&](vtkPolyData* poly, const unsigned char rgb[3], double width_px) {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(poly);
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
-    actor->GetProperty()->SetPointSize(static_cast<float>(width_px + 2));
-    actor->GetProperty()->SetLineWidth(static_cast<float>(width_px));
-    renderer->AddActor(actor);
-  };
-  vtkNew<vtkPolyData> dots, strokes;
-  dots->SetPoints(points);
-  dots->SetVerts(verts);
-  strokes->SetPoints(points);
-  strokes->SetLines(lines);
-  const unsigned char dark[3] = {30, 30, 30}, normal[3] = {120, 120, 120};
-  actorOf(strokes, normal, 1.0);
-  actorOf(dots, dark, 1.0);
-  vtkNew<vtkPoints> path_points;
-  vtkNew<vtkCellArray> path_line;
-  for (const auto& p : trajectory) path_points->InsertNextPoint(p.pose(0, 3), p.pose(1, 3), 0.01);
-  std::vector<vtkIdType> ids(trajectory.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<vtkIdType>(i);
-  if (!ids.empty()) path_line->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  vtkNew<vtkPolyData> path_poly;
-  path_poly->SetPoints(path_points);
-  path_poly->SetLines(path_line);
-  actorOf(path_poly, kEstimateRgb, 3.0);
-  vtkNew<vtkTextActor> caption;
-  caption->SetInput(
-      ("Keyframe map: " + std::to_string(features.size()) + " surface points with normals")
-          .c_str());
-  caption->GetTextProperty()->SetFontSize(18);
-  caption->GetTextProperty()->SetColor(0, 0, 0);
-  caption->SetPosition(12, height - 32);
-  renderer->AddActor2D(caption);
-  // Seen from above, without perspective.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  renderer->ResetCamera();
-  savePng(window, path);
 }
 
 }  // namespace cfear::render
@@ -288,6 +240,7 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
   bottom->SetLogScale(true);
   bottom->SetBehavior(vtkAxis::FIXED);
   bottom->SetRange(lo_t / 1.6, hi_t * 1.6);
+  setTicks(bottom, logTicks(lo_t / 1.6, hi_t * 1.6), true);
   vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
   // Errors span orders of magnitude (a method that fails drifts 100 times more than one that
   // works): a log axis keeps the good ones apart.
@@ -295,6 +248,7 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
   left->SetLogScale(true);
   left->SetBehavior(vtkAxis::FIXED);
   left->SetRange(lo_e / 1.4, hi_e * 1.4);
+  setTicks(left, logTicks(lo_e / 1.4, hi_e * 1.4), true);
   c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   savePng(c.view->GetRenderWindow(), path);
@@ -309,6 +263,7 @@ void renderLinePlot(const std::vector<LineSeries>& series, const std::vector<std
   Chart c(width, height, title);
   std::vector<vtkSmartPointer<vtkTable>> keep;
   double lo_x = 1e300, hi_x = -1e300, hi_y = 0;
+  bool whole_numbers = true;  // an integer parameter (max_keyframes): whole-number ticks
   std::size_t shown = 0;
   for (const LineSeries& s : series) {
     if (s.x.empty() || s.x.size() != s.y.size()) continue;
@@ -321,6 +276,7 @@ void renderLinePlot(const std::vector<LineSeries>& series, const std::vector<std
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       lo_x = std::min(lo_x, s.x[i]), hi_x = std::max(hi_x, s.x[i]);
+      whole_numbers = whole_numbers && s.x[i] == std::floor(s.x[i]);
       if (std::isfinite(s.y[i])) hi_y = std::max(hi_y, s.y[i]);
     }
     ++shown;
@@ -331,15 +287,12 @@ void renderLinePlot(const std::vector<LineSeries>& series, const std::vector<std
   bottom->SetBehavior(vtkAxis::FIXED);
   const double pad = std::max(hi_x - lo_x, 1.0) * 0.05;
   bottom->SetRange(lo_x - pad, hi_x + pad);
-  if (!x_labels.empty()) {
-    vtkNew<vtkDoubleArray> positions;
-    vtkNew<vtkStringArray> labels;
-    for (std::size_t i = 0; i < x_labels.size(); ++i) {
-      positions->InsertNextValue(static_cast<double>(i));
-      labels->InsertNextValue(x_labels[i]);
-    }
-    bottom->SetCustomTickPositions(positions, labels);
+  AxisTicks ticks;  // names at x = 0, 1, ..., or numbers
+  for (std::size_t i = 0; i < x_labels.size(); ++i) {
+    ticks.positions.push_back(static_cast<double>(i));
+    ticks.labels.push_back(x_labels[i]);
   }
+  setTicks(bottom, x_labels.empty() ? linearTicks(lo_x - pad, hi_x + pad, whole_numbers) : ticks);
   vtkAxis* left = c.chart->GetAxis(vtkAxis::LEFT);
   left->SetTitle(y_title);
   left->SetBehavior(vtkAxis::FIXED);

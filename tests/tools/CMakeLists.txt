@@ -11,6 +11,7 @@ cfear_test(test_tool_conventions cfear_core)
 cfear_test(test_results_integrity cfear_core)
 cfear_test(test_study_tool cfear_core)
 cfear_test(test_diagnose_tool cfear_core)
+cfear_test(test_progress cfear_cli)  # the tools' own helper, no tool run
 foreach(test test_bad_input test_convert_tool test_simulate_tool test_odometry_tool test_eval_tool
         test_eval_datasets test_compare_tool test_tool_conventions test_results_integrity
         test_study_tool test_diagnose_tool)

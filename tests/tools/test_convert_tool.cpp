@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -54,6 +55,28 @@ TEST(ConvertTool, RealOxfordSequenceToPcd) {
     EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
 }
 
+// RADIATE names its scans by frame number (Navtech_Polar/000001.png) and keeps their times in
+// Navtech_Polar.txt: the PCDs are named by that time, in microseconds as Oxford's and Boreas'
+// are, so they sort in time and keep it (issue 25: they were 000001.pcd, the time lost).
+TEST(ConvertTool, RadiatePcdsAreNamedByTheirFrameTime) {
+  CFEAR_REQUIRE_DATA("radiate_tiny_foggy");
+  cfear::test::TempFolder dir("convertradiate");
+  const fs::path out = dir.path / "pcd";
+  ASSERT_EQ(runTool(dataPath("radiate_tiny_foggy") + " " + out.string() + " --limit 3 --quiet"), 0);
+  std::vector<std::string> names;
+  for (const auto& f : fs::directory_iterator(out))
+    if (f.path().extension() == ".pcd") names.push_back(f.path().filename().string());
+  std::sort(names.begin(), names.end());
+  // Navtech_Polar.txt: "Frame: 000001 Time: 1574859771.744660272", 000002 ...977525228,
+  // 000003 1574859772.213924306.
+  EXPECT_EQ(names, (std::vector<std::string>{"1574859771744660.pcd", "1574859771977525.pcd",
+                                             "1574859772213924.pcd"}));
+  pcl::PointCloud<cfear::PointRadar> cloud;
+  cfear::loadPcd((out / names[0]).string(), cloud);
+  const auto seq = cfear::openScanSequence(dataPath("radiate_tiny_foggy"));
+  EXPECT_EQ(cloud.size(), cfear::kStrongestBins(seq->read(0), {}).size());
+}
+
 TEST(ConvertTool, DenseScanIsAnOrganizedPolarCloud) {
   CFEAR_REQUIRE_DATA("oxford_tiny");
   cfear::test::TempFolder dir("dense");
@@ -88,7 +111,8 @@ TEST(ConvertTool, RealRadiateSequenceToPcd) {
   ASSERT_EQ(seq->size(), 18u);
   for (std::size_t i = 0; i < seq->size(); ++i) {
     pcl::PointCloud<cfear::PointRadar> cloud;
-    cfear::loadPcd((out / (seq->entry(i).name + ".pcd")).string(), cloud);
+    // Named by the frame time (RadiatePcdsAreNamedByTheirFrameTime), not the frame number.
+    cfear::loadPcd((out / (std::to_string(seq->entry(i).name_stamp_us) + ".pcd")).string(), cloud);
     ASSERT_EQ(cloud.size(), cfear::kStrongestBins(seq->read(i), {}).size()) << i;
     float max_range_m = 0, min_offset_s = 1, max_offset_s = -1;
     for (const auto& p : cloud) {

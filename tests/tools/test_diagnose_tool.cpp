@@ -1,8 +1,8 @@
 // cfear_diagnose end to end on the realistic motorway: its table row says what the simulator
 // knows (returns on traffic, gross pairs, what the confidence caught), the scene edits and
-// settings act (README, "Motorway": CFEAR alone loses the motion with or without traffic; the
-// slide keeps it on the azimuth peaks, not on the k-strongest points), the figure is drawn,
-// and bad flags are one line.
+// settings act (docs/motorway.md, "What loses the motion": CFEAR alone loses the motion with
+// or without traffic; the slide keeps it on the azimuth peaks, not on the k-strongest points),
+// the figure is drawn, and bad flags are one line.
 #include <gtest/gtest.h>
 
 #include <filesystem>

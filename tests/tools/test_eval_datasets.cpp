@@ -268,6 +268,35 @@ TEST(EvalDatasets, AuthorsBoreasPredictionAgainstTheSequenceFolder) {
   EXPECT_LT(cell(gt.out, "boreas-2021-09-02-11-42", 1), 0.03);  // deg/100m: a frame, not a drift
 }
 
+// The seed authors name a sequence's ground truth <sequence>01.txt beside their (and our)
+// <sequence>.txt (gt/boreas/ and est/boreas/ of their published runs): the folders pair, and a
+// results folder of that sequence pairs with their ground-truth folder (issue 25).
+TEST(EvalDatasets, AuthorsGroundTruthNamedSequence01PairsWithOurs) {
+  const std::string job = "cfear_2024_all_p2d/boreas_cfear-3-p2d_2024-03-25_1229/job_1";
+  const std::string name = "boreas-2020-11-26-13-58";
+  CFEAR_REQUIRE_DATA(job + "/gt/boreas/" + name + "01.txt");
+  const std::string gt = cfear::test::dataPath(job + "/gt/boreas");
+  const std::string est = cfear::test::dataPath(job + "/est/boreas");
+  const Result folders = evaluate("--gt " + gt + " --est " + est);
+  ASSERT_EQ(folders.code, 0) << folders.err;
+  EXPECT_NE(folders.out.find("| " + name + " | 4142 |"), std::string::npos) << folders.out;
+  // Their result.txt for this job (the KITTI files): 0.79502 %.
+  EXPECT_NEAR(cell(folders.out, name, 0), 0.795, 0.005);
+  const Result files =
+      evaluate("--gt " + gt + "/" + name + "01.txt --est " + est + "/" + name + ".txt");
+  ASSERT_EQ(files.code, 0) << files.err;
+  EXPECT_EQ(numbersOf(folders.out, name), numbersOf(files.out, name));
+  // A results folder of ours holding <sequence>.txt (Boreas format, as cfear_odometry writes).
+  cfear::test::TempFolder dir("evalauthors01");
+  const fs::path run = dir.path / "run";
+  fs::create_directories(run);
+  fs::copy_file(est + "/" + name + ".txt", run / (name + ".txt"));
+  std::ofstream(run / "status.txt") << "status complete\nscans 4142 of 4142\n";
+  const Result ours = evaluate("--gt " + gt + " --est " + run.string());
+  ASSERT_EQ(ours.code, 0) << ours.err;
+  EXPECT_EQ(numbersOf(ours.out, name), numbersOf(files.out, name));
+}
+
 TEST(EvalDatasets, OxfordSequenceFolder) {
   CFEAR_REQUIRE_DATA(kOxfordLong + "_radar_odometry.csv");
   cfear::test::TempFolder dir("evaloxford");

@@ -137,6 +137,13 @@ TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) 
   EXPECT_EQ(err.find("WARN"), std::string::npos) << err;
   EXPECT_EQ(err.find("ERR"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(fs::path(one) / "trajectory.png"));
+  // A skipped figure is said, with why, in one line (issue 25: drift.png was left out silently).
+  const auto told = cfear::test::runTool("cfear_render", one, /*no_display=*/true);
+  EXPECT_NE(told.out.find("cfear_render: no drift.png: no ground truth (no " + one +
+                          "/ground_truth_kitti.txt)\n"),
+            std::string::npos)
+      << told.out;
+  EXPECT_FALSE(fs::exists(fs::path(one) / "drift.png"));
   // A 150 m drive has drift segments of 100 m only: one point per curve of the drift plot,
   // which VTK drew as a line ("Attempted to paint a line with <2 points").
   const fs::path res = dir.path / "res150";
@@ -145,6 +152,19 @@ TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) 
   ASSERT_EQ(run("cfear_render", res.string(), &err), 0) << err;
   EXPECT_EQ(err.find("ERR"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(res / "drift.png"));
+  EXPECT_EQ(cfear::test::runTool("cfear_render", res.string(), true).out.find("no drift.png"),
+            std::string::npos);
+  const fs::path short_run = dir.path / "res60";
+  ASSERT_EQ(
+      run("cfear_odometry", "--simulate urban --length-m 60 --quiet --out " + short_run.string()),
+      0);
+  const auto short_told = cfear::test::runTool("cfear_render", short_run.string(), true);
+  EXPECT_NE(short_told.out.find("cfear_render: no drift.png: the ground-truth path is "),
+            std::string::npos)
+      << short_told.out;
+  EXPECT_NE(short_told.out.find(" m, shorter than the drift metric's first 100 m segment\n"),
+            std::string::npos)
+      << short_told.out;
 }
 
 }  // namespace

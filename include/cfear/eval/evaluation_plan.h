@@ -1,6 +1,7 @@
 #pragma once
 // What cfear_eval compares, from its two arguments as the user has them on disk.
-//   --gt: a trajectory file; a folder of them (paired by file name, gt/01.txt with est/01.txt);
+//   --gt: a trajectory file; a folder of them (paired by file name, gt/01.txt with est/01.txt,
+//         or the seed authors' gt/<sequence>01.txt with <sequence>.txt: groundTruthFileFor);
 //         a dataset sequence folder in its own layout (sequence_ground_truth.h); or a dataset
 //         root holding several.
 //   --est: a trajectory file; a folder of them (or pyboreas predictions, <sequence>.txt each);

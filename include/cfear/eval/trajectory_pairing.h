@@ -15,10 +15,16 @@ namespace cfear {
 struct TrajectoryFilePair {
   std::string ground_truth, estimate;
 };
-// Two folders: every estimate file with a ground-truth file of the same name, sorted by name;
-// two files: that pair. Throws cfear::Error naming what is missing.
+// Two folders: every estimate file with its ground-truth file (groundTruthFileFor), sorted by
+// name; two files: that pair. Throws cfear::Error naming what is missing.
 std::vector<TrajectoryFilePair> findTrajectoryPairs(const std::string& ground_truth,
                                                     const std::string& estimate);
+
+// The file in `ground_truth_folder` for an estimate file named `estimate_name`: one of the same
+// name, else the seed authors' name for it, the stem followed by "01" (their published runs
+// hold est/boreas/<sequence>.txt beside gt/boreas/<sequence>01.txt). Empty if neither is there.
+std::string groundTruthFileFor(const std::string& ground_truth_folder,
+                               const std::string& estimate_name);
 
 struct PairedTrajectories {
   Trajectory ground_truth, estimate;  // equally long, pose i with pose i

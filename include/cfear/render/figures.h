@@ -25,6 +25,11 @@ struct FigureInputs {
 // The stage times of a run's per-scan reports (scans.csv), for the timing plot.
 StageTimes stageTimesOf(const std::vector<ScanReport>& reports);
 
+// Why writeFigures draws no drift.png for `in`, in a few words ("no ground truth", "the
+// ground-truth path is 60 m, shorter than the drift metric's first 100 m segment"); empty
+// when it draws one.
+std::string whyNoDriftFigure(const FigureInputs& in);
+
 // Writes trajectory.png, drift.png, timing.png, keyframe_map.png and scan_<name>.jpg (those
 // the inputs allow) into `folder`; returns the files written. Starts Xvfb if needed.
 std::vector<std::string> writeFigures(const FigureInputs& in, const std::filesystem::path& folder);

@@ -27,20 +27,22 @@ void renderDriftPlot(const DriftResult& drift, const std::string& path, int widt
 struct StageTimes {
   std::vector<double> filter_ms, compensation_ms, features_ms, registration_ms;
 };
-// Time per scan along the sequence, stage by stage.
+// Time per scan along the sequence, stage by stage. The y axis shows the bulk (bulkRange of
+// plot_scales.h: up to twice the totals' 90th percentile); the title says how many scans, up to
+// what time, lie above it.
 void renderTimingPlot(const StageTimes& times, const std::string& path, int width = 1200,
                       int height = 600);
 
-// The keyframe map seen from above: surface points (world frame) with their normals, and
-// the trajectory.
+// The keyframe map seen from above: surface points (world frame) with their normals, the
+// trajectory, and a scale bar in metres at the lower left.
 void renderKeyframeMap(const std::vector<SurfaceFeature>& features_world,
                        const Trajectory& trajectory, const std::string& path, int width = 1000,
                        int height = 1000);
 
 // Accuracy against time per scan, one marker per method (cfear_compare): both axes are
 // logarithmic, CFEAR's presets are drawn as circles and the other methods as squares, each in
-// its own colour with its name in the legend. Methods without a finite positive error are
-// left out.
+// its own colour with its name in the legend, and the ticks are logTicks' (plot_scales.h).
+// Methods without a finite positive error are left out.
 struct MethodPoint {
   std::string name;
   double ms_per_scan = 0;
@@ -53,7 +55,8 @@ void renderAccuracyVsTime(const std::vector<MethodPoint>& methods, const std::st
 
 // A measure against one parameter, one line with markers per series (a study's drift against
 // a swept parameter). `x_labels`, if not empty, names the ticks at x = 0, 1, ... (values that
-// are not numbers). Series without points are left out.
+// are not numbers); x values that are all whole numbers (an integer parameter) get whole-number
+// ticks only. Series without points are left out.
 struct LineSeries {
   std::string name;
   std::vector<double> x, y;

@@ -33,7 +33,12 @@ struct PcdConversion {
   PcdEncoding encoding = PcdEncoding::kBinary;
   KStrongestParams filter;
 };
-// Writes <folder>/<scan name>.pcd for scans [0, scans) and, if the sequence has ground truth,
+// The name (less .pcd) writeScansAsPcd gives scan i, `scan` as read: its stamp, as the dataset
+// names scans (Oxford and Boreas microseconds, MulRan nanoseconds), and for RADIATE, whose files
+// are frame numbers (000001.png), the frame's time from Navtech_Polar.txt in microseconds.
+std::string pcdFileStem(const ScanSequence& sequence, std::size_t i, const PolarScan& scan);
+
+// Writes <folder>/<pcdFileStem>.pcd for scans [0, scans) and, if the sequence has ground truth,
 // ground_truth.tum and ground_truth_kitti.txt (one pose per scan); `after_scan(i)` follows
 // every scan. Returns the number of points written.
 std::size_t writeScansAsPcd(const ScanSequence& sequence, std::size_t scans,
