@@ -1,6 +1,6 @@
 // cfear_realism: puts a simulated scan beside a real one. Prints a markdown table of the
 // filtered points (k = 12, z_min = 60) of both, and writes both as Cartesian images, so
-// the README's realism figures can be regenerated:
+// the realism figures of docs/simulator.md can be regenerated:
 //   cfear_realism ../shared/data/oxford_tiny docs/
 #include <cstdio>
 #include <filesystem>

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ccache git clang-format clang time
   libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev libdeflate-dev
-  libgtest-dev libbenchmark-dev libyaml-cpp-dev
+  libgtest-dev libbenchmark-dev libyaml-cpp-dev doxygen
   slurm-wlm munge parallel
   xvfb xauth libx11-dev
   pybind11-dev python3-dev python3-numpy python3-pytest

@@ -66,7 +66,8 @@ Chunks readChunks(const std::vector<std::uint8_t>& bytes, const std::string& whe
 
 // Inflates the concatenated IDAT stream into exactly `out.size()` bytes. libdeflate, not zlib:
 // it inflates a whole buffer at once into a buffer of known size, about twice as fast on the
-// scans (README, "Performance"); scans store their image in one IDAT chunk, others are joined.
+// scans (docs/performance.md, "Speed"); scans store their image in one IDAT chunk, others are
+// joined.
 void inflateImageData(const Chunks& chunks, std::vector<std::uint8_t>& out,
                       const std::string& where) {
   std::vector<std::uint8_t> joined;

@@ -93,7 +93,7 @@ TEST_F(RealOxfordPairs, NoScanIsLowConfidence) {
 
 // A simulated drive through a preset: its drift, fallbacks, gross pairs (consecutive poses
 // off by more than 1 m or 2 degrees) and low-confidence scans, and whether every pose is
-// finite; printed as the README quotes it.
+// finite; printed as docs/motorway.md quotes it.
 struct Drive {
   cfear::DriftResult drift;
   std::size_t fallbacks = 0, scans = 0;
@@ -148,7 +148,8 @@ TEST(SimulatedDrive, UrbanTwoKilometresDriftWithinBound) {
 // The realistic motorway (traffic in both carriageways, 23-31 m/s, from a standing start):
 // seeds 8 and 9 lost the motion before the slide along the azimuth peaks (115 % and 109 %
 // drift, the estimate standing still, then matching a car beside it as static). Now both
-// presets keep it, with no gross pair once the start has settled (README, "Motorway").
+// presets keep it, with no gross pair once the start has settled (docs/motorway.md, "The
+// issue's targets").
 TEST(SimulatedDrive, MotorwayKeepsTheMotion) {
   struct Case {
     std::uint32_t seed;
@@ -211,7 +212,7 @@ TEST(SimulatedDrive, HighwayDriftsLittleWhenThePointsFixTheWeakDirection) {
 // near one place) can peak clearly: this tunnel's first scans slide on them three times, and
 // the along-track estimate, unobservable anyway, then runs at another speed; the heading holds,
 // and the cross-track error grows to 0.30 m where the wrong along-track speed distorts the
-// motion compensation (README, "Motorway", what is not solved).
+// motion compensation (docs/motorway.md, "What is not solved").
 TEST(SimulatedDrive, TunnelTakesOnlyTheAlongTrackMotionFromTheGuess) {
   cfear::sim::SimulationParams params;
   params.scene = cfear::sim::Scene::kCorridor;

@@ -1,11 +1,11 @@
 // The PCL baselines of cfear_compare as ScanMatchers: ICP, GICP and NDT recover the 10 real
 // Oxford scan-pair motions (against the ground truth) from a perturbed guess; NDT-2D at
-// PCL's default Newton step diverges even on a scan registered to itself (the finding the
-// README reports), a damped step keeps it near; the keyframe FIFO and bad input behave; and
-// the odometry pipeline runs with a PCL matcher in place of CFEAR's. On the simulated
+// PCL's default Newton step diverges even on a scan registered to itself (the finding
+// docs/performance.md reports), a damped step keeps it near; the keyframe FIFO and bad input
+// behave; and the odometry pipeline runs with a PCL matcher in place of CFEAR's. On the simulated
 // highway, CFEAR's estimate snaps to multiples of its 3 m grid where ICP does not, and the
 // slide along the k-strongest points undoes it (the reading of cfear_compare's highway table
-// in the README).
+// in docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

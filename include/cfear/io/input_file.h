@@ -8,7 +8,7 @@
 
 namespace cfear {
 
-// Limits of what a reader takes (README, "Reliability"): larger is a wrong file, not input.
+// Limits of what a reader takes (docs/reliability.md): larger is a wrong file, not input.
 constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{1} << 30;      // trajectories, CSV
 constexpr std::uintmax_t kMaxSettingsFileBytes = std::uintmax_t{1} << 20;  // study, config
 constexpr std::uintmax_t kMaxScanFileBytes = std::uintmax_t{1} << 28;      // one radar scan

@@ -21,34 +21,49 @@
 #include "cfear/polar_scan.h"
 #include "cfear/pose.h"
 
+/// CFEAR radar odometry: the radar core (no PCL), and the PCL classes under cfear/pcl/.
 namespace cfear {
 
+/// CFEAR radar odometry: give it the scans of one sequence in time order (process()), and it
+/// returns a pose per scan. It holds the keyframes and reuses its buffers from scan to scan,
+/// so it is not copyable; use one instance per sequence and thread.
 class RadarOdometry {
  public:
+  /// With CFEAR's registration (config.registration). Throws cfear::Error for a configuration
+  /// value outside its range (validateConfig, odometry/config_text.h).
   explicit RadarOdometry(const OdometryConfig& config);
-  // The same pipeline with another registration; config.registration is then unused.
+  /// The same pipeline with another registration; config.registration is then unused. Throws
+  /// cfear::Error for a null matcher or a configuration value outside its range.
   RadarOdometry(const OdometryConfig& config, std::unique_ptr<ScanMatcher> matcher);
   RadarOdometry(const RadarOdometry&) = delete;
   RadarOdometry& operator=(const RadarOdometry&) = delete;
 
-  // Processes the next scan (timestamps must increase; throws cfear::Error otherwise).
+  /// Processes the next scan and appends its pose to trajectory(). Throws cfear::Error if its
+  /// timestamp does not increase, or for a scan validatePolarScan refuses.
   ScanReport process(const PolarScan& scan);
+  /// One pose per processed scan, T_world_scan at the scan's timestamp; the first scan's is
+  /// the identity.
   const Trajectory& trajectory() const { return trajectory_; }
-  // Each new keyframe's surface points, in the world frame, go to `sink` as the keyframe is
-  // made (cfear_odometry appends them to keyframe_map.pcd), so that memory does not grow with
-  // the distance driven.
+  /// Receives each new keyframe's surface points, in the world frame.
   using KeyframeSink = std::function<void(const std::vector<SurfaceFeature>& world_features)>;
+  /// Each new keyframe's surface points, in the world frame, go to `sink` as the keyframe is
+  /// made (cfear_odometry appends them to keyframe_map.pcd), so that memory does not grow with
+  /// the distance driven.
   void setKeyframeSink(KeyframeSink sink) { keyframe_sink_ = std::move(sink); }
-  // On request, the odometry also keeps every keyframe's surface points in memory (the
-  // keyframe map): some 30 MB per km driven, so only for short runs and figures.
+  /// On request, the odometry also keeps every keyframe's surface points in memory (the
+  /// keyframe map): some 30 MB per km driven, so only for short runs and figures.
   void keepKeyframeMap(bool keep) { keep_keyframe_map_ = keep; }
-  // The keyframe map so far; empty unless keepKeyframeMap(true) was called before processing.
+  /// The keyframe map so far; empty unless keepKeyframeMap(true) was called before processing.
   const std::vector<SurfaceFeature>& keyframeMap() const { return keyframe_map_; }
-  // The last processed scan in its own frame: its k-strongest points after motion
-  // compensation, and their surface points (empty with a matcher that does not use them).
+  /// The last processed scan in its own frame: its k-strongest points after motion
+  /// compensation.
   const RadarPoints& lastScanPoints() const { return points_; }
+  /// The last processed scan's surface points, in its own frame (empty with a matcher that
+  /// does not use them).
   const std::vector<SurfaceFeature>& lastScanFeatures() const { return features_; }
+  /// The registration in use: CFEAR's, or the one given to the constructor.
   const ScanMatcher& matcher() const { return *matcher_; }
+  /// The configuration the odometry runs with.
   const OdometryConfig& config() const { return config_; }
 
  private:

@@ -1,7 +1,7 @@
 #pragma once
-// The figures that put simulated scans beside real ones (cfear_realism, the README's realism
-// table): per scan the k-strongest points (k = 12, z_min = 60) and their intensities, how many
-// lie within 20 m, and how many bins read 0.
+// The figures that put simulated scans beside real ones (cfear_realism, the realism table of
+// docs/simulator.md): per scan the k-strongest points (k = 12, z_min = 60) and their
+// intensities, how many lie within 20 m, and how many bins read 0.
 #include <cstddef>
 
 #include "cfear/polar_scan.h"

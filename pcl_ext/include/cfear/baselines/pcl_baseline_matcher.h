@@ -45,7 +45,8 @@ PclMatcherParams pclSetting(PclMethod method, PclInput input, double value,
 std::string pclSettingText(const PclMatcherParams& params);
 std::unique_ptr<ScanMatcher> makePclMatcher(const PclMatcherParams& params);
 
-// The small sweep cfear_compare gives each method (documented in the README):
+// The small sweep cfear_compare gives each method (docs/performance.md, "Side by side with
+// PCL's registrations"):
 //   ICP, GICP: surface points or filtered points (0.5 m voxels) x d_max 1, 2, 4 m;
 //   NDT:       filtered points (0.5 m voxels) x cell 2, 4, 8 m (surface points are too sparse
 //              for the 6 points per voxel PCL's NDT needs);
