@@ -25,8 +25,47 @@ add_subdirectory(study)
 if(CFEAR_BUILD_PCL)
   add_subdirectory(pcl)
 endif()
+if(CFEAR_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
 if(CFEAR_BUILD_TOOLS)
   add_subdirectory(tools)
+endif()
+
+# The README as a front door (tests/docs/test_readme.py): every relative link and heading
+# anchor of README.md and docs/ resolves; the README's quick starts run as written in a scratch
+# root (build -> this build, ../shared/data -> the shared data; skipped, saying so, without
+# it), and its PCL snippet is examples/pcl_drop_in.cpp's lines word for word.
+if(Python3_EXECUTABLE)
+  set(readme_python ${Python3_EXECUTABLE})
+else()
+  find_program(readme_python NAMES python3 REQUIRED)
+endif()
+add_test(NAME readme_links
+  COMMAND ${readme_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_readme.py links
+    --source ${PROJECT_SOURCE_DIR})
+if(CFEAR_BUILD_TOOLS)
+  if(CFEAR_BUILD_PCL AND CFEAR_BUILD_EXAMPLES)
+    set(readme_examples ON)
+  else()
+    set(readme_examples OFF)
+  endif()
+  add_test(NAME readme_quick_starts
+    COMMAND ${readme_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_readme.py quick-starts
+      --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} --data ${CFEAR_SHARED_DATA_DIR}
+      "--python-exe=$<$<BOOL:${CFEAR_PYTHON}>:${Python3_EXECUTABLE}>" --examples ${readme_examples})
+  set_tests_properties(readme_quick_starts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
+# The API reference builds, and every public member of the strict headers is documented
+# (tools/build_docs.sh, docs/api/strict_headers.txt); without doxygen there is no such test.
+find_program(CFEAR_DOXYGEN doxygen)
+if(CFEAR_DOXYGEN)
+  add_test(NAME api_docs
+    COMMAND ${PROJECT_SOURCE_DIR}/tools/build_docs.sh ${CMAKE_CURRENT_BINARY_DIR}/api_docs)
+  set_tests_properties(api_docs PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "cfear: doxygen not found, so no api_docs test (apt-get install doxygen)")
 endif()
 
 # A downstream project that find_package(cfear)s the installed tree, copied to another

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The README's "Performance" tables and figures: cfear_compare (CFEAR's presets against PCL's
-# ICP, GICP, NDT and NDT-2D in the same pipeline) on the 11 real Oxford scans, the simulated
-# 9 km drive along the real Oxford motion profile, and simulated 2 km highway and corridor
-# drives. Writes the results folder (comparison.md, per-input CSVs, trajectories, plots) and
-# copies the plots to docs/compare_<input>.png. About 15 minutes on 2 cores.
+# The tables and figures of docs/performance.md, "Side by side with PCL's registrations":
+# cfear_compare (CFEAR's presets against PCL's ICP, GICP, NDT and NDT-2D in the same
+# pipeline) on the 11 real Oxford scans, the simulated 9 km drive along the real Oxford motion
+# profile, and simulated 2 km highway and corridor drives. Writes the results folder
+# (comparison.md, per-input CSVs, trajectories, plots) and copies the plots to
+# docs/compare_<input>.png. About 15 minutes on 2 cores.
 #   tools/compare_table.sh [results folder (default out/compare)] [build folder]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

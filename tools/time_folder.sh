@@ -54,7 +54,7 @@ simulate=$build/tools/cfear_simulate
 study=$build/tools/cfear_study
 odometry=${odometry:-$build/tools/cfear_odometry}
 for tool in "$simulate" "$study" "$odometry"; do
-  [ -x "$tool" ] || die "$tool: not built (build first: see README, 'Build')"
+  [ -x "$tool" ] || die "$tool: not built (build first: see README, 'The two commands')"
 done
 
 # The folder: an urban drive long enough for the scans asked for (about 10 m per second at

@@ -1,4 +1,4 @@
-# Google Benchmark programs (medians in the README, with the command that gives each).
+# Google Benchmark programs (medians in docs/performance.md, with the command that gives each).
 get_filename_component(CFEAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 function(cfear_benchmark name)
