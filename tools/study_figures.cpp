@@ -35,4 +35,3 @@ void drawStudyFigures(const std::vector<cfear::study::JobResult>& jobs, bool tim
   cfear::cli::say("no figures: this build has no VTK rendering");
 #endif
 }
-

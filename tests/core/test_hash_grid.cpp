@@ -111,8 +111,8 @@ TEST(HashGrid, NearestKAndWithinRadiusAreTheBruteForceLists) {
 TEST(HashGrid, FarPointsNonFinitePointsTiesAndBadQueries) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<HashGrid::Point> points = {
-      {1e12f, 0, 0},  {nan, 1, 1}, {2, std::numeric_limits<float>::infinity(), 2},
-      {1, 0, 7},      {-1, 0, 3},  {0, 1, 5},
+      {1e12f, 0, 0}, {nan, 1, 1}, {2, std::numeric_limits<float>::infinity(), 2},
+      {1, 0, 7},     {-1, 0, 3},  {0, 1, 5},
       {1e12f, 2, 9}};
   HashGrid grid(2.0);
   grid.build(points);

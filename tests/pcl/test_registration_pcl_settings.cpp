@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
-#include "cfear/pcl/impl/point_fields.hpp"
 #include "cfear/pcl/point_to_distribution_registration.h"
+#include "consumer/pcl/room.h"  // the scene that fixes every direction
 
 namespace {
 
@@ -40,31 +40,6 @@ typename pcl::PointCloud<PointT>::Ptr roadSeenFrom(double x_m, bool posts_and_cl
     q.y = static_cast<float>(p.y());
     q.z = 0;
     cloud->push_back(q);
-  }
-  return cloud;
-}
-
-// A scene that fixes every direction: a square room with an L-shaped wall inside, sampled
-// every 10 cm with 5 cm of scatter across (the same in every view: one world, seen twice).
-template <typename PointT>
-typename pcl::PointCloud<PointT>::Ptr roomSeenFrom(double x_m, double y_m) {
-  typename pcl::PointCloud<PointT>::Ptr cloud(new pcl::PointCloud<PointT>);
-  std::mt19937 rng(5);
-  std::normal_distribution<double> scatter(0.0, 0.05);
-  auto add = [&](double x, double y) {
-    PointT q;
-    q.x = static_cast<float>(x + scatter(rng) - x_m);
-    q.y = static_cast<float>(y + scatter(rng) - y_m);
-    q.z = 0;
-    if constexpr (cfear::detail::HasIntensity<PointT>::value) q.intensity = 100;  // weighted
-    cloud->push_back(q);
-  };
-  for (double s = -20; s <= 20; s += 0.1) add(s, -20), add(s, 20), add(-20, s), add(20, s);
-  // and 40 pieces of wall 3 m long inside, at random places and angles
-  std::uniform_real_distribution<double> place(-17, 17), angle(0, M_PI);
-  for (int i = 0; i < 40; ++i) {
-    const double cx = place(rng), cy = place(rng), a = angle(rng);
-    for (double s = -1.5; s <= 1.5; s += 0.1) add(cx + s * std::cos(a), cy + s * std::sin(a));
   }
   return cloud;
 }
@@ -175,7 +150,8 @@ TEST(RegistrationPclSettings, RejectorsAreRefusedWithOneWarning) {
   distance->setMaximumDistance(0.01f);  // would reject every match at the start
   with.addCorrespondenceRejector(distance);
   pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>& base = with;
-  base.addCorrespondenceRejector(std::make_shared<pcl::registration::CorrespondenceRejectorOneToOne>());
+  base.addCorrespondenceRejector(
+      std::make_shared<pcl::registration::CorrespondenceRejectorOneToOne>());
   with.setRANSACOutlierRejectionThreshold(0.2);
   with.setInputTarget(target);
   with.setInputSource(source);

@@ -30,8 +30,8 @@ int main() {
   pcl::PointCloud<pcl::PointXYZ>::Ptr output_cloud(new pcl::PointCloud<pcl::PointXYZ>);
   ndt.align(*output_cloud, init_guess);
 
-  std::printf("converged: %d score: %g iterations: %d\n", ndt.hasConverged(),
-              ndt.getFitnessScore(), ndt.getFinalNumIteration());
+  std::printf("converged: %d score: %g iterations: %d\n", ndt.hasConverged(), ndt.getFitnessScore(),
+              ndt.getFinalNumIteration());
   const Eigen::Matrix4f T = ndt.getFinalTransformation();
   std::printf("x %.3f y %.3f\n", T(0, 3), T(1, 3));
   return ndt.hasConverged() && std::abs(T(0, 3) - 1.2f) < 0.03f && std::abs(T(1, 3) - 0.5f) < 0.03f

@@ -1,20 +1,36 @@
 #pragma once
 // A square room 40 m across with 40 pieces of wall inside, sampled every 10 cm with 5 cm of
 // scatter, seen from (x, y): the same world in every view, so the motion between two views is
-// known exactly.
+// known exactly. For any PCL point type with x, y, z (and intensity, set to 100, when it has
+// one); shared by the outside consumer's ports and tests/pcl.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <cmath>
 #include <random>
+#include <type_traits>
+#include <utility>
 
-inline pcl::PointCloud<pcl::PointXYZ>::Ptr roomSeenFrom(double x_m, double y_m) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+namespace room_detail {
+template <typename PointT, typename = void>
+struct HasIntensity : std::false_type {};
+template <typename PointT>
+struct HasIntensity<PointT, std::void_t<decltype(std::declval<PointT&>().intensity)>>
+    : std::true_type {};
+}  // namespace room_detail
+
+template <typename PointT = pcl::PointXYZ>
+typename pcl::PointCloud<PointT>::Ptr roomSeenFrom(double x_m, double y_m) {
+  typename pcl::PointCloud<PointT>::Ptr cloud(new pcl::PointCloud<PointT>);
   std::mt19937 rng(5);
   std::normal_distribution<double> scatter(0.0, 0.05);
   auto add = [&](double x, double y) {
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(x + scatter(rng) - x_m),
-                                   static_cast<float>(y + scatter(rng) - y_m), 0.0f));
+    PointT p;
+    p.x = static_cast<float>(x + scatter(rng) - x_m);
+    p.y = static_cast<float>(y + scatter(rng) - y_m);
+    p.z = 0;
+    if constexpr (room_detail::HasIntensity<PointT>::value) p.intensity = 100;  // weighted
+    cloud->push_back(p);
   };
   for (double s = -20; s <= 20; s += 0.1) add(s, -20), add(s, 20), add(-20, s), add(20, s);
   std::uniform_real_distribution<double> place(-17, 17), angle(0, M_PI);

@@ -99,6 +99,18 @@ enum IgnoredSetting : unsigned {
   kRansac = 1u << 6,
 };
 
+// What each warning says; the refusing setters and align() (for what was set through a
+// pcl::Registration pointer) say the same.
+constexpr const char* kRejectorsRefused =
+    "correspondence rejectors are refused and not used: CFEAR weighs its correspondences itself "
+    "(robust loss and similarity weights)";
+constexpr const char* kCorrespondenceEstimationRefused =
+    "a correspondence estimation is refused and not used: the association is CFEAR's (nearest "
+    "surface point within the radius schedule)";
+constexpr const char* kTransformationEstimationRefused =
+    "a transformation estimation is refused and not used: the solver is CFEAR's "
+    "(Levenberg-Marquardt over point-to-distribution costs)";
+
 }  // namespace detail
 
 template <typename PointSource, typename PointTarget>
@@ -188,42 +200,30 @@ void PointToDistributionRegistration<PointSource, PointTarget>::setUseReciprocal
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::addCorrespondenceRejector(
     const CorrespondenceRejectorPtr&) {
-  warnIgnoredOnce(detail::kRejector,
-                  "correspondence rejectors are refused and not used: CFEAR weighs its "
-                  "correspondences itself (robust loss and similarity weights)");
+  warnIgnoredOnce(detail::kRejector, detail::kRejectorsRefused);
 }
 
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::setCorrespondenceEstimation(
     const CorrespondenceEstimationPtr&) {
-  warnIgnoredOnce(detail::kCorrespondenceEstimation,
-                  "a correspondence estimation is refused and not used: the association "
-                  "is CFEAR's (nearest surface point within the radius schedule)");
+  warnIgnoredOnce(detail::kCorrespondenceEstimation, detail::kCorrespondenceEstimationRefused);
 }
 
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::setTransformationEstimation(
     const TransformationEstimationPtr&) {
-  warnIgnoredOnce(detail::kTransformationEstimation,
-                  "a transformation estimation is refused and not used: the solver is "
-                  "CFEAR's (Levenberg-Marquardt over point-to-distribution costs)");
+  warnIgnoredOnce(detail::kTransformationEstimation, detail::kTransformationEstimationRefused);
 }
 
 // What was set through a pcl::Registration pointer, which the refusing setters above do not see.
 template <typename PointSource, typename PointTarget>
 void PointToDistributionRegistration<PointSource, PointTarget>::warnIgnoredBaseSettings() const {
   if (!correspondence_rejectors_.empty())
-    warnIgnoredOnce(detail::kRejector,
-                    "correspondence rejectors are refused and not used: CFEAR weighs its "
-                    "correspondences itself (robust loss and similarity weights)");
+    warnIgnoredOnce(detail::kRejector, detail::kRejectorsRefused);
   if (correspondence_estimation_)
-    warnIgnoredOnce(detail::kCorrespondenceEstimation,
-                    "a correspondence estimation is refused and not used: the association "
-                    "is CFEAR's (nearest surface point within the radius schedule)");
+    warnIgnoredOnce(detail::kCorrespondenceEstimation, detail::kCorrespondenceEstimationRefused);
   if (transformation_estimation_)
-    warnIgnoredOnce(detail::kTransformationEstimation,
-                    "a transformation estimation is refused and not used: the solver is "
-                    "CFEAR's (Levenberg-Marquardt over point-to-distribution costs)");
+    warnIgnoredOnce(detail::kTransformationEstimation, detail::kTransformationEstimationRefused);
   if (ransac_iterations_ != 0 || inlier_threshold_ != 0.05)
     warnIgnoredOnce(detail::kRansac,
                     "the RANSAC settings are ignored: outliers are weighed down by the robust "
