@@ -223,6 +223,8 @@ int run(int argc, char** argv) {
     for (const auto& f : cfear::render::writeFigures(figures, stage))
       std::printf("cfear_odometry: wrote %s\n",
                   (output.destination() / std::filesystem::path(f).filename()).c_str());
+    const std::string no_drift = cfear::render::whyNoDriftFigure(figures);
+    if (!no_drift.empty()) std::printf("cfear_odometry: no drift.png: %s\n", no_drift.c_str());
   }
 #endif
   output.commit();

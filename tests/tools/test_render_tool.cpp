@@ -164,7 +164,15 @@ TEST(RenderTool, TrajectoriesItCannotDrawAreOneErrorLineAndOnePoseDrawsQuietly) 
       << short_told.out;
   EXPECT_NE(short_told.out.find(" m, shorter than the drift metric's first 100 m segment\n"),
             std::string::npos)
-      << short_told.out;
+      << short_told.out;  // cfear_odometry --render says the same when it draws the figures itself.
+  const fs::path rendered = dir.path / "res60r";
+  const auto odometry_told = cfear::test::runTool(
+      "cfear_odometry",
+      "--simulate urban --length-m 60 --quiet --render --out " + rendered.string(), true);
+  EXPECT_NE(odometry_told.out.find("cfear_odometry: no drift.png: the ground-truth path is "),
+            std::string::npos)
+      << odometry_told.out;
+  EXPECT_FALSE(fs::exists(rendered / "drift.png"));
 }
 
 }  // namespace
