@@ -40,6 +40,10 @@ std::string describe(const Eigen::Matrix4d& pose) {
 }
 
 void roundTrip(const Trajectory& first, TrajectoryFormat format) {
+  // A file without a pose line reads as no poses, which the writer refuses to write ("no
+  // poses: not written": an empty file is what an interrupted write leaves), so there is
+  // nothing to round-trip.
+  if (first.empty()) return;
   const std::string name = cfear::trajectoryFormatName(format);
   for (std::size_t i = 0; i < first.size(); ++i)
     if (!first[i].pose.allFinite())
