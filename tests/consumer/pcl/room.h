@@ -8,16 +8,8 @@
 
 #include <cmath>
 #include <random>
-#include <type_traits>
-#include <utility>
 
-namespace room_detail {
-template <typename PointT, typename = void>
-struct HasIntensity : std::false_type {};
-template <typename PointT>
-struct HasIntensity<PointT, std::void_t<decltype(std::declval<PointT&>().intensity)>>
-    : std::true_type {};
-}  // namespace room_detail
+#include "cfear/pcl/impl/point_fields.hpp"  // HasIntensity, installed with the PCL classes
 
 template <typename PointT = pcl::PointXYZ>
 typename pcl::PointCloud<PointT>::Ptr roomSeenFrom(double x_m, double y_m) {
@@ -29,7 +21,7 @@ typename pcl::PointCloud<PointT>::Ptr roomSeenFrom(double x_m, double y_m) {
     p.x = static_cast<float>(x + scatter(rng) - x_m);
     p.y = static_cast<float>(y + scatter(rng) - y_m);
     p.z = 0;
-    if constexpr (room_detail::HasIntensity<PointT>::value) p.intensity = 100;  // weighted
+    if constexpr (cfear::detail::HasIntensity<PointT>::value) p.intensity = 100;  // weighted
     cloud->push_back(p);
   };
   for (double s = -20; s <= 20; s += 0.1) add(s, -20), add(s, 20), add(-20, s), add(20, s);
