@@ -7,6 +7,7 @@
 #endif
 
 #include "cfear/error.h"
+#include "features/param_bounds.h"
 
 namespace cfear {
 
@@ -15,8 +16,7 @@ void validateAzimuthPeakParams(const AzimuthPeakParams& params) {
     throw Error("", "peaks per azimuth must be within [1, 4096]");
   if (!(params.z_min >= 0 && params.z_min <= 255))
     throw Error("", "peak z_min must be within [0, 255]");
-  if (!(params.min_separation_m >= 0 && params.min_separation_m <= 100))
-    throw Error("", "peak separation must be within [0, 100] m");
+  bounds::requireWithin(params.min_separation_m, bounds::kPeakSeparation, "peak separation");
   if (!(params.min_distance_m >= 0 && params.min_distance_m <= 1e4))
     throw Error("", "peak minimum distance must be within [0, 1e4] m");
 }

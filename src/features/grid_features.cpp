@@ -4,22 +4,16 @@
 #include <cmath>
 
 #include "cfear/error.h"
+#include "features/param_bounds.h"
 
 namespace cfear {
 
 void validateSurfaceFeatureParams(const SurfaceFeatureParams& p) {
-  // The configuration file's bounds (odometry/config_text.h); a NaN condition or eigenvalue
-  // bound would switch the feature tests off, a cell of 1e-300 m overflow the grid.
-  if (!(p.grid_resolution_m >= 0.05 && p.grid_resolution_m <= 100))
-    throw Error("", "grid_resolution_m must be within [0.05, 100] m");
-  if (!(p.min_points_per_cell >= 2 && p.min_points_per_cell <= 100000))
-    throw Error("", "min_points_per_cell must be within [2, 100000]");
-  if (!(p.intensity_offset >= 0 && p.intensity_offset <= 255))
-    throw Error("", "intensity_offset must be within [0, 255]");
-  if (!(p.max_condition >= 1 && p.max_condition <= 1e15))
-    throw Error("", "max_condition must be within [1, 1e15]");
-  if (!(p.min_eigen_product >= 0 && p.min_eigen_product <= 1e6))
-    throw Error("", "min_eigen_product must be within [0, 1e6]");
+  bounds::requireWithin(p.grid_resolution_m, bounds::kGridResolution, "grid_resolution_m");
+  bounds::requireWithin(p.min_points_per_cell, bounds::kMinPointsPerCell, "min_points_per_cell");
+  bounds::requireWithin(p.intensity_offset, bounds::kIntensityOffset, "intensity_offset");
+  bounds::requireWithin(p.max_condition, bounds::kMaxCondition, "max_condition");
+  bounds::requireWithin(p.min_eigen_product, bounds::kMinEigenProduct, "min_eigen_product");
 }
 
 void GridFeatureExtractor::extract(const RadarPoints& points, const SurfaceFeatureParams& params,

@@ -6,14 +6,14 @@
 #endif
 
 #include "cfear/error.h"
+#include "features/param_bounds.h"
 
 namespace cfear {
 
 void validateKStrongestParams(const KStrongestParams& params) {
-  if (!(params.k >= 1 && params.k <= 4096)) throw Error("", "k must be within [1, 4096]");
-  if (!(params.z_min >= 0 && params.z_min <= 255)) throw Error("", "z_min must be within [0, 255]");
-  if (!(params.min_distance_m >= 0 && params.min_distance_m <= 1000))
-    throw Error("", "min_distance_m must be within [0, 1000] m");
+  bounds::requireWithin(params.k, bounds::kK, "k");
+  bounds::requireWithin(params.z_min, bounds::kZmin, "z_min");
+  bounds::requireWithin(params.min_distance_m, bounds::kMinDistance, "min_distance_m");
 }
 
 namespace {

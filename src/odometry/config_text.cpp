@@ -8,6 +8,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/input_file.h"
+#include "features/param_bounds.h"
 #include "io/text_fields.h"
 
 namespace cfear {
@@ -108,18 +109,24 @@ const std::vector<Field>& fields() {
        {},
        {0, 0}},
       // KStrongestParams (docs/method.md, step 1)
-      count("k", CFEAR_MEMBER(filter.k), within(1, 4096)),
-      number("z_min", CFEAR_MEMBER(filter.z_min), within(0, 255)),
-      number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m), within(0, 1000)),
+      count("k", CFEAR_MEMBER(filter.k), within(bounds::kK.lo, bounds::kK.hi)),
+      number("z_min", CFEAR_MEMBER(filter.z_min), within(bounds::kZmin.lo, bounds::kZmin.hi)),
+      number("min_distance_m", CFEAR_MEMBER(filter.min_distance_m),
+             within(bounds::kMinDistance.lo, bounds::kMinDistance.hi)),
       // docs/method.md, step 2
       flag("motion_compensation", CFEAR_MEMBER(motion_compensation)),
       // SurfaceFeatureParams (docs/method.md, step 3)
-      number("grid_resolution_m", CFEAR_MEMBER(features.grid_resolution_m), within(0.05, 100)),
-      count("min_points_per_cell", CFEAR_MEMBER(features.min_points_per_cell), within(2, 100000)),
+      number("grid_resolution_m", CFEAR_MEMBER(features.grid_resolution_m),
+             within(bounds::kGridResolution.lo, bounds::kGridResolution.hi)),
+      count("min_points_per_cell", CFEAR_MEMBER(features.min_points_per_cell),
+            within(bounds::kMinPointsPerCell.lo, bounds::kMinPointsPerCell.hi)),
       flag("intensity_weighting", CFEAR_MEMBER(features.intensity_weighting)),
-      number("intensity_offset", CFEAR_MEMBER(features.intensity_offset), within(0, 255)),
-      number("max_condition", CFEAR_MEMBER(features.max_condition), within(1, 1e15)),
-      number("min_eigen_product", CFEAR_MEMBER(features.min_eigen_product), within(0, 1e6)),
+      number("intensity_offset", CFEAR_MEMBER(features.intensity_offset),
+             within(bounds::kIntensityOffset.lo, bounds::kIntensityOffset.hi)),
+      number("max_condition", CFEAR_MEMBER(features.max_condition),
+             within(bounds::kMaxCondition.lo, bounds::kMaxCondition.hi)),
+      number("min_eigen_product", CFEAR_MEMBER(features.min_eigen_product),
+             within(bounds::kMinEigenProduct.lo, bounds::kMinEigenProduct.hi)),
       // RegistrationParams (docs/method.md, step 4)
       {"cost",
        [](const OdometryConfig& c) { return costTypeName(c.registration.cost); },
@@ -162,7 +169,7 @@ const std::vector<Field>& fields() {
       count("slide_peaks_per_azimuth", CFEAR_MEMBER(slide_points.peaks_per_azimuth),
             within(0, 4096)),
       number("slide_peak_separation_m", CFEAR_MEMBER(slide_points.min_separation_m),
-             within(0, 100)),
+             within(bounds::kPeakSeparation.lo, bounds::kPeakSeparation.hi)),
       // docs/method.md, steps 5 and 6
       count("max_keyframes", CFEAR_MEMBER(max_keyframes), within(1, 1000)),
       number("keyframe_distance_m", CFEAR_MEMBER(keyframe_distance_m), within(0, 1000)),
