@@ -57,6 +57,8 @@ endif()
 include(GNUInstallDirs)
 # Which headers are installed (the API the docs describe), and a function that installs a list.
 include(cmake/installed_headers.cmake)
+# The layers as data (cfear_layer), for the include check of tests/layers.
+include(cmake/layers.cmake)
 function(cfear_install_headers root)
   foreach(header IN LISTS ARGN)
     get_filename_component(folder ${header} DIRECTORY)
@@ -79,8 +81,8 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/include/cfear/
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# The layers, each a library of its own: cfear::core (no PCL), cfear::vtk, cfear::pcl and
-# cfear::baselines.
+# The layers, each a library of its own: the core's (cfear::odometry, data, sim, eval, run; no
+# PCL), cfear::study, cfear::vtk, cfear::pcl and cfear::baselines.
 add_subdirectory(src)
 if(CFEAR_BUILD_PCL)
   add_subdirectory(pcl_ext)
@@ -109,6 +111,8 @@ endif()
 if(CFEAR_BUILD_FUZZERS)  # tools/fuzz.sh configures this build
   add_subdirectory(fuzz)
 endif()
+# What each layer may include, from the targets just defined (tests/layers checks it).
+cfear_write_layers(${PROJECT_BINARY_DIR}/layers.cmake)
 
 # Install and export as a CMake package: find_package(cfear [COMPONENTS core pcl baselines vtk])
 # -> cfear::core, cfear::pcl, cfear::baselines, cfear::vtk. Only names travel in the exported
@@ -119,7 +123,7 @@ cfear_install_headers(${PROJECT_SOURCE_DIR}/include ${CFEAR_CORE_HEADERS})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/cfear/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfear)
 install(EXPORT cfearTargets NAMESPACE cfear:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfear)
-set(CFEAR_COMPONENTS core study)
+set(CFEAR_COMPONENTS odometry data sim eval run core study)
 if(CFEAR_BUILD_RENDER)
   list(APPEND CFEAR_COMPONENTS vtk)
 endif()

@@ -3,9 +3,10 @@
 # installed header includes one that is not installed). The rest of include/ is internal to
 # the build (the solver's internals, the tools' and studies' plumbing).
 set(CFEAR_CORE_HEADERS
+  cfear/dataset_kind.h
   cfear/datasets/dataset_constants.h
   cfear/datasets/ground_truth.h
-  cfear/datasets/input_spec.h
+  cfear/run/input_spec.h
   cfear/datasets/scan_sequence.h
   cfear/error.h
   cfear/eval/drift_metric.h
@@ -60,7 +61,7 @@ set(CFEAR_PCL_HEADERS
   cfear/pcl/radar_cloud.h
   cfear/pcl/radar_k_strongest.h
   cfear/pcl/surface_cloud.h)
-# cfear::baselines: the matchers, not cfear_compare's engine (comparison.h, the tool's).
+# cfear::baselines: the matchers.
 set(CFEAR_BASELINES_HEADERS
   cfear/baselines/pcl_baseline_matcher.h)
 # cfear::vtk: the figures; the tick and scale rules (plot_scales.h), the match figure and the

@@ -1,7 +1,7 @@
 # The shortest programs that show a PCL user how to drop the classes in, and the odometry
 # through cfear::core alone.
 add_executable(example_odometry_core odometry_core.cpp)
-target_link_libraries(example_odometry_core PRIVATE cfear_core)
+target_link_libraries(example_odometry_core PRIVATE cfear::core)
 target_compile_options(example_odometry_core PRIVATE ${CFEAR_WARNINGS})
 if(NOT CFEAR_BUILD_PCL)
   return()

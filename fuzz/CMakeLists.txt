@@ -18,9 +18,11 @@ set(CFEAR_FUZZ_COMPILE_FLAGS -fno-omit-frame-pointer -fno-sanitize-recover=undef
 
 # Instrument the library under test from here, so the core's CMakeLists stays as it is. The link
 # options are PUBLIC: anything else linking the instrumented core gets the sanitizer runtimes.
-target_compile_options(cfear_core PRIVATE -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS}
+foreach(layer cfear_method cfear_data cfear_sim cfear_evaluation cfear_run)
+  target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS}
                                           ${CFEAR_FUZZ_COMPILE_FLAGS})
-target_link_options(cfear_core PUBLIC -fsanitize=${CFEAR_FUZZ_SANITIZERS})
+  target_link_options(${layer} PUBLIC -fsanitize=${CFEAR_FUZZ_SANITIZERS})
+endforeach()
 target_compile_options(cfear_studies PRIVATE -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS}
                                              ${CFEAR_FUZZ_COMPILE_FLAGS})
 

@@ -23,9 +23,11 @@ target_include_directories(cfear_pcl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cfear_pcl
-  PUBLIC cfear_core pcl_common pcl_io pcl_filters pcl_search pcl_kdtree pcl_registration
+  PUBLIC cfear_data pcl_common pcl_io pcl_filters pcl_search pcl_kdtree pcl_registration
          flann::flann_cpp)
 target_compile_options(cfear_pcl PRIVATE ${CFEAR_WARNINGS})
+cfear_no_undefined(cfear_pcl)
+cfear_layer(cfear_pcl pcl)
 install(TARGETS cfear_pcl EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -53,7 +53,7 @@ set(python_install_dir "${CFEAR_PYTHON_INSTALL_DIR}")
 if(NOT python_install_dir)
   set(python_install_dir "${CFEAR_PYTHON_DEFAULT_DIR}")
 endif()
-# The extension finds libcfear_core beside the other installed libraries, wherever the prefix
+# The extension finds the libcfear_* layers beside the other installed libraries, wherever the prefix
 # is copied to.
 file(RELATIVE_PATH module_to_lib "/${python_install_dir}/cfear" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(cfear_python PROPERTIES INSTALL_RPATH "$ORIGIN/${module_to_lib}")

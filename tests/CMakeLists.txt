@@ -79,3 +79,17 @@ add_test(NAME install_consumer
     "-DPYTHON=$<$<BOOL:${CFEAR_PYTHON}>:${Python3_EXECUTABLE}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+
+# The layers: no file includes a header of a layer its library does not link, the method
+# includes only the standard library and Eigen, and every folder belongs to a layer
+# (cmake/check_layers.cmake over the layers this build's targets define). The second test is the
+# check on a fixture whose feature header includes the evaluation: it must be named.
+add_test(NAME layer_includes
+  COMMAND ${CMAKE_COMMAND} -DLAYERS=${PROJECT_BINARY_DIR}/layers.cmake
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layer_includes_refuses_an_upward_include
+  COMMAND ${CMAKE_COMMAND} -DLAYERS=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward/layers.cmake
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layer_includes_refuses_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
+  "include/cfear/features/upward.h: includes \"cfear/eval/drift_metric.h\" \\(layer folder 'eval'\\), which cfear_method does not link")

@@ -12,11 +12,15 @@ function(cfear_tool name)
 endfunction()
 
 cfear_tool(cfear_convert cfear_pcl)
+target_sources(cfear_convert PRIVATE scans_to_pcd.cpp)
 cfear_tool(cfear_simulate)
 cfear_tool(cfear_realism)
 cfear_tool(cfear_eval)
 cfear_tool(cfear_odometry)
 cfear_tool(cfear_compare cfear_baselines)
+# cfear_compare's engine: CFEAR's presets against the PCL baselines, in lockstep.
+target_sources(cfear_compare PRIVATE comparison.cpp)
+target_compile_options(cfear_compare PRIVATE -Wno-array-bounds)  # as cfear_baselines: Eigen in PCL's templates
 cfear_tool(cfear_study cfear_studies)
 target_sources(cfear_study PRIVATE study_figures.cpp)
 cfear_tool(cfear_diagnose)

@@ -12,15 +12,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "cfear/baselines/comparison.h"
 #include "cfear/baselines/pcl_baseline_matcher.h"
-#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "cfear/io/staged_folder.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/odometry/odometry_config.h"
+#include "cfear/run/input_spec.h"
 #include "cli_args.h"
+#include "comparison.h"
 #include "progress.h"
 #ifdef CFEAR_WITH_RENDER
 #include "cfear/render/plots.h"

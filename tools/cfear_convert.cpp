@@ -4,13 +4,13 @@
 #include <csignal>
 #include <cstdio>
 
-#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
 #include "cfear/io/staged_folder.h"
 #include "cfear/odometry/config_text.h"
-#include "cfear/pcl/pcd_io.h"
+#include "cfear/run/input_spec.h"
 #include "cli_args.h"
 #include "progress.h"
+#include "scans_to_pcd.h"
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cfear/error.h"
+#include "cfear/io/config_file.h"
 #include "cfear/odometry/config_text.h"
 #include "cli_args.h"
 #include "drive_diagnosis.h"

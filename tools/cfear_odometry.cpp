@@ -10,15 +10,16 @@
 #include <functional>
 #include <iostream>
 
-#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
 #include "cfear/eval/statistics.h"
+#include "cfear/io/config_file.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/staged_folder.h"
 #include "cfear/io/surface_pcd_stream.h"
 #include "cfear/odometry/config_text.h"
-#include "cfear/odometry/lockstep.h"
-#include "cfear/odometry/run_results.h"
+#include "cfear/run/input_spec.h"
+#include "cfear/run/lockstep.h"
+#include "cfear/run/run_results.h"
 #include "cli_args.h"
 #include "progress.h"
 #ifdef CFEAR_WITH_RENDER

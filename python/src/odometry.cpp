@@ -10,6 +10,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "cfear/error.h"
+#include "cfear/io/config_file.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "features.h"

@@ -7,8 +7,8 @@
 
 #include "arrays.h"
 #include "bindings.h"
-#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
+#include "cfear/run/input_spec.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "cfear/sim/world.h"
 

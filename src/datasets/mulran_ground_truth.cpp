@@ -3,7 +3,8 @@
 
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
-#include "io/text_fields.h"
+#include "io/text_lines.h"
+#include "text_fields.h"
 
 namespace cfear {
 

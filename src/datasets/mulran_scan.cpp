@@ -10,7 +10,8 @@
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
 #include "datasets/sequence_detail.h"
-#include "io/text_fields.h"
+#include "io/text_lines.h"
+#include "text_fields.h"
 
 namespace cfear {
 

@@ -7,7 +7,7 @@
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
 #include "datasets/sequence_detail.h"
-#include "io/text_fields.h"
+#include "text_fields.h"
 
 namespace cfear {
 

@@ -8,7 +8,8 @@
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
 #include "datasets/sequence_detail.h"
-#include "io/text_fields.h"
+#include "io/text_lines.h"
+#include "text_fields.h"
 
 namespace cfear {
 

@@ -6,36 +6,17 @@
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
 #include "datasets/sequence_detail.h"
-#include "io/text_fields.h"
+#include "text_fields.h"
 
 namespace fs = std::filesystem;
 
 namespace cfear {
 
-DatasetKind datasetKindFromName(const std::string& name) {
-  if (name == "auto") return DatasetKind::kAuto;
-  if (name == "oxford") return DatasetKind::kOxford;
-  if (name == "boreas") return DatasetKind::kBoreas;
-  if (name == "mulran") return DatasetKind::kMulran;
-  if (name == "radiate") return DatasetKind::kRadiate;
-  throw Error("",
-              "unknown dataset '" + name + "' (expected auto, oxford, boreas, mulran or radiate)");
-}
-
-std::string datasetKindName(DatasetKind kind) {
-  switch (kind) {
-    case DatasetKind::kAuto:
-      return "auto";
-    case DatasetKind::kOxford:
-      return "oxford";
-    case DatasetKind::kBoreas:
-      return "boreas";
-    case DatasetKind::kMulran:
-      return "mulran";
-    case DatasetKind::kRadiate:
-      return "radiate";
-  }
-  return "auto";
+std::string sequenceName(const std::string& folder) {
+  fs::path p = fs::absolute(fs::path(folder)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "a/b/" and "a/b/." normalise to "a/b/"
+  const std::string name = p.filename().string();
+  return name.empty() ? "sequence" : name;
 }
 
 namespace detail {

@@ -9,7 +9,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/input_file.h"
-#include "cfear/odometry/run_results.h"
+#include "cfear/io/run_files.h"
 
 namespace fs = std::filesystem;
 

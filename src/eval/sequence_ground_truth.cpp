@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "cfear/datasets/input_spec.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
 

@@ -6,7 +6,8 @@
 #include <map>
 
 #include "cfear/error.h"
-#include "io/text_fields.h"
+#include "io/text_lines.h"
+#include "text_fields.h"
 
 namespace cfear {
 

@@ -9,8 +9,10 @@ add_library(cfear_vtk x_display.cpp vtk_png.cpp plot_scales.cpp plots.cpp keyfra
 add_library(cfear::vtk ALIAS cfear_vtk)
 set_target_properties(cfear_vtk PROPERTIES EXPORT_NAME vtk POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(cfear_vtk PUBLIC cfear_core PRIVATE ${VTK_LIBRARIES} X11::X11)
+target_link_libraries(cfear_vtk PUBLIC cfear_evaluation PRIVATE ${VTK_LIBRARIES} X11::X11)
 target_compile_options(cfear_vtk PRIVATE ${CFEAR_WARNINGS})
+cfear_no_undefined(cfear_vtk)
+cfear_layer(cfear_vtk render)
 vtk_module_autoinit(TARGETS cfear_vtk MODULES ${VTK_LIBRARIES})
 install(TARGETS cfear_vtk EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -17,6 +17,8 @@ set_target_properties(cfear_studies PROPERTIES EXPORT_NAME study POSITION_INDEPE
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(cfear_studies PUBLIC cfear_core PRIVATE yaml-cpp)
 target_compile_options(cfear_studies PRIVATE ${CFEAR_WARNINGS})
+cfear_no_undefined(cfear_studies)
+cfear_layer(cfear_studies study)
 install(TARGETS cfear_studies EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

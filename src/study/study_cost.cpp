@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "cfear/eval/statistics.h"
-#include "cfear/odometry/lockstep.h"
+#include "cfear/run/lockstep.h"
 
 namespace cfear::study {
 

@@ -15,8 +15,8 @@
 #include "cfear/io/atomic_file.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/staged_folder.h"
-#include "cfear/odometry/lockstep.h"
-#include "cfear/odometry/run_results.h"
+#include "cfear/run/lockstep.h"
+#include "cfear/run/run_results.h"
 
 namespace fs = std::filesystem;
 

@@ -74,7 +74,7 @@ if(EXISTS "${prefix}/bin/cfear_eval")
   step("${prefix}/bin/cfear_eval" --version)
 endif()
 # The installed Python package (CFEAR_PYTHON) imports from the moved prefix, its extension
-# finding libcfear_core there, and runs the odometry.
+# finding the libcfear_* layers there, and runs the odometry.
 if(PYTHON)
   file(GLOB python_dirs "${prefix}/lib*/python3*/*-packages")
   if(NOT python_dirs)

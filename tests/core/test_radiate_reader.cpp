@@ -12,6 +12,7 @@
 #include "cfear/datasets/scan_files.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
+#include "cfear/io/config_file.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "cfear/timestamp.h"

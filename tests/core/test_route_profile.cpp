@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "cfear/datasets/ground_truth.h"
-#include "cfear/datasets/input_spec.h"
 #include "cfear/error.h"
+#include "cfear/run/input_spec.h"
 #include "cfear/sim/route_profile.h"
 #include "cfear/sim/simulated_sequence.h"
 #include "test_data.h"

@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "cfear/datasets/ground_truth.h"
-#include "cfear/odometry/run_results.h"
+#include "cfear/run/run_results.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "cfear/error.h"
+#include "cfear/io/config_file.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/radar_odometry.h"
 #include "test_data.h"

@@ -14,8 +14,8 @@
 #include "cfear/error.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
-#include "cfear/odometry/lockstep.h"
 #include "cfear/odometry/radar_odometry.h"
+#include "cfear/run/lockstep.h"
 #include "cfear/sim/simulated_sequence.h"
 
 namespace {

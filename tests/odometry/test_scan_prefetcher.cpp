@@ -12,7 +12,7 @@
 
 #include "cfear/datasets/scan_prefetcher.h"
 #include "cfear/error.h"
-#include "cfear/odometry/lockstep.h"
+#include "cfear/run/lockstep.h"
 #include "cfear/sim/simulated_sequence.h"
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "cfear/eval/sequence_ground_truth.h"
 #include "cfear/io/trajectory_io.h"
-#include "cfear/odometry/run_results.h"
+#include "cfear/run/run_results.h"
 #include "test_data.h"
 
 namespace fs = std::filesystem;

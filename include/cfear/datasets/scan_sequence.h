@@ -12,18 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "cfear/dataset_kind.h"
 #include "cfear/polar_scan.h"
 #include "cfear/pose.h"
 
 namespace cfear {
 
-enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate };
-
-DatasetKind datasetKindFromName(
-    const std::string& name);  // "auto", "oxford", "boreas", "mulran", "radiate"
-std::string datasetKindName(DatasetKind kind);
 // Throws cfear::Error naming the folder if it matches no known layout.
 DatasetKind detectDatasetKind(const std::string& folder);
+// The name a sequence folder is known by: its last meaningful component ("a/b/", "a/b/." and
+// "a/b" give "b"; "sequence" if there is none).
+std::string sequenceName(const std::string& folder);
 
 struct ScanEntry {
   std::string path;                // the scan file

@@ -1,12 +1,11 @@
 #pragma once
-// The odometry configuration as text, "key = value" lines with one key per parameter, and
-// how a run's configuration is put together: the preset for the dataset, then a file of such
-// lines, then single overrides ("key=value,key=value", the tools' --set), each layer changing
-// only the keys it names. config.txt, which every run writes, reads back to the same values.
+// The odometry configuration as text, "key = value" lines with one key per parameter, each
+// with its range. config.txt, which every run writes, reads back to the same values. (A run's
+// configuration put together from a preset, a file and overrides: cfear/io/config_file.h.)
 #include <string>
 #include <vector>
 
-#include "cfear/datasets/scan_sequence.h"
+#include "cfear/dataset_kind.h"
 #include "cfear/odometry/odometry_config.h"
 
 namespace cfear {
@@ -28,16 +27,5 @@ std::vector<std::string> setConfigValue(OdometryConfig& config, const std::strin
 void validateConfig(const OdometryConfig& config);
 // Every key, in the order configToText writes them.
 std::vector<std::string> configKeys();
-
-struct ConfigSources {
-  std::string preset = "cfear-ctf-s10";
-  DatasetKind dataset = DatasetKind::kOxford;
-  std::string config_file;  // "key = value" lines; empty: none
-  std::string overrides;    // "key=value[,key=value]"; empty: none
-};
-// preset -> file -> overrides, then validateConfig. Throws cfear::Error naming the file (and
-// line) or the override.
-OdometryConfig layeredConfig(const ConfigSources& sources,
-                             std::vector<std::string>* notices = nullptr);
 
 }  // namespace cfear

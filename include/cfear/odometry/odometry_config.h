@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "cfear/datasets/scan_sequence.h"
+#include "cfear/dataset_kind.h"
 #include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/surface_feature.h"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "cfear/datasets/input_spec.h"
+#include "cfear/run/input_spec.h"
 #include "cfear/study/study_file.h"
 
 namespace cfear::study {

@@ -1,4 +1,4 @@
-#include "cfear/odometry/lockstep.h"
+#include "cfear/run/lockstep.h"
 
 #include <chrono>
 

@@ -1,4 +1,4 @@
-#include "cfear/odometry/run_results.h"
+#include "cfear/run/run_results.h"
 
 #include <cstdio>
 #include <ostream>

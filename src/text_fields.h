@@ -16,10 +16,6 @@ bool parseFiniteDouble(const std::string& token, double& value);
 bool parseTimestamp_us(const std::string& token, std::int64_t& value);
 bool parseTimestamp_ns(const std::string& token, std::int64_t& value);
 
-// Reads a whole text file into lines (trailing '\r' removed); throws cfear::Error if the
-// file cannot be opened.
-std::vector<std::string> readLines(const std::string& path, const std::string& what);
-
 // Throws cfear::Error("<path>:<line>", ...) with a uniform message.
 [[noreturn]] void failAt(const std::string& path, std::size_t line_index, const std::string& what);
 

@@ -1,7 +1,7 @@
 #pragma once
 // cfear_compare's engine: CFEAR's presets and the registrations a PCL user would try instead,
 // each in one odometry pipeline that differs only in its ScanMatcher, run in lockstep over the
-// same scans (cfear/odometry/lockstep.h). Each PCL method first gets a small parameter sweep
+// same scans (cfear/run/lockstep.h). Each PCL method first gets a small parameter sweep
 // on the input's first scans and keeps its best setting (lowest translation error, ties to
 // fewer fallbacks); then the winners run the whole input beside CFEAR's presets.
 #include <cstddef>

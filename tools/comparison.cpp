@@ -1,4 +1,4 @@
-#include "cfear/baselines/comparison.h"
+#include "comparison.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,8 +9,8 @@
 #include "cfear/baselines/pcl_baseline_matcher.h"
 #include "cfear/eval/statistics.h"
 #include "cfear/io/atomic_file.h"
-#include "cfear/odometry/lockstep.h"
 #include "cfear/odometry/odometry_config.h"
+#include "cfear/run/lockstep.h"
 
 namespace cfear {
 

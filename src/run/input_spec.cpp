@@ -1,4 +1,4 @@
-#include "cfear/datasets/input_spec.h"
+#include "cfear/run/input_spec.h"
 
 #include <algorithm>
 #include <cctype>
@@ -103,13 +103,6 @@ InputSpec parseInputSpec(const std::string& text, std::uint32_t seed) {
     return simulatedInput(sim);
   }
   return folderInput(text);
-}
-
-std::string sequenceName(const std::string& folder) {
-  fs::path p = fs::absolute(fs::path(folder)).lexically_normal();
-  if (p.filename().empty()) p = p.parent_path();  // "a/b/" and "a/b/." normalise to "a/b/"
-  const std::string name = p.filename().string();
-  return name.empty() ? "sequence" : name;
 }
 
 std::string inputLabel(const InputSpec& spec) {

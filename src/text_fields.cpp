@@ -1,12 +1,10 @@
-#include "io/text_fields.h"
+#include "text_fields.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 
 #include "cfear/error.h"
-#include "cfear/io/input_file.h"
 #include "cfear/timestamp.h"
 
 namespace cfear::detail {
@@ -62,18 +60,6 @@ bool parseFiniteDouble(const std::string& token, double& value) {
   if (end != token.c_str() + token.size() || !std::isfinite(v)) return false;
   value = v;
   return true;
-}
-
-std::vector<std::string> readLines(const std::string& path, const std::string& what) {
-  std::ifstream in = openInputFile(path, what);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  if (in.bad()) throw Error(path, "read error in " + what);
-  return lines;
 }
 
 void failAt(const std::string& path, std::size_t line_index, const std::string& what) {

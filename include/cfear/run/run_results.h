@@ -13,21 +13,11 @@
 
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/eval/drift_metric.h"
+#include "cfear/io/run_files.h"
 #include "cfear/odometry/odometry_config.h"
 #include "cfear/pose.h"
 
 namespace cfear {
-
-// The fixed file names of a results folder (the Boreas file is named after the sequence), shared
-// by the writer and by the evaluation, which reads results folders back.
-namespace run_files {
-inline constexpr const char* kTrajectoryKitti = "trajectory_kitti.txt";
-inline constexpr const char* kTrajectoryTum = "trajectory.tum";
-inline constexpr const char* kGroundTruthKitti = "ground_truth_kitti.txt";
-inline constexpr const char* kConfig = "config.txt";
-inline constexpr const char* kStatus = "status.txt";
-inline constexpr const char* kDrift = "drift.txt";
-}  // namespace run_files
 
 struct RunResults {
   std::string name;                          // names <name>.txt

@@ -50,8 +50,6 @@ std::string inputLabel(const InputSpec& spec);
 //   <sequence>/applanix/radar_poses.csv -> <sequence>
 // Oxford's gt/radar_odometry.csv keeps its stem, as before (name it with @NAME).
 std::string routeName(const std::string& route_file);
-// The last meaningful component of a folder path ("a/b/", "a/b/." and "a/b" give "b").
-std::string sequenceName(const std::string& folder);
 
 struct OpenedInput {
   std::string label;        // inputLabel
