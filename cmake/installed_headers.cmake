@@ -3,6 +3,7 @@
 # installed header includes one that is not installed). The rest of include/ is internal to
 # the build (the solver's internals, the tools' and studies' plumbing).
 set(CFEAR_CORE_HEADERS
+  cfear/angles.h
   cfear/dataset_kind.h
   cfear/datasets/dataset_constants.h
   cfear/datasets/ground_truth.h

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/angles.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
 
 int main(int argc, char** argv) {
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   const bool converged = reg.hasConverged();  // if not, reg.getStopReason() says why
   const Eigen::Matrix4f motion = reg.getFinalTransformation();  // scan in previous_scan's frame
 
-  const double yaw_deg = std::atan2(motion(1, 0), motion(0, 0)) * 180.0 / M_PI;
+  const double yaw_deg = std::atan2(motion(1, 0), motion(0, 0)) * 180.0 / cfear::kPi;
   std::printf("%s: x %.3f m, y %.3f m, yaw %.3f deg\n",
               cfear::stopReasonName(reg.getStopReason()).c_str(), motion(0, 3), motion(1, 3),
               yaw_deg);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/k_strongest.h"
@@ -48,7 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (regular) {
       scan.azimuth_time_us.push_back(static_cast<std::int64_t>(
           static_cast<std::uint64_t>(t0) + static_cast<std::uint64_t>(period) * a));
-      scan.azimuth_rad.push_back(std::fmod(phase + 2 * M_PI * a / scan.num_azimuths, 2 * M_PI));
+      scan.azimuth_rad.push_back(
+          std::fmod(phase + cfear::kTwoPi * a / scan.num_azimuths, cfear::kTwoPi));
     } else {
       scan.azimuth_time_us.push_back(in.take<std::int64_t>());
       scan.azimuth_rad.push_back(in.take<double>());

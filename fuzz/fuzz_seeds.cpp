@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/dataset_constants.h"
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/error.h"
@@ -83,7 +84,8 @@ cfear::PolarScan syntheticScan(int azimuths, int bins) {
   scan.range_resolution_m = 0.0438;
   for (int a = 0; a < azimuths; ++a) {
     scan.azimuth_time_us.push_back(1547131046353776 + 625 * a);
-    scan.azimuth_rad.push_back(2 * M_PI * (a * cfear::kNavtechEncoderCountsPerTurn / azimuths) /
+    scan.azimuth_rad.push_back(cfear::kTwoPi *
+                               (a * cfear::kNavtechEncoderCountsPerTurn / azimuths) /
                                cfear::kNavtechEncoderCountsPerTurn);
     scan.valid.push_back(a % 7 != 3);
     for (int b = 0; b < bins; ++b) scan.intensity.push_back(static_cast<std::uint8_t>(a * 31 + b));

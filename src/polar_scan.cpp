@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
 
@@ -41,21 +42,21 @@ namespace {
 void validateAzimuthAngles(const PolarScan& scan, const std::string& source) {
   const std::vector<double>& angle = scan.azimuth_rad;
   const std::size_t rows = angle.size();
-  const double nominal = 2 * M_PI / static_cast<double>(rows);
+  const double nominal = kTwoPi / static_cast<double>(rows);
   // Three passes, so that each mistake is named as what it is: the range (degrees), the
   // order (shuffled rows), then the spacing and the coverage.
   for (std::size_t a = 0; a < rows; ++a)
-    if (!(angle[a] >= 0 && angle[a] <= 2 * M_PI + 1e-9))
+    if (!(angle[a] >= 0 && angle[a] <= kTwoPi + 1e-9))
       throw Error(source, "azimuth " + std::to_string(a) + " has angle " +
                               std::to_string(angle[a]) +
                               " rad, outside [0, 2pi] (degrees given for radians?)");
   const auto step = [&](std::size_t a) {
     const double d = angle[a] - angle[a - 1];
-    return d < -M_PI ? d + 2 * M_PI : d;  // the wrap past 2pi
+    return d < -kPi ? d + kTwoPi : d;  // the wrap past 2pi
   };
   int wraps = 0;
   for (std::size_t a = 1; a < rows; ++a) {
-    wraps += angle[a] - angle[a - 1] < -M_PI;
+    wraps += angle[a] - angle[a - 1] < -kPi;
     if (!(step(a) > 0) || wraps > 1)
       throw Error(source, "azimuth angles do not increase at row " + std::to_string(a) + " (" +
                               std::to_string(angle[a - 1]) + " then " + std::to_string(angle[a]) +
@@ -69,10 +70,10 @@ void validateAzimuthAngles(const PolarScan& scan, const std::string& source) {
                               std::to_string(rows));
     span += step(a);
   }
-  if (span > 2 * M_PI + 1e-9)
+  if (span > kTwoPi + 1e-9)
     throw Error(source, "the azimuth angles go round more than once (" + std::to_string(span) +
                             " rad): rows of two sweeps?");
-  if (span + nominal < 2 * M_PI - 8 * nominal - 1e-9)
+  if (span + nominal < kTwoPi - 8 * nominal - 1e-9)
     throw Error(source, "the azimuth angles cover " + std::to_string(span + nominal) +
                             " rad, not the whole sweep of 2pi");
 }

@@ -93,3 +93,11 @@ add_test(NAME layer_includes_refuses_an_upward_include
     -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(layer_includes_refuses_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
   "include/cfear/features/upward.h: includes \"cfear/eval/drift_metric.h\" \\(layer folder 'eval'\\), which cfear_method does not link")
+# docs/layers.dot (the drawing of docs/design.md) is what the targets give now.
+find_program(CFEAR_DOT dot)
+if(CFEAR_DOT)
+  add_test(NAME layers_drawing_current COMMAND ${PROJECT_SOURCE_DIR}/tools/draw_layers.sh --check)
+  set_tests_properties(layers_drawing_current PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "cfear: Graphviz's dot not found, so no layers_drawing_current test (apt-get install graphviz)")
+endif()

@@ -23,6 +23,7 @@
 #include "comparison.h"
 #include "progress.h"
 #ifdef CFEAR_WITH_RENDER
+#include "cfear/io/run_files.h"
 #include "cfear/render/plots.h"
 #include "cfear/render/x_display.h"
 #endif
@@ -142,7 +143,7 @@ std::string compareInput(const cfear::OpenedInput& in, std::size_t n,
                            cfear::TrajectoryFormat::kKitti);
   const cfear::Trajectory& gt = *in.sequence->groundTruth();
   const cfear::Trajectory gt_used(gt.begin(), gt.begin() + static_cast<std::ptrdiff_t>(n));
-  cfear::writeTrajectory((folder / "ground_truth_kitti.txt").string(), gt_used,
+  cfear::writeTrajectory((folder / cfear::run_files::kGroundTruthKitti).string(), gt_used,
                          cfear::TrajectoryFormat::kKitti);
   cfear::writeComparisonCsv((folder / "results.csv").string(), c.rows, c.reference_ms);
   cfear::writeComparisonCsv((folder / "sweep.csv").string(), c.sweep_rows, 0);

@@ -10,6 +10,7 @@
 #include "cfear/eval/evaluation_input.h"
 #include "cfear/features/grid_features.h"
 #include "cfear/features/k_strongest.h"
+#include "cfear/io/run_files.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/pcd_io.h"
@@ -36,13 +37,13 @@ int run(int argc, char** argv) {
   if (args.positional().size() != 1)
     throw cfear::Error("", "expected one results folder (see --help)");
   const fs::path results(args.positional()[0]);
-  const fs::path trajectory = results / "trajectory_kitti.txt";
+  const fs::path trajectory = results / cfear::run_files::kTrajectoryKitti;
   if (!fs::exists(trajectory))
     throw cfear::Error(trajectory.string(), "not found (is this a cfear_odometry results folder?)");
   cfear::render::FigureInputs in;
   in.estimate = cfear::readTrajectory(trajectory.string(), cfear::TrajectoryFormat::kKitti);
   cfear::checkEvaluatedPoses(in.estimate, trajectory.string());  // before any output
-  const fs::path gt = results / "ground_truth_kitti.txt";
+  const fs::path gt = results / cfear::run_files::kGroundTruthKitti;
   if (fs::exists(gt)) {
     in.ground_truth = cfear::readTrajectory(gt.string(), cfear::TrajectoryFormat::kKitti);
     cfear::checkEvaluatedPoses(*in.ground_truth, gt.string());

@@ -1,5 +1,6 @@
 #include "scans_to_pcd.h"
 
+#include "cfear/io/run_files.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/pcl/polar_cloud.h"
 #include "cfear/pcl/radar_k_strongest.h"
@@ -35,8 +36,8 @@ std::size_t writeScansAsPcd(const ScanSequence& sequence, std::size_t scans,
   if (sequence.groundTruth()) {
     const Trajectory gt(sequence.groundTruth()->begin(),
                         sequence.groundTruth()->begin() + static_cast<std::ptrdiff_t>(scans));
-    writeTrajectory((folder / "ground_truth.tum").string(), gt, TrajectoryFormat::kTum);
-    writeTrajectory((folder / "ground_truth_kitti.txt").string(), gt, TrajectoryFormat::kKitti);
+    writeTrajectory((folder / run_files::kGroundTruthTum).string(), gt, TrajectoryFormat::kTum);
+    writeTrajectory((folder / run_files::kGroundTruthKitti).string(), gt, TrajectoryFormat::kKitti);
   }
   return points;
 }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
 #include "io/text_lines.h"
@@ -55,7 +56,7 @@ Trajectory mulranPlanarTrajectory(const std::vector<MulranPoseRow>& rows,
     const MulranPoseRow& a = hi == rows.begin() ? *hi : *(hi - 1);
     const double s = b.t_ns == a.t_ns ? 0.0 : static_cast<double>(t - a.t_ns) / (b.t_ns - a.t_ns);
     const Se2 pa = Se2::fromMatrix(a.pose), pb = Se2::fromMatrix(b.pose);
-    const double dyaw = std::remainder(pb.yaw_rad - pa.yaw_rad, 2 * M_PI);
+    const double dyaw = std::remainder(pb.yaw_rad - pa.yaw_rad, kTwoPi);
     poses.push_back({t / 1000, Se2{pa.x_m + s * (pb.x_m - pa.x_m), pa.y_m + s * (pb.y_m - pa.y_m),
                                    pa.yaw_rad + s * dyaw}
                                    .matrix()});

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/dataset_constants.h"
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/datasets/scan_files.h"
@@ -57,7 +58,7 @@ PolarScan decodeMulranPolarPng(const std::string& path, double resolution_overri
   scan.name = stem;
   scan.azimuth_time_us = mulranAzimuthTimes_us(last_azimuth_ns);
   for (int a = 0; a < scan.num_azimuths; ++a)
-    scan.azimuth_rad.push_back(2.0 * M_PI * (a + 1) / scan.num_azimuths);
+    scan.azimuth_rad.push_back(kTwoPi * (a + 1) / scan.num_azimuths);
   applyMulranSensor(scan, resolution_override_m);
   validatePolarScan(scan, path);
   return scan;
@@ -101,7 +102,7 @@ PolarScan readMulranRayCsv(const std::string& path, double resolution_override_m
     if (static_cast<int>(bins.size()) != kMulranBins)
       detail::failAt(path, i, "expected 3360 intensities, found " + std::to_string(bins.size()));
     scan.intensity.insert(scan.intensity.end(), bins.begin(), bins.end());
-    scan.azimuth_rad.push_back(2.0 * M_PI * (encoder % kNavtechEncoderCountsPerTurn) /
+    scan.azimuth_rad.push_back(kTwoPi * (encoder % kNavtechEncoderCountsPerTurn) /
                                kNavtechEncoderCountsPerTurn);
     scan.azimuth_time_us.push_back(t_ns / 1000);
     ++scan.num_azimuths;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "datasets/png_file.h"
@@ -65,7 +66,7 @@ PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allo
     if (encoder >= kNavtechEncoderCountsPerTurn)
       throw Error(path, "row " + std::to_string(a) + " has encoder count " +
                             std::to_string(encoder) + " (must be below 5600)");
-    scan.azimuth_rad[a] = 2.0 * M_PI * encoder / kNavtechEncoderCountsPerTurn;
+    scan.azimuth_rad[a] = kTwoPi * encoder / kNavtechEncoderCountsPerTurn;
     scan.valid[a] = flag_is_valid ? (px[10] == 255) : 1;
     std::memcpy(scan.row(a), px + kNavtechMetadataColumns, bins);
   }
@@ -85,7 +86,7 @@ void encodeNavtechPng(const PolarScan& scan, const std::string& path) {
   for (int a = 0; a < scan.num_azimuths; ++a) {
     std::uint8_t* px = image.ptr<std::uint8_t>(a);
     writeInt64LE(px, scan.azimuth_time_us[a]);
-    double turns = scan.azimuth_rad[a] / (2.0 * M_PI);
+    double turns = scan.azimuth_rad[a] / kTwoPi;
     turns -= std::floor(turns);
     const int encoder = static_cast<int>(std::lround(turns * kNavtechEncoderCountsPerTurn)) %
                         kNavtechEncoderCountsPerTurn;

@@ -3,6 +3,7 @@
 // not radar-odometry ground truth (in the sample sequence they do not even overlap the scans).
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/dataset_constants.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
@@ -128,7 +129,7 @@ PolarScan decodeRadiatePolarPng(const std::string& path, std::int64_t frame_time
   // 400, at most 0.23 counter-clockwise), and its README puts "index 0" at "0 degrees". This is
   // Oxford's radar frame (x forward, y right): positive yaw turns right.
   for (int a = 0; a < scan.num_azimuths; ++a)
-    scan.azimuth_rad.push_back(2.0 * M_PI * (a + 0.5) / scan.num_azimuths);
+    scan.azimuth_rad.push_back(kTwoPi * (a + 0.5) / scan.num_azimuths);
   scan.azimuth_time_us = radiateAzimuthTimes_us(frame_time_ns);
   scan.valid.assign(scan.num_azimuths, 1);
   scan.range_resolution_m =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/eval/evaluation_input.h"
 #include "eval/relative_poses.h"
@@ -53,7 +54,7 @@ DriftResult kittiDrift(const Trajectory& ground_truth, const Trajectory& estimat
   }
   if (!result.segments.empty()) {
     result.translation_percent = 100.0 * t_sum / result.segments.size();
-    result.rotation_deg_per_100m = 100.0 * (180.0 / M_PI) * r_sum / result.segments.size();
+    result.rotation_deg_per_100m = 100.0 * (180.0 / kPi) * r_sum / result.segments.size();
   }
   return result;
 }
@@ -78,7 +79,7 @@ DriftSummary overallDrift(const std::vector<DriftResult>& sequences, DriftPoolin
     r /= static_cast<double>(with_segments);
   } else {
     t *= 100.0 / summary.segments;
-    r *= 100.0 * 180.0 / M_PI / summary.segments;
+    r *= 100.0 * 180.0 / kPi / summary.segments;  // per 100 m, in degrees
   }
   summary.translation_percent = t;
   summary.rotation_deg_per_100m = r;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/eval/drift_metric.h"
 #include "cfear/eval/trajectory_errors.h"
 
@@ -16,7 +17,7 @@ std::vector<char> grossPairs(const Trajectory& est, const Trajectory& gt) {
                               (rigidInverse(est[i - 1].pose) * est[i].pose);
     const Se2 p = Se2::fromMatrix(e);
     gross[i] = std::hypot(p.x_m, p.y_m) > kGrossPairError_m ||
-               std::abs(p.yaw_rad) * 180 / M_PI > kGrossPairError_deg;
+               degreesFromRadians(std::abs(p.yaw_rad)) > kGrossPairError_deg;
   }
   return gross;
 }

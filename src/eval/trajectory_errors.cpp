@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/eval/evaluation_input.h"
 #include "eval/relative_poses.h"
@@ -32,7 +33,7 @@ TrajectoryErrors trajectoryErrors(const Trajectory& ground_truth, const Trajecto
   for (std::size_t i = 1; i < gt.size(); ++i) {
     const Eigen::Matrix4d E =
         (gt[i - 1].inverse() * gt[i]).inverse() * (est[i - 1].inverse() * est[i]);
-    const double t = E.topRightCorner<3, 1>().norm(), r = rotationAngle(E) * 180.0 / M_PI;
+    const double t = E.topRightCorner<3, 1>().norm(), r = degreesFromRadians(rotationAngle(E));
     t1 += t, t2 += t * t, r1 += r, r2 += r * r;
   }
   e.rpe_mean_m = t1 / n;

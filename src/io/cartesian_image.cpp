@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/io/atomic_file.h"
@@ -27,10 +28,10 @@ void writeCartesianImage(const PolarScan& scan, const std::string& path,
           static_cast<int>(std::floor((r - scan.range_offset_m) / scan.range_resolution_m));
       if (bin < 0 || bin >= scan.num_bins) continue;
       double theta = std::atan2(y, x);
-      if (theta < 0) theta += 2 * M_PI;
-      const int a = static_cast<int>(std::lround(
-                        theta / (2 * M_PI) * scan.num_azimuths - 0.5 + scan.num_azimuths -
-                        scan.azimuth_rad[0] / (2 * M_PI) * scan.num_azimuths)) %
+      if (theta < 0) theta += kTwoPi;
+      const int a = static_cast<int>(
+                        std::lround(theta / kTwoPi * scan.num_azimuths - 0.5 + scan.num_azimuths -
+                                    scan.azimuth_rad[0] / kTwoPi * scan.num_azimuths)) %
                     scan.num_azimuths;
       gray.at<std::uint8_t>(py, px) = scan.row(a)[bin];
     }

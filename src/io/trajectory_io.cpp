@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/enum_names.h"
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "cfear/io/input_file.h"
@@ -15,23 +16,20 @@
 
 namespace cfear {
 
+namespace {
+constexpr EnumNames<TrajectoryFormat, 3> kFormatNames{{{TrajectoryFormat::kKitti, "kitti"},
+                                                       {TrajectoryFormat::kTum, "tum"},
+                                                       {TrajectoryFormat::kBoreas, "boreas"}}};
+}  // namespace
+
 TrajectoryFormat trajectoryFormatFromName(const std::string& name) {
-  if (name == "kitti") return TrajectoryFormat::kKitti;
-  if (name == "tum") return TrajectoryFormat::kTum;
-  if (name == "boreas") return TrajectoryFormat::kBoreas;
-  throw Error("", "unknown trajectory format '" + name + "' (expected kitti, tum or boreas)");
+  if (const auto format = valueNamed(name, kFormatNames)) return *format;
+  throw Error("",
+              "unknown trajectory format '" + name + "' (expected " + nameList(kFormatNames) + ")");
 }
 
 std::string trajectoryFormatName(TrajectoryFormat format) {
-  switch (format) {
-    case TrajectoryFormat::kKitti:
-      return "kitti";
-    case TrajectoryFormat::kTum:
-      return "tum";
-    case TrajectoryFormat::kBoreas:
-      return "boreas";
-  }
-  return "kitti";
+  return nameOf(format, kFormatNames, "kitti");
 }
 
 std::string trajectoryFileSuffix(TrajectoryFormat format) {

@@ -4,7 +4,7 @@
 
 namespace cfear {
 
-void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
+void CfearMatcher::storeKeyframe(const MatcherScan& scan, const Se2& pose) {
   // A keyframe keeps its points for the slide while the scene is weak or may soon be: the
   // first one (a drive may start in a degenerate scene), and every one within
   // kWeakMemory matches of a weak scan. Elsewhere (a city, the real Oxford scans) no scan is
@@ -36,7 +36,7 @@ void CfearMatcher::addKeyframe(const MatcherScan& scan, const Se2& pose) {
   }
 }
 
-void CfearMatcher::removeOldestKeyframe() {
+void CfearMatcher::dropOldestKeyframe() {
   if (keyframes_.empty()) return;
   spare_ = std::move(keyframes_.front());
   keyframes_.pop_front();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/registration/correspondence_weight.h"
 
 namespace cfear {
@@ -77,7 +78,7 @@ void associate(const std::vector<SurfaceFeature>& source,
     if (recall) lists[k] = keyframes[k].index->neighbourLists();
   }
   const float radius = static_cast<float>(radius_m);
-  const double cos_gate = std::cos(params.normal_gate_deg * M_PI / 180.0);
+  const double cos_gate = std::cos(radiansFromDegrees(params.normal_gate_deg));
   const Eigen::Matrix2d R = Se2{0, 0, x(2)}.rotation();
   for (std::size_t i = 0; i < source.size(); ++i) {
     const Eigen::Vector2d mu_w = R * source[i].mean + x.head<2>();

@@ -1,69 +1,43 @@
 #include "cfear/registration/registration_params.h"
 
+#include "cfear/enum_names.h"
 #include "cfear/error.h"
 
 namespace cfear {
 
-std::string costTypeName(CostType c) {
-  switch (c) {
-    case CostType::kP2P:
-      return "p2p";
-    case CostType::kP2L:
-      return "p2l";
-    case CostType::kP2D:
-      return "p2d";
-  }
-  return "p2d";
-}
+namespace {
 
-std::string lossTypeName(LossType l) {
-  switch (l) {
-    case LossType::kNone:
-      return "none";
-    case LossType::kHuber:
-      return "huber";
-    case LossType::kCauchy:
-      return "cauchy";
-  }
-  return "none";
-}
+constexpr EnumNames<CostType, 3> kCostNames{
+    {{CostType::kP2P, "p2p"}, {CostType::kP2L, "p2l"}, {CostType::kP2D, "p2d"}}};
+constexpr EnumNames<LossType, 3> kLossNames{
+    {{LossType::kNone, "none"}, {LossType::kHuber, "huber"}, {LossType::kCauchy, "cauchy"}}};
+constexpr EnumNames<StopReason, 6> kStopReasonNames{
+    {{StopReason::kNotRun, "not run"},
+     {StopReason::kConverged, "converged"},
+     {StopReason::kIterationLimit, "iteration limit"},
+     {StopReason::kTooFewCorrespondences, "too few correspondences"},
+     {StopReason::kDegenerate, "degenerate geometry"},
+     {StopReason::kInvalidInput, "invalid input"}}};
 
-std::string stopReasonName(StopReason r) {
-  switch (r) {
-    case StopReason::kNotRun:
-      return "not run";
-    case StopReason::kConverged:
-      return "converged";
-    case StopReason::kIterationLimit:
-      return "iteration limit";
-    case StopReason::kTooFewCorrespondences:
-      return "too few correspondences";
-    case StopReason::kDegenerate:
-      return "degenerate geometry";
-    case StopReason::kInvalidInput:
-      return "invalid input";
-  }
-  return "not run";
-}
+}  // namespace
+
+std::string costTypeName(CostType c) { return nameOf(c, kCostNames, "p2d"); }
+std::string lossTypeName(LossType l) { return nameOf(l, kLossNames, "none"); }
+std::string stopReasonName(StopReason r) { return nameOf(r, kStopReasonNames, "not run"); }
 
 CostType costTypeFromName(const std::string& name) {
-  for (const CostType c : {CostType::kP2P, CostType::kP2L, CostType::kP2D})
-    if (costTypeName(c) == name) return c;
-  throw Error("", "unknown cost '" + name + "' (expected p2p, p2l or p2d)");
+  if (const auto c = valueNamed(name, kCostNames)) return *c;
+  throw Error("", "unknown cost '" + name + "' (expected " + nameList(kCostNames) + ")");
 }
 
 StopReason stopReasonFromName(const std::string& name) {
-  for (const StopReason r :
-       {StopReason::kNotRun, StopReason::kConverged, StopReason::kIterationLimit,
-        StopReason::kTooFewCorrespondences, StopReason::kDegenerate, StopReason::kInvalidInput})
-    if (stopReasonName(r) == name) return r;
+  if (const auto r = valueNamed(name, kStopReasonNames)) return *r;
   throw Error("", "unknown stop reason '" + name + "'");
 }
 
 LossType lossTypeFromName(const std::string& name) {
-  for (const LossType l : {LossType::kNone, LossType::kHuber, LossType::kCauchy})
-    if (lossTypeName(l) == name) return l;
-  throw Error("", "unknown loss '" + name + "' (expected none, huber or cauchy)");
+  if (const auto l = valueNamed(name, kLossNames)) return *l;
+  throw Error("", "unknown loss '" + name + "' (expected " + nameList(kLossNames) + ")");
 }
 
 }  // namespace cfear

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/registration/convergence.h"
 #include "cfear/registration/covariance.h"
 #include "cfear/registration/degeneracy.h"
@@ -81,7 +82,7 @@ RegistrationResult registerToKeyframes(const std::vector<SurfaceFeature>& source
     }
   }
 
-  result.pose = {x(0), x(1), std::remainder(x(2), 2 * M_PI)};
+  result.pose = {x(0), x(1), std::remainder(x(2), kTwoPi)};
   result.covariance = poseCovariance(hessian, result.cost, result.correspondences);
   result.weak_direction = spread.weak_direction;
   if (result.normal_spread < params.min_normal_spread) {

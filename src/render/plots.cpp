@@ -24,6 +24,7 @@
 #include <cmath>
 #include <map>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "cfear/render/plot_scales.h"
@@ -149,7 +150,7 @@ void renderDriftPlot(const DriftResult& drift, const std::string& path, int widt
   std::map<double, std::pair<double, int>> t, r;
   for (const auto& s : drift.segments) {
     t[s.length_m].first += 100.0 * s.translation_error, t[s.length_m].second++;
-    r[s.length_m].first += 100.0 * 180.0 / M_PI * s.rotation_error, r[s.length_m].second++;
+    r[s.length_m].first += 100.0 * 180.0 / kPi * s.rotation_error, r[s.length_m].second++;
   }
   std::vector<double> lengths, tv, rv;
   for (const auto& [len, v] : t) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
 
@@ -123,7 +124,7 @@ MotionProfile profileFromPoses(const Trajectory& poses, double frame_period_s) {
   double unwrapped = 0, previous = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const Se2 p = Se2::fromMatrix(poses[k].pose);
-    unwrapped += k == 0 ? p.yaw_rad : std::remainder(p.yaw_rad - previous, 2 * M_PI);
+    unwrapped += k == 0 ? p.yaw_rad : std::remainder(p.yaw_rad - previous, kTwoPi);
     previous = p.yaw_rad;
     samples.push_back({k * frame_period_s, p.x_m, p.y_m, unwrapped});
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/sim/path_index.h"
 
@@ -24,7 +25,7 @@ struct FastRng {
   double uniform() { return (next() >> 11) * (1.0 / 9007199254740992.0); }
   double normal() {  // Box-Muller; returns are few, so speed does not matter here
     const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+    return std::sqrt(-2 * std::log(u1)) * std::cos(kTwoPi * u2);
   }
 };
 
@@ -136,8 +137,8 @@ PolarScan RadarSimulator::render(std::size_t k) const {
     scan.azimuth_time_us.push_back(t_us);
     const int encoder = (sensor_.first_encoder + 14 * a) % kNavtechEncoderCountsPerTurn;
     const double theta = sensor_.format == DatasetKind::kMulran
-                             ? 2.0 * M_PI * (a + 1) / n_az  // what the MulRan reader assumes
-                             : 2.0 * M_PI * encoder / kNavtechEncoderCountsPerTurn;
+                             ? kTwoPi * (a + 1) / n_az  // what the MulRan reader assumes
+                             : kTwoPi * encoder / kNavtechEncoderCountsPerTurn;
     scan.azimuth_rad.push_back(theta);
     const Se2 pose = poseAt(t_us);  // the sensor moves during the sweep
     const Eigen::Vector2d origin(pose.x_m, pose.y_m);
@@ -158,7 +159,7 @@ PolarScan RadarSimulator::render(std::size_t k) const {
     for (int j = 0; j < model_.rays_per_beam; ++j) {
       const double offset_deg = model_.beam_width_deg * ((j + 0.5) / model_.rays_per_beam - 0.5);
       const double gain = -10.0 * offset_deg * offset_deg / (2 * sigma_deg * sigma_deg);  // units
-      const double phi = pose.yaw_rad + theta + offset_deg * M_PI / 180.0;
+      const double phi = pose.yaw_rad + theta + radiansFromDegrees(offset_deg);
       world_.castRay(origin, {std::cos(phi), std::sin(phi)}, max_range, dynamic, hits);
       double through_loss = 0;  // energy lost in vegetation in front of a hit
       for (const auto& h : hits) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cfear/datasets/ground_truth.h"
+#include "cfear/enum_names.h"
 #include "cfear/error.h"
 #include "cfear/io/input_file.h"
 #include "cfear/io/trajectory_io.h"
@@ -56,18 +57,16 @@ MotionProfile profileFromTrajectoryFile(const std::string& path, TrajectoryForma
 
 }  // namespace
 
+namespace {
+constexpr EnumNames<RouteFileKind, 4> kRouteKindNames{
+    {{RouteFileKind::kOxfordRadarOdometry, "Oxford radar_odometry.csv"},
+     {RouteFileKind::kBoreasRadarPoses, "Boreas radar_poses.csv"},
+     {RouteFileKind::kKittiPoses, "KITTI poses"},
+     {RouteFileKind::kBoreasBenchmark, "Boreas benchmark"}}};
+}  // namespace
+
 std::string routeFileKindName(RouteFileKind kind) {
-  switch (kind) {
-    case RouteFileKind::kOxfordRadarOdometry:
-      return "Oxford radar_odometry.csv";
-    case RouteFileKind::kBoreasRadarPoses:
-      return "Boreas radar_poses.csv";
-    case RouteFileKind::kKittiPoses:
-      return "KITTI poses";
-    case RouteFileKind::kBoreasBenchmark:
-      return "Boreas benchmark";
-  }
-  return "KITTI poses";
+  return nameOf(kind, kRouteKindNames, "KITTI poses");
 }
 
 RouteFileKind detectRouteFile(const std::string& path) {

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <limits>
 
+#include "cfear/angles.h"
+#include "cfear/enum_names.h"
 #include "cfear/error.h"
 
 namespace cfear::sim {
@@ -196,17 +198,24 @@ World withoutMaterials(const World& world, const std::vector<MaterialId>& remove
   return out;
 }
 
+namespace {
+constexpr EnumNames<Scene, 6> kSceneNames{{{Scene::kUrban, "urban"},
+                                           {Scene::kSuburban, "suburban"},
+                                           {Scene::kHighway, "highway"},
+                                           {Scene::kForest, "forest"},
+                                           {Scene::kCorridor, "corridor"},
+                                           {Scene::kMotorway, "motorway"}}};
+}  // namespace
+
 Scene sceneFromName(const std::string& name) {
-  if (name == "urban") return Scene::kUrban;
-  if (name == "suburban") return Scene::kSuburban;
-  if (name == "highway") return Scene::kHighway;
-  if (name == "forest") return Scene::kForest;
-  if (name == "corridor") return Scene::kCorridor;
-  if (name == "motorway") return Scene::kMotorway;
+  if (const auto scene = valueNamed(name, kSceneNames)) return *scene;
   throw Error("", "unknown scene '" + name + "' (expected one of " + sceneNames() + ")");
 }
 
-const char* sceneNames() { return "urban, suburban, highway, forest, corridor, motorway"; }
+const char* sceneNames() {
+  static const std::string names = nameList(kSceneNames, ", ");
+  return names.c_str();
+}
 
 DriveParams driveParamsFor(Scene scene, double length_m, std::uint32_t seed) {
   DriveParams d;
@@ -220,8 +229,8 @@ DriveParams driveParamsFor(Scene scene, double length_m, std::uint32_t seed) {
     d.min_cruise_fraction = 0.75;
     d.min_turn_radius_m = 800;
     d.turn_radius_span_m = 2200;
-    d.min_turn_angle_rad = 10 * M_PI / 180;
-    d.turn_angle_span_rad = 30 * M_PI / 180;
+    d.min_turn_angle_rad = radiansFromDegrees(10);
+    d.turn_angle_span_rad = radiansFromDegrees(30);
     d.min_straight_m = 300;
     d.straight_span_m = 1200;
     d.stops = false;
@@ -229,22 +238,6 @@ DriveParams driveParamsFor(Scene scene, double length_m, std::uint32_t seed) {
   return d;
 }
 
-std::string sceneName(Scene scene) {
-  switch (scene) {
-    case Scene::kUrban:
-      return "urban";
-    case Scene::kSuburban:
-      return "suburban";
-    case Scene::kHighway:
-      return "highway";
-    case Scene::kForest:
-      return "forest";
-    case Scene::kCorridor:
-      return "corridor";
-    case Scene::kMotorway:
-      return "motorway";
-  }
-  return "urban";
-}
+std::string sceneName(Scene scene) { return nameOf(scene, kSceneNames, "urban"); }
 
 }  // namespace cfear::sim

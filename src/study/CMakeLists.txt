@@ -17,6 +17,8 @@ set_target_properties(cfear_studies PROPERTIES EXPORT_NAME study POSITION_INDEPE
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(cfear_studies PUBLIC cfear_core PRIVATE yaml-cpp)
 target_compile_options(cfear_studies PRIVATE ${CFEAR_WARNINGS})
+# The core's private headers (text_fields.h: the strict number parsing every reader shares).
+target_include_directories(cfear_studies PRIVATE ${PROJECT_SOURCE_DIR}/src)
 cfear_no_undefined(cfear_studies)
 cfear_layer(cfear_studies study)
 install(TARGETS cfear_studies EXPORT cfearTargets

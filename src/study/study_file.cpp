@@ -14,6 +14,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/input_file.h"
+#include "text_fields.h"
 
 namespace fs = std::filesystem;
 
@@ -86,9 +87,8 @@ std::vector<std::string> list(const std::string& file, const YAML::Node& node,
 
 double number(const std::string& file, const YAML::Node& node, const std::string& key) {
   const std::string text = scalar(file, node, key);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(v))
+  double v = 0;
+  if (!detail::parseFiniteDouble(text, v))
     throw Error(at(file, node), "'" + key + "' must be a finite number, not '" + text + "'");
   return v;
 }
@@ -166,9 +166,8 @@ SequenceGroup group(const std::string& file, const fs::path& base, const YAML::N
   if (node["seeds"]) {
     if (!sim) throw Error(at(file, node["seeds"]), "'seeds' applies to sim entries only");
     for (const auto& s : list(file, node["seeds"], "seeds")) {
-      char* end = nullptr;
-      const long long v = std::strtoll(s.c_str(), &end, 10);
-      if (end != s.c_str() + s.size() || v < 0 || v > 4294967295LL)
+      std::int64_t v = 0;
+      if (!detail::parseInt64(s, v) || v < 0 || v > 4294967295LL)
         throw Error(at(file, node["seeds"]), "a seed must be a whole number, not '" + s + "'");
       g.seeds.push_back(static_cast<std::uint32_t>(v));
     }

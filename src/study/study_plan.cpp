@@ -7,6 +7,7 @@
 
 #include "cfear/error.h"
 #include "cfear/io/input_file.h"
+#include "cfear/io/run_files.h"
 #include "cfear/odometry/config_text.h"
 
 namespace fs = std::filesystem;
@@ -91,7 +92,7 @@ std::string jobConfigText(const StudyPlan& plan, std::size_t sequence, std::size
 JobState jobState(const StudyPlan& plan, std::size_t sequence, std::size_t setting) {
   const fs::path folder = plan.jobFolder(sequence, setting);
   std::error_code ec;
-  if (!fs::exists(folder / "status.txt", ec)) {
+  if (!fs::exists(folder / run_files::kStatus, ec)) {
     bool any = false;
     if (fs::is_directory(folder, ec))
       for (const auto& item : fs::directory_iterator(folder, ec))
@@ -99,9 +100,9 @@ JobState jobState(const StudyPlan& plan, std::size_t sequence, std::size_t setti
             any || item.path().filename().string().rfind("." + folder.filename().string(), 0) != 0;
     return any ? JobState::kPartial : JobState::kPending;
   }
-  const std::string status = fileText(folder / "status.txt");
+  const std::string status = fileText(folder / run_files::kStatus);
   if (status.rfind("status complete\n", 0) != 0) return JobState::kPartial;
-  std::istringstream lines(fileText(folder / "config.txt"));
+  std::istringstream lines(fileText(folder / run_files::kConfig));
   std::string config;  // config.txt without its comment lines
   for (std::string line; std::getline(lines, line);)
     if (line.rfind('#', 0) != 0) config += line + "\n";

@@ -165,26 +165,37 @@ std::string reportMarkdown(const std::vector<JobResult>& jobs, const ReportOptio
   return md.str();
 }
 
+namespace {
+
+// The two CSV tables share their columns' rules: an undefined figure is an empty field, never 0;
+// drift pairs to 5 decimals; the timing column only when asked for.
+constexpr const char* kDriftColumns =
+    "translation_percent,rotation_deg_per_100m,pyboreas_translation_percent,"
+    "pyboreas_rotation_deg_per_100m,ate_rmse_m";
+std::string csvHeader(const std::string& leading_columns, const std::string& trailing_columns,
+                      bool timing) {
+  return leading_columns + kDriftColumns + trailing_columns + (timing ? ",ms_per_scan" : "") + "\n";
+}
+// "a,b" to 5 decimals, or "," when the pair is undefined.
+std::string figurePair(bool defined, double a, double b) {
+  return defined ? format("%.5f", a) + ',' + format("%.5f", b) : std::string(",");
+}
+std::string optionalFigure(bool defined, const char* printf_format, double value) {
+  return defined ? format(printf_format, value) : std::string();
+}
+
+}  // namespace
+
 std::string summaryCsv(const std::vector<SettingSummary>& rows, bool timing) {
   std::ostringstream csv;
-  csv << "dataset,setting,preset,sequences,sequences_with_drift,translation_percent,"
-         "rotation_deg_per_100m,pyboreas_translation_percent,pyboreas_rotation_deg_per_100m,"
-         "ate_rmse_m"
-      << (timing ? ",ms_per_scan" : "") << "\n";
-  for (const auto& r : rows) {  // an undefined figure is an empty field, never 0
+  csv << csvHeader("dataset,setting,preset,sequences,sequences_with_drift,", "", timing);
+  for (const auto& r : rows) {
     csv << r.dataset << ',' << r.setting << ',' << r.preset << ',' << r.sequences << ','
-        << r.with_drift << ',';
-    if (r.with_drift > 0)
-      csv << format("%.5f", r.drift_percent) << ',' << format("%.5f", r.drift_deg_per_100m);
-    else
-      csv << ',';
-    csv << ',';
-    if (r.pyboreas)
-      csv << format("%.5f", r.pyboreas_percent) << ',' << format("%.5f", r.pyboreas_deg_per_100m);
-    else
-      csv << ',';
-    csv << ',' << (r.with_ground_truth > 0 ? format("%.5f", r.ate_m) : "");
-    if (timing) csv << ',' << (r.median_ms >= 0 ? format("%.4f", r.median_ms) : "");
+        << r.with_drift << ','
+        << figurePair(r.with_drift > 0, r.drift_percent, r.drift_deg_per_100m) << ','
+        << figurePair(r.pyboreas, r.pyboreas_percent, r.pyboreas_deg_per_100m) << ','
+        << optionalFigure(r.with_ground_truth > 0, "%.5f", r.ate_m);
+    if (timing) csv << ',' << optionalFigure(r.median_ms >= 0, "%.4f", r.median_ms);
     csv << "\n";
   }
   return csv.str();
@@ -192,32 +203,22 @@ std::string summaryCsv(const std::vector<SettingSummary>& rows, bool timing) {
 
 std::string sequencesCsv(const std::vector<JobResult>& jobs, bool timing) {
   std::ostringstream csv;
-  csv << "dataset,sequence,setting,folder,poses,path_m,segments,translation_percent,"
-         "rotation_deg_per_100m,pyboreas_translation_percent,pyboreas_rotation_deg_per_100m,"
-         "ate_rmse_m,rpe_mean_m,rpe_mean_deg"
-      << (timing ? ",ms_per_scan" : "") << "\n";
+  csv << csvHeader("dataset,sequence,setting,folder,poses,path_m,segments,",
+                   ",rpe_mean_m,rpe_mean_deg", timing);
   for (const JobResult& j : jobs) {
     const std::string folder = j.folder.substr(j.folder.find_last_of('/') + 1);
+    const bool pyboreas = j.pyboreas && !j.pyboreas->segments.empty();
     csv << j.dataset << ',' << j.sequence << ',' << j.setting << ',' << folder << ',' << j.poses
-        << ',' << (j.has_ground_truth ? format("%.3f", j.path_m) : "") << ','
-        << j.drift.segments.size() << ',';
-    if (hasDrift(j))
-      csv << format("%.5f", j.drift.translation_percent) << ','
-          << format("%.5f", j.drift.rotation_deg_per_100m);
-    else
-      csv << ',';
-    csv << ',';
-    if (j.pyboreas && !j.pyboreas->segments.empty())
-      csv << format("%.5f", j.pyboreas->translation_percent) << ','
-          << format("%.5f", j.pyboreas->rotation_deg_per_100m);
-    else
-      csv << ',';
-    if (j.has_ground_truth)
-      csv << ',' << format("%.5f", j.errors.ate_rmse_m) << ','
-          << format("%.5f", j.errors.rpe_mean_m) << ',' << format("%.5f", j.errors.rpe_mean_deg);
-    else
-      csv << ",,,";
-    if (timing) csv << ',' << (j.median_ms >= 0 ? format("%.4f", j.median_ms) : "");
+        << ',' << optionalFigure(j.has_ground_truth, "%.3f", j.path_m) << ','
+        << j.drift.segments.size() << ','
+        << figurePair(hasDrift(j), j.drift.translation_percent, j.drift.rotation_deg_per_100m)
+        << ','
+        << figurePair(pyboreas, pyboreas ? j.pyboreas->translation_percent : 0,
+                      pyboreas ? j.pyboreas->rotation_deg_per_100m : 0)
+        << ',' << optionalFigure(j.has_ground_truth, "%.5f", j.errors.ate_rmse_m) << ','
+        << optionalFigure(j.has_ground_truth, "%.5f", j.errors.rpe_mean_m) << ','
+        << optionalFigure(j.has_ground_truth, "%.5f", j.errors.rpe_mean_deg);
+    if (timing) csv << ',' << optionalFigure(j.median_ms >= 0, "%.4f", j.median_ms);
     csv << "\n";
   }
   return csv.str();

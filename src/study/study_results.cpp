@@ -9,6 +9,7 @@
 #include "cfear/error.h"
 #include "cfear/eval/statistics.h"
 #include "cfear/io/input_file.h"
+#include "cfear/io/run_files.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/trajectory_io.h"
 
@@ -86,11 +87,12 @@ JobResult readJobFolder(const std::string& folder) {
   }
   r.folder = folder;
   const Trajectory est =
-      readTrajectory((f / "trajectory_kitti.txt").string(), TrajectoryFormat::kKitti);
+      readTrajectory((f / run_files::kTrajectoryKitti).string(), TrajectoryFormat::kKitti);
   r.poses = est.size();
   std::error_code ec;
-  if (fs::exists(f / "ground_truth_kitti.txt", ec))
-    evaluate(r, readTrajectory((f / "ground_truth_kitti.txt").string(), TrajectoryFormat::kKitti),
+  if (fs::exists(f / run_files::kGroundTruthKitti, ec))
+    evaluate(r,
+             readTrajectory((f / run_files::kGroundTruthKitti).string(), TrajectoryFormat::kKitti),
              est, folder);
   std::vector<double> ms;
   for (const ScanReport& s : readScanReports((f / "scans.csv").string())) ms.push_back(s.totalMs());
@@ -165,7 +167,7 @@ std::vector<JobResult> readResultsFolder(const std::string& folder,
   });
   std::vector<JobResult> out;
   for (const auto& dir : ours) {
-    std::ifstream status(dir / "status.txt");
+    std::ifstream status(dir / run_files::kStatus);
     std::string first;
     std::getline(status, first);
     if (first != "status complete") {

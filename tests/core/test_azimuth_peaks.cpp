@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/features/azimuth_peaks.h"
 #include "cfear/features/k_strongest.h"
@@ -20,7 +21,7 @@ cfear::PolarScan scanOfRows(int azimuths, int bins) {
   scan.range_resolution_m = kResolution;
   scan.intensity.assign(static_cast<std::size_t>(azimuths) * bins, 0);
   for (int a = 0; a < azimuths; ++a) {
-    scan.azimuth_rad.push_back(2 * M_PI * a / azimuths);
+    scan.azimuth_rad.push_back(cfear::kTwoPi * a / azimuths);
     scan.azimuth_time_us.push_back(1000 * a);
   }
   scan.valid.assign(azimuths, 1);

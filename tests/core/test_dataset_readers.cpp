@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <unordered_map>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
@@ -159,7 +160,7 @@ TEST(MulranSequence, RayCsvFolderAndPolarPng) {
   // Named by the last azimuth (ns); azimuths spread over a nominal 0.25 s sweep.
   EXPECT_EQ(from_png.azimuth_time_us.back(), 1564718976161407);
   EXPECT_NEAR(from_png.sweepDuration_s(), 0.25, 1e-3);
-  EXPECT_NEAR(from_png.azimuth_rad[399], 2 * M_PI, 1e-12);
+  EXPECT_NEAR(from_png.azimuth_rad[399], cfear::kTwoPi, 1e-12);
 }
 
 TEST(DatasetDetection, RejectsFoldersThatAreNoDataset) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
 #include "cfear/eval/statistics.h"
@@ -83,7 +84,7 @@ TEST(DriftMetric, PoolingOneSequenceGivesItsOwnFigures) {
   cfear::Trajectory gt, est;
   for (int i = 0; i <= 5000; ++i) {
     gt.push_back({i, cfear::Se2{0.1 * i, 0, 0}.matrix()});
-    est.push_back({i, cfear::Se2{0.1 * i, 0, 1e-4 * M_PI / 180 * i}.matrix()});
+    est.push_back({i, cfear::Se2{0.1 * i, 0, cfear::radiansFromDegrees(1e-4) * i}.matrix()});
   }
   const auto d = cfear::kittiDrift(gt, est);
   ASSERT_GT(d.rotation_deg_per_100m, 0.05);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
 #include "cfear/pose.h"
@@ -249,7 +250,7 @@ TEST(BoreasGroundTruth, KnownHeadingsFollowPyboreasConvention) {
     const double h0 = headings[0];
     EXPECT_NEAR(p.x_m, std::cos(h0) * de - std::sin(h0) * dn, 1e-9) << k;
     EXPECT_NEAR(p.y_m, std::sin(h0) * de + std::cos(h0) * dn, 1e-9) << k;
-    EXPECT_NEAR(std::remainder(p.yaw_rad + (headings[k] - h0), 2 * M_PI), 0.0, 1e-12) << k;
+    EXPECT_NEAR(std::remainder(p.yaw_rad + (headings[k] - h0), cfear::kTwoPi), 0.0, 1e-12) << k;
   }
   cfear::BoreasPoseRow tilted = rows[2];
   tilted.roll = 3.1;  // the real radar hangs upside down
@@ -320,7 +321,7 @@ std::string writeCircle(const fs::path& folder) {
   return path;
 }
 
-double angleDiff(double a, double b) { return std::remainder(a - b, 2 * M_PI); }
+double angleDiff(double a, double b) { return std::remainder(a - b, cfear::kTwoPi); }
 }  // namespace
 
 TEST(MulranGroundTruth, InterpolatesLinearlyBetweenRows) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/error.h"
 #include "cfear/features/azimuth_peaks.h"
@@ -19,7 +20,7 @@ namespace {
 using cfear::test::dataPath;
 
 int encoderOf(double azimuth_rad) {
-  return static_cast<int>(std::lround(azimuth_rad / (2 * M_PI) * 5600));
+  return static_cast<int>(std::lround(azimuth_rad / (cfear::kTwoPi)*5600));
 }
 
 TEST(OxfordScanFile, MatchesDecodedFacts) {
@@ -96,7 +97,7 @@ TEST(MulranRayCsv, MatchesDecodedFacts) {
   std::getline(fields, deg, ',');
   std::getline(fields, enc, ',');
   std::getline(fields, counter, ',');
-  EXPECT_NEAR(scan.azimuth_rad[0] * 180 / M_PI, std::stod(deg), 1e-3);
+  EXPECT_NEAR(scan.azimuth_rad[0] * 180 / cfear::kPi, std::stod(deg), 1e-3);
   for (int b = 0; b < 3360 && std::getline(fields, value, ','); ++b)
     ASSERT_EQ(scan.row(0)[b], std::stoi(value)) << "bin " << b;
   for (int a = 1; a < 400; ++a) ASSERT_GT(scan.azimuth_time_us[a], scan.azimuth_time_us[a - 1]);
@@ -136,7 +137,7 @@ cfear::PolarScan sweep() {
   scan.num_bins = 100;
   scan.intensity.assign(400 * 100, 0);
   for (int a = 0; a < 400; ++a) {
-    scan.azimuth_rad.push_back(2 * M_PI * (a + 0.5) / 400);
+    scan.azimuth_rad.push_back(cfear::kTwoPi * (a + 0.5) / 400);
     scan.azimuth_time_us.push_back(1'547'131'046'000'000 + 625 * a);
   }
   scan.valid.assign(400, 1);
@@ -174,7 +175,7 @@ TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
             std::string::npos);
   // Degrees for radians, rows shuffled, one turn as [0, 1), half a turn.
   EXPECT_NE(with([](auto& s) {
-              for (double& a : s.azimuth_rad) a *= 180 / M_PI;
+              for (double& a : s.azimuth_rad) a *= 180 / cfear::kPi;
             }).find("outside [0, 2pi]"),
             std::string::npos);
   EXPECT_NE(with([](auto& s) {
@@ -182,7 +183,7 @@ TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
             }).find("do not increase at row"),
             std::string::npos);
   EXPECT_NE(with([](auto& s) {
-              for (double& a : s.azimuth_rad) a /= 2 * M_PI;
+              for (double& a : s.azimuth_rad) a /= cfear::kTwoPi;
             }).find("cover"),
             std::string::npos);
   EXPECT_NE(with([](auto& s) {
@@ -192,7 +193,8 @@ TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
   EXPECT_NE(with([](auto& s) { s.azimuth_rad[100] = s.azimuth_rad[99]; }).find("do not increase"),
             std::string::npos);
   EXPECT_NE(with([](auto& s) {
-              const double k = (2 * M_PI - 0.3) / (2 * M_PI);  // 0.3 rad missing at row 100
+              const double k =
+                  (cfear::kTwoPi - 0.3) / (cfear::kTwoPi);  // 0.3 rad missing at row 100
               for (int a = 0; a < 400; ++a)
                 s.azimuth_rad[a] = s.azimuth_rad[a] * k + 0.3 * (a >= 100);
             }).find("jump"),
@@ -204,13 +206,13 @@ TEST(PolarScanValidation, RefusesEveryFieldOutsideWhatASweepCanBe) {
             }),
             "no error");
   EXPECT_EQ(with([](auto& s) {
-              for (int a = 0; a < 400; ++a) s.azimuth_rad[a] = 2 * M_PI * (a + 1) / 400;
+              for (int a = 0; a < 400; ++a) s.azimuth_rad[a] = cfear::kTwoPi * (a + 1) / 400;
             }),
             "no error");
   // Two wraps: rows from two sweeps.
   EXPECT_NE(with([](auto& s) {
               for (int a = 0; a < 400; ++a)
-                s.azimuth_rad[a] = std::fmod(4 * M_PI * (a + 0.5) / 400, 2 * M_PI);
+                s.azimuth_rad[a] = std::fmod(4 * cfear::kPi * (a + 0.5) / 400, cfear::kTwoPi);
             }).find("more than once"),
             std::string::npos);
   EXPECT_NE(with([](auto& s) { s.num_bins = 1 << 20; }).find("over the limit"), std::string::npos);

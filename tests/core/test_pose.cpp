@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/angles.h"
 #include "cfear/pose.h"
 
 namespace {
@@ -18,7 +19,7 @@ std::vector<Se2> randomPoses(int n, unsigned seed) {
   std::vector<Se2> poses;
   for (int i = 0; i < n; ++i) poses.push_back({xy(rng), xy(rng), yaw(rng)});
   poses.push_back({0, 0, 0});
-  poses.push_back({1e-12, -3, M_PI});
+  poses.push_back({1e-12, -3, cfear::kPi});
   return poses;
 }
 
@@ -57,25 +58,25 @@ TEST(Se2, GroupLawsAndAnglesInRange) {
     const Se2 left = (a * b) * c, right = a * (b * c);
     EXPECT_NEAR(left.x_m, right.x_m, 1e-9);
     EXPECT_NEAR(left.y_m, right.y_m, 1e-9);
-    EXPECT_NEAR(std::remainder(left.yaw_rad - right.yaw_rad, 2 * M_PI), 0, 1e-12);
+    EXPECT_NEAR(std::remainder(left.yaw_rad - right.yaw_rad, cfear::kTwoPi), 0, 1e-12);
     const Se2 ab = a * cfear::between(a, b);  // a * (a^-1 b) = b
     EXPECT_NEAR(ab.x_m, b.x_m, 1e-9);
     EXPECT_NEAR(ab.y_m, b.y_m, 1e-9);
-    EXPECT_NEAR(std::remainder(ab.yaw_rad - b.yaw_rad, 2 * M_PI), 0, 1e-12);
+    EXPECT_NEAR(std::remainder(ab.yaw_rad - b.yaw_rad, cfear::kTwoPi), 0, 1e-12);
     for (const Se2& r : {a * b, a.inverse(), cfear::between(a, b)}) {
-      EXPECT_GT(r.yaw_rad, -M_PI - 1e-15);
-      EXPECT_LE(r.yaw_rad, M_PI);
+      EXPECT_GT(r.yaw_rad, -cfear::kPi - 1e-15);
+      EXPECT_LE(r.yaw_rad, cfear::kPi);
     }
   }
 }
 
 // Known answers: a quarter turn left, then 2 m forward ends 2 m to the left.
 TEST(Se2, KnownCompositionsAndScaling) {
-  const Se2 turn{0, 0, M_PI / 2}, forward{2, 0, 0};
+  const Se2 turn{0, 0, cfear::kPi / 2}, forward{2, 0, 0};
   const Se2 r = turn * forward;
   EXPECT_NEAR(r.x_m, 0, 1e-15);
   EXPECT_NEAR(r.y_m, 2, 1e-15);
-  EXPECT_NEAR(r.yaw_rad, M_PI / 2, 1e-15);
+  EXPECT_NEAR(r.yaw_rad, cfear::kPi / 2, 1e-15);
   const Se2 back = cfear::between(r, turn);
   EXPECT_NEAR(back.x_m, -2, 1e-15);
   EXPECT_NEAR(back.y_m, 0, 1e-15);
@@ -97,7 +98,7 @@ TEST(Se2, FromMatrixIsTheInverseOfMatrix) {
 // Oxford's SDK convention R = Rz(yaw) Ry(pitch) Rx(roll): a pure yaw of +90 deg maps x to y,
 // and with both yaw and pitch the order matters, so check one mixed case against the product.
 TEST(Pose, XyzRpyIsZyxIntrinsic) {
-  const Eigen::Matrix4d T = cfear::poseFromXyzRpy(1, 2, 3, 0, 0, M_PI / 2);
+  const Eigen::Matrix4d T = cfear::poseFromXyzRpy(1, 2, 3, 0, 0, cfear::kPi / 2);
   EXPECT_TRUE(
       (T.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_EQ(Eigen::Vector3d(T.topRightCorner<3, 1>()), Eigen::Vector3d(1, 2, 3));

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/dataset_constants.h"
 #include "cfear/datasets/scan_files.h"
 #include "cfear/datasets/scan_sequence.h"
@@ -54,9 +55,9 @@ TEST(RadiateSequence, EighteenRealScansOfTheRightShape) {
     EXPECT_DOUBLE_EQ(scan.range_resolution_m, 0.173611);
     EXPECT_NEAR(scan.num_bins * scan.range_resolution_m, 100.0, 1e-3);
     // 400 evenly spaced azimuths per turn, at the centres of their sectors.
-    EXPECT_DOUBLE_EQ(scan.azimuth_rad.front(), M_PI / 400);
+    EXPECT_DOUBLE_EQ(scan.azimuth_rad.front(), cfear::kPi / 400);
     for (int a = 1; a < scan.num_azimuths; ++a)
-      ASSERT_NEAR(scan.azimuth_rad[a] - scan.azimuth_rad[a - 1], 2 * M_PI / 400, 1e-12);
+      ASSERT_NEAR(scan.azimuth_rad[a] - scan.azimuth_rad[a - 1], cfear::kTwoPi / 400, 1e-12);
     // The frame time is the last azimuth's, the sweep 0.25 s, the scan stamped mid-sweep.
     EXPECT_EQ(scan.azimuth_time_us.back(), seq->entry(i).name_stamp_us);
     EXPECT_NEAR(scan.sweepDuration_s(), 0.25, 1e-6);
@@ -154,7 +155,7 @@ TEST(RadiateSequence, OdometryFindsPlausibleForwardMotion) {
     EXPECT_LT(std::abs(step.y_m), 0.1 * step.x_m) << "step " << i;
     // Heading changes by at most a few degrees per quarter second at city speed (here 0.12 to
     // 0.43 degrees, all to the right).
-    EXPECT_LT(std::abs(step.yaw_rad), 3.0 * M_PI / 180) << "step " << i;
+    EXPECT_LT(std::abs(step.yaw_rad), cfear::radiansFromDegrees(3.0)) << "step " << i;
     // Once motion compensation has a velocity, from step 4 to step 5 on, speed changes by less
     // than 1 m/s per scan (4 m/s^2); measured 9.0-10.4 m/s. The first three steps (12.1, 14.0, 11.9
     // m/s) are not held to it: without compensation they read 12.1, 11.6, 11.3, 10.7, so
@@ -169,7 +170,7 @@ TEST(RadiateSequence, OdometryFindsPlausibleForwardMotion) {
   EXPECT_LT(std::abs(total.y_m), std::abs(total.x_m));
   EXPECT_NEAR(total.x_m, 42.6, 1.0);
   EXPECT_NEAR(total.y_m, 0.5, 0.5);
-  EXPECT_NEAR(total.yaw_rad * 180 / M_PI, 5.0, 1.0);  // positive: to the right
+  EXPECT_NEAR(cfear::degreesFromRadians(total.yaw_rad), 5.0, 1.0);  // positive: to the right
   const double duration_s = 1e-6 * (poses.back().timestamp_us - poses.front().timestamp_us);
   EXPECT_NEAR(duration_s, 4.189, 0.001);
   EXPECT_NEAR(path_m / duration_s, 10.2, 0.3);

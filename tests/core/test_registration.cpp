@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/angles.h"
 #include "cfear/features/grid_features.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/registration/convergence.h"
@@ -47,7 +48,7 @@ std::vector<SurfaceFeature> ring(double radius, int count, double phase, int poi
                                  double planarity) {
   std::vector<SurfaceFeature> out;
   for (int i = 0; i < count; ++i) {
-    const double a = phase + 2 * M_PI * i / count;
+    const double a = phase + cfear::kTwoPi * i / count;
     const Eigen::Vector2d p(radius * std::cos(a), radius * std::sin(a));
     out.push_back(feature(p, -p, points, planarity));
   }
@@ -126,7 +127,7 @@ TEST(Registration, SimilarityWeightsGiveTheWeightedOptimum) {
     f.mean += d_a;
     target.push_back(f);
   }
-  for (auto f : ring(25, 8, M_PI / 8, 10, 1.0)) {
+  for (auto f : ring(25, 8, cfear::kPi / 8, 10, 1.0)) {
     source.push_back(f);
     f.mean += d_b;
     f.num_points = 30;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/error.h"
 #include "cfear/run/input_spec.h"
@@ -164,7 +165,8 @@ TEST(RouteProfile, KittiPosesOfAMulranRun) {
   double turned = 0;
   for (std::size_t k = 1; k < rows.size(); ++k)
     turned += std::abs(std::remainder(
-        std::atan2(rows[k][4], rows[k][0]) - std::atan2(rows[k - 1][4], rows[k - 1][0]), 2 * M_PI));
+        std::atan2(rows[k][4], rows[k][0]) - std::atan2(rows[k - 1][4], rows[k - 1][0]),
+        cfear::kTwoPi));
   EXPECT_NEAR(sampleYawChange(route), turned, 1e-3 * turned);
 }
 

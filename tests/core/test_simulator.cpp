@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
@@ -184,8 +185,8 @@ TEST(Simulator, GeneratedDriveHasStopsTurnsAndSpeedLimit) {
   EXPECT_LE(max_speed, 15.0 + 1e-9);
   EXPECT_GT(max_speed, 10.0);
   EXPECT_GT(stopped_s, 2.0);
-  EXPECT_GT(total_turn, M_PI);  // several turns
-  EXPECT_GT(max_rate, 0.3);     // some of them sharp (radius 8-20 m)
+  EXPECT_GT(total_turn, cfear::kPi);  // several turns
+  EXPECT_GT(max_rate, 0.3);           // some of them sharp (radius 8-20 m)
   const auto corridor = cfear::sim::generateDrive({500, 15, 7, true});
   EXPECT_EQ(corridor.samples().back().yaw_rad, 0.0);  // the tunnel is straight
 }

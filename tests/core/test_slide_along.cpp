@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/angles.h"
 #include "cfear/registration/slide_along.h"
 
 namespace {
@@ -119,7 +120,7 @@ TEST(SlideAlong, NothingToScoreFindsNothing) {
 RadarPoints barrierAsSampled(const Se2& pose) {
   RadarPoints out;
   for (int a = 0; a < 400; ++a) {
-    const double theta = 2 * M_PI * (a + 0.5) / 400;
+    const double theta = cfear::kTwoPi * (a + 0.5) / 400;
     const double s = std::sin(theta);
     if (s > -1e-3) continue;  // the barrier is on the right (y < 0)
     const double range = (-8.0 - pose.y_m) / s;

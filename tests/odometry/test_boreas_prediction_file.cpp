@@ -17,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/ground_truth.h"
 #include "cfear/run/run_results.h"
 #include "test_data.h"
@@ -29,8 +30,8 @@ const std::string kBoreas = "boreas_gt/boreas-2021-09-02-11-42_radar_poses.csv";
 
 // pyboreas' ground truth for the 2-D benchmark (read_traj_file_gt with dim 2), T_vk_i.
 Eigen::Matrix4d pyboreasGroundTruth(cfear::BoreasPoseRow row) {
-  row.roll = std::round(row.roll / M_PI) * M_PI;
-  row.pitch = std::round(row.pitch / M_PI) * M_PI;
+  row.roll = std::round(row.roll / cfear::kPi) * cfear::kPi;
+  row.pitch = std::round(row.pitch / cfear::kPi) * cfear::kPi;
   row.altitude = 0;
   return cfear::boreasEnuPose(row).inverse();
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/eval/drift_metric.h"
 #include "cfear/eval/pair_accuracy.h"
@@ -230,7 +231,8 @@ TEST(SimulatedDrive, TunnelTakesOnlyTheAlongTrackMotionFromTheGuess) {
       const cfear::ScanReport r = odometry.process(sim.read(i));
       const cfear::Se2 g = cfear::Se2::fromMatrix(gt[i].pose);
       worst_lateral = std::max(worst_lateral, std::abs(r.pose.y_m - g.y_m));
-      worst_heading = std::max(worst_heading, std::abs(r.pose.yaw_rad - g.yaw_rad) * 180 / M_PI);
+      worst_heading =
+          std::max(worst_heading, cfear::degreesFromRadians(std::abs(r.pose.yaw_rad - g.yaw_rad)));
       if (r.reason != cfear::StopReason::kDegenerate) continue;
       ++degenerate;
       const double along = std::abs(r.pose.x_m - r.guess.x_m);

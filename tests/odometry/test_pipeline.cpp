@@ -11,6 +11,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "cfear/angles.h"
 #include "cfear/error.h"
 #include "cfear/features/k_strongest.h"
 #include "cfear/features/motion_compensation.h"
@@ -31,16 +32,18 @@ class ScriptedMatcher : public cfear::ScanMatcher {
 
   std::string name() const override { return "scripted"; }
   bool usesSurfacePoints() const override { return false; }
-  void addKeyframe(const cfear::MatcherScan&, const Se2& pose) override {
-    keyframe_poses.push_back(pose);
-    fifo.push_back(pose);
-  }
-  void removeOldestKeyframe() override { fifo.pop_front(); }
   std::size_t keyframeCount() const override { return fifo.size(); }
   cfear::MatchResult match(const cfear::MatcherScan&, const Se2& guess) override {
     guesses.push_back(guess);
     return answer(static_cast<int>(guesses.size()), guess);
   }
+
+ protected:
+  void storeKeyframe(const cfear::MatcherScan&, const Se2& pose) override {
+    keyframe_poses.push_back(pose);
+    fifo.push_back(pose);
+  }
+  void dropOldestKeyframe() override { fifo.pop_front(); }
 };
 
 cfear::MatchResult converged(const Se2& pose) {
@@ -206,7 +209,8 @@ TEST(Pipeline, KeyframeRule) {
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(by_distance.reports[i].keyframe, expected[i]) << i;
   const PipelineRun by_angle = run(
       [](int call, const Se2&) {
-        return converged(Se2{0, 0, call * 3.0 * M_PI / 180});  // 3 degrees per scan, no translation
+        return converged(Se2{
+            0, 0, call * cfear::radiansFromDegrees(3.0)});  // 3 degrees per scan, no translation
       },
       10, 6);
   expected = {true, false, true, false, true, false};

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfear/angles.h"
 #include "cfear/baselines/pcl_baseline_matcher.h"
 #include "cfear/error.h"
 #include "cfear/features/azimuth_peaks.h"
@@ -40,11 +41,11 @@ PairError registerPairs(const cfear::test::OxfordScans& data, const PclMatcherPa
     const cfear::test::ScanData previous = data.data(i - 1), current = data.data(i);
     matcher->addKeyframe(previous.view(), {0, 0, 0});
     const cfear::MatchResult r =
-        matcher->match(current.view(), {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + M_PI / 180});
+        matcher->match(current.view(), {gt.x_m + 0.5, gt.y_m - 0.3, gt.yaw_rad + cfear::kPi / 180});
     e.failures += !r.converged;
     e.source_points += r.correspondences / 10.0;  // the PCL matchers report the source size here
     e.mean_m += std::hypot(r.pose.x_m - gt.x_m, r.pose.y_m - gt.y_m) / 10;
-    e.mean_deg += std::abs(r.pose.yaw_rad - gt.yaw_rad) * 180 / M_PI / 10;
+    e.mean_deg += cfear::degreesFromRadians(std::abs(r.pose.yaw_rad - gt.yaw_rad)) / 10;
   }
   std::printf("%s, %s: %.3f m, %.3f deg, %d failures, %.0f points per scan\n",
               cfear::pclMethodName(params.method).c_str(), cfear::pclSettingText(params).c_str(),
@@ -110,7 +111,9 @@ TEST(PclBaselines, KeyframeFifoAndBadInput) {
   matcher->addKeyframe(scan, {0, 0, 0});
   matcher->addKeyframe(second.view(), {2, 0, 0});
   EXPECT_EQ(matcher->keyframeCount(), 2u);
-  matcher->removeOldestKeyframe();
+  // The FIFO is the matcher's: with room for one, a third keyframe pushes out both others.
+  matcher->setKeyframeCapacity(1);
+  matcher->addKeyframe(second.view(), {4, 0, 0});
   EXPECT_EQ(matcher->keyframeCount(), 1u);
   const cfear::test::ScanData none_at_all;
   const cfear::MatcherScan empty = none_at_all.view();

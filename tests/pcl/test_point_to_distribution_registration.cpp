@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "cfear/angles.h"
 #include "cfear/pcl/grid_normal_estimation.h"
 #include "cfear/pcl/point_to_distribution_registration.h"
 #include "cfear/pcl/radar_k_strongest.h"
@@ -21,7 +22,7 @@ using Registration =
     cfear::PointToDistributionRegistration<cfear::PointSurface, cfear::PointSurface>;
 
 Eigen::Matrix4f planar(double x, double y, double yaw_deg) {
-  return cfear::Se2{x, y, yaw_deg * M_PI / 180.0}.matrix().cast<float>();
+  return cfear::Se2{x, y, cfear::radiansFromDegrees(yaw_deg)}.matrix().cast<float>();
 }
 
 Surface::Ptr moved(const Surface& in, const Eigen::Matrix4f& T) {
@@ -30,7 +31,9 @@ Surface::Ptr moved(const Surface& in, const Eigen::Matrix4f& T) {
   return out;
 }
 
-double yawDeg(const Eigen::Matrix4f& T) { return std::atan2(T(1, 0), T(0, 0)) * 180.0 / M_PI; }
+double yawDeg(const Eigen::Matrix4f& T) {
+  return std::atan2(T(1, 0), T(0, 0)) * 180.0 / cfear::kPi;
+}
 
 class RealOxford : public ::testing::Test {
  protected:
@@ -127,10 +130,10 @@ TEST_F(RealOxford, TenRealPairsMatchTheGroundTruth) {
     const cfear::Se2 est = cfear::Se2::fromMatrix(reg.getFinalTransformation().cast<double>());
     const cfear::Se2 gt = scans_->groundTruthMotion(i);
     const double et = std::hypot(est.x_m - gt.x_m, est.y_m - gt.y_m);
-    const double er = std::abs(est.yaw_rad - gt.yaw_rad) * 180 / M_PI;
+    const double er = cfear::degreesFromRadians(std::abs(est.yaw_rad - gt.yaw_rad));
     std::printf("%4zu | %.3f %.3f %.3f | %.3f %.3f %.3f | %.3f %.3f | spread %.2f\n", i, est.x_m,
-                est.y_m, est.yaw_rad * 180 / M_PI, gt.x_m, gt.y_m, gt.yaw_rad * 180 / M_PI, et, er,
-                reg.getResult().normal_spread);
+                est.y_m, cfear::degreesFromRadians(est.yaw_rad), gt.x_m, gt.y_m,
+                cfear::degreesFromRadians(gt.yaw_rad), et, er, reg.getResult().normal_spread);
     sum_t += et;
     sum_r += er;
     motion = est;
@@ -278,7 +281,7 @@ TEST_F(RealOxford, SeveralKeyframesAtFixedPoses) {
   const cfear::Se2 est = cfear::Se2::fromMatrix(reg.getFinalTransformation().cast<double>());
   const cfear::Se2 want = cfear::Se2::fromMatrix(gt[3].pose);
   const double error_m = std::hypot(est.x_m - want.x_m, est.y_m - want.y_m);
-  const double error_deg = std::abs(est.yaw_rad - want.yaw_rad) * 180 / M_PI;
+  const double error_deg = cfear::degreesFromRadians(std::abs(est.yaw_rad - want.yaw_rad));
   std::printf("scan 3 against 3 keyframes: %.4f m, %.4f deg off the ground truth\n", error_m,
               error_deg);
   EXPECT_LT(error_m, 0.079);    // measured 0.063 m

@@ -29,8 +29,6 @@ class CfearMatcher : public ScanMatcher {
   std::string name() const override { return "cfear"; }
   bool usesSurfacePoints() const override { return true; }
   bool usesPeaks() const override { return params_.slide_along_points; }
-  void addKeyframe(const MatcherScan& scan, const Se2& pose) override;
-  void removeOldestKeyframe() override;
   std::size_t keyframeCount() const override { return keyframes_.size(); }
   MatchResult match(const MatcherScan& scan, const Se2& guess) override;
   // The registration behind the last match().
@@ -43,6 +41,10 @@ class CfearMatcher : public ScanMatcher {
   // The slide behind the last match(), if it ran (weakly constrained scans).
   const SlideResult& lastSlide() const { return slide_result_; }
   const std::deque<std::unique_ptr<Keyframe>>& keyframes() const { return keyframes_; }
+
+ protected:
+  void storeKeyframe(const MatcherScan& scan, const Se2& pose) override;
+  void dropOldestKeyframe() override;
 
  private:
   // A recent keyframe's points for the slide (slide_along.h): its peaks (or k-strongest

@@ -26,7 +26,11 @@ namespace cfear {
 
 /// CFEAR radar odometry: give it the scans of one sequence in time order (process()), and it
 /// returns a pose per scan. It holds the keyframes and reuses its buffers from scan to scan,
-/// so it is not copyable; use one instance per sequence and thread.
+/// so it is not copyable.
+///
+/// Thread safety: none inside. One instance is used by one thread at a time (calls from
+/// several threads need the caller's lock, as the Python module's); separate instances share
+/// nothing and run in parallel (cfear_study and the lockstep runner do).
 class RadarOdometry {
  public:
   /// With CFEAR's registration (config.registration). Throws cfear::Error for a configuration
@@ -67,7 +71,25 @@ class RadarOdometry {
   const OdometryConfig& config() const { return config_; }
 
  private:
-  ScanReport processTimed(const PolarScan& scan);  // process() but for process_ms
+  // The steps of process(), in order (docs/method.md, steps 1-6); each times itself into its
+  // ScanReport field.
+  void processSteps(const PolarScan& scan, ScanReport& report);
+  double secondsSincePrevious(const PolarScan& scan) const;          // throws unless time increases
+  void filterStrongest(const PolarScan& scan, ScanReport& report);   // 1
+  void compensateMotion(const PolarScan& scan, ScanReport& report);  // 2
+  void extractSurfacePoints(ScanReport& report);                     // 3
+  MatcherScan matcherScanOf(const PolarScan& scan);
+  void startAtIdentity(const MatcherScan& current, ScanReport& report);  // the first scan
+  Se2 constantVelocityGuess(const Se2& previous, double dt) const;
+  MatchResult registerScan(const MatcherScan& current, const Se2& guess,  // 4
+                           ScanReport& report);
+  // Speed and acceleration within the configured limits (NaN is not).
+  bool isPlausible(const Se2& previous, const Se2& pose, double dt) const;
+  Se2 acceptOrFallBack(const MatchResult& match, const Se2& previous,  // 5
+                       const Se2& guess, double dt, ScanReport& report, bool& implausible) const;
+  void advance(const MatchResult& match, const Se2& previous, double dt, ScanReport& report);
+  bool shouldBecomeKeyframe(const ScanReport& report, bool implausible) const;  // 6
+  void addKeyframe(const MatcherScan& current, ScanReport& report);
   void addToMap(const Se2& pose);
 
   OdometryConfig config_;

@@ -66,11 +66,25 @@ class ScanMatcher {
   virtual bool usesSurfacePoints() const = 0;
   // Whether match() and addKeyframe() read MatcherScan::peaks.
   virtual bool usesPeaks() const { return false; }
-  // `pose` is T_world_keyframe, fixed from then on.
-  virtual void addKeyframe(const MatcherScan& scan, const Se2& pose) = 0;
-  virtual void removeOldestKeyframe() = 0;
+  // The keyframe FIFO is the matcher's, with its length rule: addKeyframe() appends (`pose` is
+  // T_world_keyframe, fixed from then on) and drops the oldest while more than
+  // keyframeCapacity() remain. The odometry sets the capacity (max_keyframes) once.
+  void addKeyframe(const MatcherScan& scan, const Se2& pose) {
+    storeKeyframe(scan, pose);
+    while (keyframeCount() > capacity_) dropOldestKeyframe();
+  }
+  void setKeyframeCapacity(std::size_t capacity) { capacity_ = capacity; }
+  std::size_t keyframeCapacity() const { return capacity_; }
   virtual std::size_t keyframeCount() const = 0;
   virtual MatchResult match(const MatcherScan& scan, const Se2& guess) = 0;
+
+ protected:
+  // A matcher's own keyframe store: append one, drop the oldest (only when there is one).
+  virtual void storeKeyframe(const MatcherScan& scan, const Se2& pose) = 0;
+  virtual void dropOldestKeyframe() = 0;
+
+ private:
+  std::size_t capacity_ = static_cast<std::size_t>(-1);  // unbounded until set
 };
 
 // CFEAR's scan-to-multi-keyframe registration (cfear_matcher.h).

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cfear/angles.h"
 #include "cfear/pose.h"
 
 namespace cfear::sim {
@@ -37,8 +38,8 @@ struct DriveParams {
   bool straight = false;  // a straight drive (the corridor scene's tunnel)
   // The shape of the drive; the defaults are a city's (the motorway's: driveParamsFor).
   double min_cruise_fraction = 0.5;  // straights are driven at this to 1 x max_speed
-  double min_turn_radius_m = 8, turn_radius_span_m = 52;                 // more sharp than wide
-  double min_turn_angle_rad = M_PI / 6, turn_angle_span_rad = M_PI / 3;  // heading change
+  double min_turn_radius_m = 8, turn_radius_span_m = 52;               // more sharp than wide
+  double min_turn_angle_rad = kPi / 6, turn_angle_span_rad = kPi / 3;  // heading change
   double min_straight_m = 60, straight_span_m = 240;
   bool stops = true;  // a tenth of the segments are stops of 2-8 s
 };

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <deque>
 
+#include "cfear/enum_names.h"
 #include "cfear/error.h"
 #include "pcl_registrations.h"
 
@@ -26,15 +27,6 @@ class PclSubmapMatcher : public ScanMatcher {
   std::string name() const override { return pclMethodName(params_.method); }
   bool usesSurfacePoints() const override { return params_.input == PclInput::kSurfacePoints; }
 
-  void addKeyframe(const MatcherScan& scan, const Se2& pose) override {
-    keyframes_.push_back({convert(scan), pose.matrix()});
-    target_stale_ = true;
-  }
-  void removeOldestKeyframe() override {
-    if (keyframes_.empty()) return;
-    keyframes_.pop_front();
-    target_stale_ = true;
-  }
   std::size_t keyframeCount() const override { return keyframes_.size(); }
 
   MatchResult match(const MatcherScan& scan, const Se2& guess) override {
@@ -75,6 +67,17 @@ class PclSubmapMatcher : public ScanMatcher {
     out.reason = StopReason::kConverged;
     out.pose = Se2::fromMatrix(anchor * result.cast<double>());
     return out;
+  }
+
+ protected:
+  void storeKeyframe(const MatcherScan& scan, const Se2& pose) override {
+    keyframes_.push_back({convert(scan), pose.matrix()});
+    target_stale_ = true;
+  }
+  void dropOldestKeyframe() override {
+    if (keyframes_.empty()) return;
+    keyframes_.pop_front();
+    target_stale_ = true;
   }
 
  private:
@@ -158,24 +161,17 @@ std::string metres(double v) {
 
 }  // namespace
 
-std::string pclMethodName(PclMethod method) {
-  switch (method) {
-    case PclMethod::kIcp:
-      return "pcl-icp";
-    case PclMethod::kGicp:
-      return "pcl-gicp";
-    case PclMethod::kNdt:
-      return "pcl-ndt";
-    case PclMethod::kNdt2d:
-      return "pcl-ndt2d";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<PclMethod, 4> kPclMethodNames{{{PclMethod::kIcp, "pcl-icp"},
+                                                   {PclMethod::kGicp, "pcl-gicp"},
+                                                   {PclMethod::kNdt, "pcl-ndt"},
+                                                   {PclMethod::kNdt2d, "pcl-ndt2d"}}};
+}  // namespace
+
+std::string pclMethodName(PclMethod method) { return nameOf(method, kPclMethodNames); }
 
 std::optional<PclMethod> pclMethodFromName(const std::string& name) {
-  for (const auto m : {PclMethod::kIcp, PclMethod::kGicp, PclMethod::kNdt, PclMethod::kNdt2d})
-    if (pclMethodName(m) == name) return m;
-  return std::nullopt;
+  return valueNamed(name, kPclMethodNames);
 }
 
 PclMatcherParams pclSetting(PclMethod method, PclInput input, double value,

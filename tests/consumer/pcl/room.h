@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "cfear/angles.h"
 #include "cfear/pcl/impl/point_fields.hpp"  // HasIntensity, installed with the PCL classes
 
 template <typename PointT = pcl::PointXYZ>
@@ -25,7 +26,7 @@ typename pcl::PointCloud<PointT>::Ptr roomSeenFrom(double x_m, double y_m) {
     cloud->push_back(p);
   };
   for (double s = -20; s <= 20; s += 0.1) add(s, -20), add(s, 20), add(-20, s), add(20, s);
-  std::uniform_real_distribution<double> place(-17, 17), angle(0, M_PI);
+  std::uniform_real_distribution<double> place(-17, 17), angle(0, cfear::kPi);
   for (int i = 0; i < 40; ++i) {
     const double cx = place(rng), cy = place(rng), a = angle(rng);
     for (double s = -1.5; s <= 1.5; s += 0.1) add(cx + s * std::cos(a), cy + s * std::sin(a));

@@ -49,8 +49,11 @@ class LazyKdTree : public pcl::search::KdTree<PointT> {
     if (built_) return;
     const PointCloudConstPtr cloud = provider_ ? provider_() : pending_cloud_;
     if (!cloud) return;
-    auto* self =
-        const_cast<LazyKdTree*>(this);  // the index is a cache: building it changes no result
+    // Why the cast: PCL declares the searches const, and the index is built inside the first
+    // one. The index is a cache (building it changes no result), and the object is not const
+    // where it is made (make_shared in the registration), so the cast is defined. Like PCL's own
+    // trees, a LazyKdTree is not for concurrent first queries from several threads.
+    auto* self = const_cast<LazyKdTree*>(this);
     self->Base::setInputCloud(cloud, provider_ ? pcl::IndicesConstPtr() : pending_indices_);
     self->built_ = true;
   }

@@ -227,7 +227,9 @@ class PointToDistributionRegistration : public pcl::Registration<PointSource, Po
   bool slide_along_ = false;
   SlideResult slide_result_;
   SlideScratch slide_scratch_;
-  mutable unsigned warned_ = 0;  // bits of the settings already warned about
+  // Bits of the settings already warned about; mutable so a const getter that meets an ignored
+  // setting can warn once (the warning is a side effect, not state the results depend on).
+  mutable unsigned warned_ = 0;
 };
 
 }  // namespace cfear

@@ -35,6 +35,9 @@ class KdTreeFeatureIndex : public FeatureIndex {
 
  private:
   pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  // The search's result buffers, kept so that the association's millions of queries allocate
+  // nothing; mutable because FeatureIndex::nearestWithin is const (it changes no result). One
+  // registration uses an index from one thread at a time.
   mutable pcl::Indices indices_;
   mutable std::vector<float> distances_;
 };
