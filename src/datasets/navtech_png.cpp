@@ -49,41 +49,62 @@ PolarScan decodeNavtechPng(const std::string& path, const std::vector<int>& allo
                             " azimuth rows (expected 2 to " +
                             std::to_string(kNavtechEncoderCountsPerTurn) + ")");
   });
-  const int bins = image.width - kNavtechMetadataColumns;
+  PolarScan scan = decodeNavtechPixels(image.pixels.data(), image.width, image.height,
+                                       static_cast<std::size_t>(image.width), flag_is_valid, path);
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  scan.name = path.substr(slash == std::string::npos ? 0 : slash + 1,
+                          dot == std::string::npos ? std::string::npos : dot - slash - 1);
+  return scan;
+}
 
+PolarScan decodeNavtechPixels(const std::uint8_t* pixels, int width, int height,
+                              std::size_t row_stride_bytes, bool flag_is_valid,
+                              const std::string& where) {
+  if (width <= kNavtechMetadataColumns)
+    throw Error(where, "image is " + std::to_string(width) +
+                           " pixels wide: no range bins after the 11 metadata columns");
+  if (height < 2 || height > kNavtechEncoderCountsPerTurn)
+    throw Error(where, "image has " + std::to_string(height) + " azimuth rows (expected 2 to " +
+                           std::to_string(kNavtechEncoderCountsPerTurn) + ")");
+  const int bins = width - kNavtechMetadataColumns;
   PolarScan scan;
-  scan.num_azimuths = image.height;
+  scan.num_azimuths = height;
   scan.num_bins = bins;
-  scan.intensity.resize(static_cast<std::size_t>(image.height) * bins);
-  scan.azimuth_rad.resize(image.height);
-  scan.azimuth_time_us.resize(image.height);
-  scan.valid.resize(image.height);
-  for (int a = 0; a < image.height; ++a) {
-    const std::uint8_t* px = image.row(a);
+  scan.intensity.resize(static_cast<std::size_t>(height) * bins);
+  scan.azimuth_rad.resize(height);
+  scan.azimuth_time_us.resize(height);
+  scan.valid.resize(height);
+  for (int a = 0; a < height; ++a) {
+    const std::uint8_t* px = pixels + static_cast<std::size_t>(a) * row_stride_bytes;
     scan.azimuth_time_us[a] = readInt64LE(px);
     const int encoder = px[8] | (px[9] << 8);
     if (encoder >= kNavtechEncoderCountsPerTurn)
-      throw Error(path, "row " + std::to_string(a) + " has encoder count " +
-                            std::to_string(encoder) + " (must be below 5600)");
+      throw Error(where, "row " + std::to_string(a) + " has encoder count " +
+                             std::to_string(encoder) + " (must be below 5600)");
     scan.azimuth_rad[a] = 2.0 * M_PI * encoder / kNavtechEncoderCountsPerTurn;
     scan.valid[a] = flag_is_valid ? (px[10] == 255) : 1;
     std::memcpy(scan.row(a), px + kNavtechMetadataColumns, bins);
   }
   scan.timestamp_us = midSweepTimestamp(scan.azimuth_time_us);
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  scan.name = path.substr(slash == std::string::npos ? 0 : slash + 1,
-                          dot == std::string::npos ? std::string::npos : dot - slash - 1);
   scan.range_resolution_m = 1.0;  // placeholder until the reader sets the dataset's value
-  validatePolarScan(scan, path);
+  validatePolarScan(scan, where);
   return scan;
 }
 
 void encodeNavtechPng(const PolarScan& scan, const std::string& path) {
   validatePolarScan(scan, path);
   cv::Mat image(scan.num_azimuths, scan.num_bins + kNavtechMetadataColumns, CV_8UC1);
+  encodeNavtechPixels(scan, image.ptr<std::uint8_t>(0));
+  AtomicFile file(path);
+  if (!cv::imwrite(file.tempPath(), image)) throw Error(path, "cannot write PNG");
+  file.commit();
+}
+
+void encodeNavtechPixels(const PolarScan& scan, std::uint8_t* pixels) {
+  const std::size_t width = static_cast<std::size_t>(scan.num_bins) + kNavtechMetadataColumns;
   for (int a = 0; a < scan.num_azimuths; ++a) {
-    std::uint8_t* px = image.ptr<std::uint8_t>(a);
+    std::uint8_t* px = pixels + static_cast<std::size_t>(a) * width;
     writeInt64LE(px, scan.azimuth_time_us[a]);
     double turns = scan.azimuth_rad[a] / (2.0 * M_PI);
     turns -= std::floor(turns);
@@ -94,9 +115,6 @@ void encodeNavtechPng(const PolarScan& scan, const std::string& path) {
     px[10] = scan.valid[a] ? 255 : 0;
     std::memcpy(px + kNavtechMetadataColumns, scan.row(a), scan.num_bins);
   }
-  AtomicFile file(path);
-  if (!cv::imwrite(file.tempPath(), image)) throw Error(path, "cannot write PNG");
-  file.commit();
 }
 
 namespace detail {
