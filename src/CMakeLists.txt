@@ -98,6 +98,59 @@ install(TARGETS cfear_core EXPORT cfearTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
+# ---- ROS bags (include/cfear/datasets/{ros_messages,bag_sequence,bag_writer}.h): ROS 2 .db3
+# through SQLite (private), ROS 1 .bag through Debian's rosbag_storage when it is found (else
+# ros1_bag_missing.cpp refuses every .bag, saying why). One block, to move as a whole. ----
+find_package(SQLite3 REQUIRED)
+target_sources(cfear_core PRIVATE
+  datasets/ros_messages.cpp
+  datasets/cdr.cpp
+  datasets/bag_sequence.cpp
+  datasets/bag_writer.cpp
+  datasets/ros2_bag.cpp)
+target_link_libraries(cfear_core PRIVATE SQLite::SQLite3)
+# rosbag/bag.h includes pluginlib, which Debian installs one folder deeper (ROS 2 style), and
+# through it class_loader, rcpputils, rcutils and ament_index_cpp.
+set(CFEAR_ROS1_HEADERS rosbag/bag.h sensor_msgs/Image.h nav_msgs/Odometry.h tf2_msgs/TFMessage.h
+    pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
+    rcutils/types.h ament_index_cpp/get_resource.hpp)
+set(CFEAR_ROS1_INCLUDES "")
+set(CFEAR_ROS1_MISSING "")
+foreach(header IN LISTS CFEAR_ROS1_HEADERS)
+  string(MAKE_C_IDENTIFIER "CFEAR_ROS1_${header}" var)
+  get_filename_component(suffix ${header} DIRECTORY)
+  find_path(${var} ${header} PATH_SUFFIXES ${suffix})
+  if(${var})
+    list(APPEND CFEAR_ROS1_INCLUDES ${${var}})
+  else()
+    list(APPEND CFEAR_ROS1_MISSING ${header})
+  endif()
+endforeach()
+foreach(lib rosbag_storage roscpp_serialization rostime console_bridge)
+  find_library(CFEAR_ROS1_LIB_${lib} ${lib})
+  if(NOT CFEAR_ROS1_LIB_${lib})
+    list(APPEND CFEAR_ROS1_MISSING lib${lib})
+  endif()
+endforeach()
+if(CFEAR_ROS1_MISSING)
+  message(STATUS "cfear: no ROS 1 bag support: librosbag-storage-dev and the message headers "
+                 "were not found (${CFEAR_ROS1_MISSING}; tools/install_deps.sh --ros)")
+  target_sources(cfear_core PRIVATE datasets/ros1_bag_missing.cpp)
+else()
+  list(REMOVE_DUPLICATES CFEAR_ROS1_INCLUDES)
+  # A source property is not filtered like target include folders: -I/usr/include would break
+  # the C++ library's #include_next <stdlib.h>.
+  list(REMOVE_ITEM CFEAR_ROS1_INCLUDES ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES})
+  target_sources(cfear_core PRIVATE datasets/ros1_bag.cpp)
+  # Only the one file that includes ROS sees its include folders.
+  set_source_files_properties(datasets/ros1_bag.cpp PROPERTIES
+    INCLUDE_DIRECTORIES "${CFEAR_ROS1_INCLUDES}")
+  # By name, as libdeflate: a static build's exported link line then names no path here.
+  target_link_libraries(cfear_core PRIVATE rosbag_storage roscpp_serialization rostime
+                                           console_bridge)
+endif()
+# ---- end of the ROS bags block ----
+
 add_subdirectory(study)
 if(CFEAR_BUILD_RENDER)
   add_subdirectory(render)

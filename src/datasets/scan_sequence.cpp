@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cfear/datasets/bag_sequence.h"
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
 #include "datasets/sequence_detail.h"
@@ -18,8 +19,9 @@ DatasetKind datasetKindFromName(const std::string& name) {
   if (name == "boreas") return DatasetKind::kBoreas;
   if (name == "mulran") return DatasetKind::kMulran;
   if (name == "radiate") return DatasetKind::kRadiate;
-  throw Error("",
-              "unknown dataset '" + name + "' (expected auto, oxford, boreas, mulran or radiate)");
+  if (name == "bag") return DatasetKind::kBag;
+  throw Error(
+      "", "unknown dataset '" + name + "' (expected auto, oxford, boreas, mulran, radiate or bag)");
 }
 
 std::string datasetKindName(DatasetKind kind) {
@@ -34,6 +36,8 @@ std::string datasetKindName(DatasetKind kind) {
       return "mulran";
     case DatasetKind::kRadiate:
       return "radiate";
+    case DatasetKind::kBag:
+      return "bag";
   }
   return "auto";
 }
@@ -91,6 +95,7 @@ std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::st
 DatasetKind detectDatasetKind(const std::string& folder) {
   using detail::isDirectory;
   using detail::isFile;
+  if (isBagPath(folder)) return DatasetKind::kBag;
   if (!isDirectory(folder)) throw Error(folder, "not a folder (or it does not exist)");
   if (isDirectory(folder + "/radar") && isFile(folder + "/radar.timestamps"))
     return DatasetKind::kOxford;
@@ -130,6 +135,13 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, Datase
     case DatasetKind::kRadiate:
       sequence = openRadiateSequence(folder, options);
       break;
+    case DatasetKind::kBag: {
+      BagOptions bag;
+      bag.load_ground_truth = options.load_ground_truth;
+      if (options.range_resolution_m > 0) bag.scan.range_resolution_m = options.range_resolution_m;
+      sequence = openBag(folder, bag);
+      break;
+    }
     case DatasetKind::kAuto:
       break;
   }

@@ -106,6 +106,7 @@ void writeSimulatedSequence(const SimulatedSequence& seq, const std::string& fol
       break;
     }
     case DatasetKind::kRadiate:  // no simulated sensor records in this layout
+    case DatasetKind::kBag:
     case DatasetKind::kAuto:
       break;
   }

@@ -6,6 +6,8 @@
 //   MulRan : sensor_data/radar/polar/ or a folder of <ns>.csv ray files
 //            (ground truth: global_pose.csv at the sequence root)
 //   RADIATE: Navtech_Polar/ + Navtech_Polar.txt   (no ground truth is read)
+//   Bag    : a ROS 1 .bag or ROS 2 .db3 file, or a ROS 2 bag folder (bag_sequence.h; opened
+//            with the default topics of BagOptions)
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,12 +19,13 @@
 
 namespace cfear {
 
-enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate };
+enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate, kBag };
 
 DatasetKind datasetKindFromName(
-    const std::string& name);  // "auto", "oxford", "boreas", "mulran", "radiate"
+    const std::string& name);  // "auto", "oxford", "boreas", "mulran", "radiate", "bag"
 std::string datasetKindName(DatasetKind kind);
-// Throws cfear::Error naming the folder if it matches no known layout.
+// Throws cfear::Error naming the folder if it matches no known layout (a bag, isBagPath, is
+// kBag).
 DatasetKind detectDatasetKind(const std::string& folder);
 
 struct ScanEntry {
