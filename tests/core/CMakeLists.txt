@@ -11,3 +11,10 @@ find_package(ZLIB REQUIRED)
 foreach(test test_png_decoder test_timestamps)  # tests/png_builder.h deflates
   target_link_libraries(${test} PRIVATE ZLIB::ZLIB)
 endforeach()
+# ROS bags (cfear/datasets/bag_sequence.h, bag_writer.h, ros_messages.h); the CDR test builds
+# its own .db3 contents with SQLite.
+foreach(test test_ros_bag_messages test_ros_bag_formats test_ros_bag_cdr)
+  cfear_test(${test} cfear_core)
+endforeach()
+find_package(SQLite3 REQUIRED)
+target_link_libraries(test_ros_bag_cdr PRIVATE SQLite::SQLite3)
