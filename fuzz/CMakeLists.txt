@@ -45,10 +45,14 @@ cfear_fuzzer(fuzz_config_text)
 cfear_fuzzer(fuzz_pcd_file)
 cfear_fuzzer(fuzz_study_file cfear_studies)
 cfear_fuzzer(fuzz_polar_scan)
+# The ROS message decoders are private to the core (src/datasets/cdr.h).
+cfear_fuzzer(fuzz_cdr)
+target_include_directories(fuzz_cdr PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The synthetic seeds and dictionaries, written by the library's own writers (no libFuzzer main).
 add_executable(cfear_fuzz_seeds fuzz_seeds.cpp)
 target_link_libraries(cfear_fuzz_seeds PRIVATE cfear_core opencv_core opencv_imgcodecs)
+target_include_directories(cfear_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/src)  # cdr.h
 target_compile_options(cfear_fuzz_seeds PRIVATE ${CFEAR_WARNINGS}
                        -fsanitize=fuzzer-no-link,${CFEAR_FUZZ_SANITIZERS} ${CFEAR_FUZZ_COMPILE_FLAGS})
 

@@ -20,12 +20,14 @@
 
 #include "cfear/datasets/dataset_constants.h"
 #include "cfear/datasets/navtech_png.h"
+#include "cfear/datasets/ros_messages.h"
 #include "cfear/error.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/surface_pcd_stream.h"
 #include "cfear/io/trajectory_io.h"
 #include "cfear/odometry/config_text.h"
 #include "cfear/odometry/odometry_config.h"
+#include "datasets/cdr.h"
 
 namespace {
 
@@ -335,6 +337,38 @@ void polarScanSeeds() {
   writeFile(dir + "/sweep", bytes);
 }
 
+// A small scan image and a ground-truth pose, in both wire formats (selector: bit 0 the wire,
+// bit 1 the message).
+void cdrSeeds() {
+  const std::string dir = folder("fuzz_cdr");
+  cfear::PolarScan scan;
+  scan.num_azimuths = 8;
+  scan.num_bins = 4;
+  for (int a = 0; a < 8; ++a) {
+    scan.azimuth_rad.push_back(2 * M_PI * (700 * a + 13) / 5600);
+    scan.azimuth_time_us.push_back(1'547'131'046'000'000 + 31'250 * a);
+    scan.valid.push_back(1);
+    for (int b = 0; b < 4; ++b) scan.intensity.push_back(static_cast<std::uint8_t>(a * 4 + b));
+  }
+  scan.timestamp_us = cfear::midSweepTimestamp(scan.azimuth_time_us);
+  scan.range_resolution_m = 0.0438;
+  const cfear::ImageMessage image = cfear::imageFromPolarScan(scan);
+  cfear::StampedPose pose{scan.timestamp_us, cfear::poseFromXyzRpy(1, 2, 3, 0.1, 0.2, 0.3)};
+  const cfear::OdometryMessage odometry = cfear::odometryFromPose(pose, "world", "navtech");
+  for (int wire = 0; wire < 2; ++wire) {
+    const auto w = wire ? cfear::detail::Wire::kRos1 : cfear::detail::Wire::kCdr;
+    const auto i = cfear::detail::encodeImage(image, w, "seed");
+    const auto o = cfear::detail::encodeOdometry(odometry, w, "seed");
+    const std::string tag = wire ? "ros1" : "cdr";
+    writeSelected(dir + "/image_" + tag, static_cast<std::uint8_t>(wire),
+                  std::string(i.begin(), i.end()));
+    writeSelected(dir + "/odometry_" + tag, static_cast<std::uint8_t>(2 | wire),
+                  std::string(o.begin(), o.end()));
+  }
+  writeDictionary("fuzz_cdr", {"mono8", "8UC1", "navtech", std::string("\x00\x01\x00\x00", 4),
+                               std::string("\x00\x00\x00\x00", 4)});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -355,6 +389,7 @@ int main(int argc, char** argv) {
     pcdSeeds();
     studySeeds();
     polarScanSeeds();
+    cdrSeeds();
   } catch (const cfear::Error& e) {
     std::cerr << "cfear_fuzz_seeds: " << e.what() << "\n";
     return 1;

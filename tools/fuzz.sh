@@ -15,14 +15,14 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 all_targets=(fuzz_navtech_png fuzz_navtech_pixels fuzz_ground_truth_csv fuzz_mulran_ray_csv
   fuzz_scan_report_csv fuzz_trajectory_io fuzz_config_text fuzz_pcd_file fuzz_study_file
-  fuzz_polar_scan)
+  fuzz_polar_scan fuzz_cdr)
 # Longest input per target: the PNGs are whole scans (an Oxford scan is about 0.5 MB, Boreas-RT
 # 1.2 MB), a MulRan ray CSV is 3.1 MB; the other text files need no more than a few hundred lines.
 declare -A max_len=(
   [fuzz_navtech_png]=2097152 [fuzz_navtech_pixels]=65536 [fuzz_ground_truth_csv]=65536
   [fuzz_mulran_ray_csv]=4194304 [fuzz_scan_report_csv]=65536 [fuzz_trajectory_io]=65536
   [fuzz_config_text]=16384 [fuzz_pcd_file]=65536 [fuzz_study_file]=16384
-  [fuzz_polar_scan]=16384)
+  [fuzz_polar_scan]=16384 [fuzz_cdr]=65536)
 
 usage() { sed -n '2,13s/^# \{0,1\}//p' "$0"; }
 seconds=60
