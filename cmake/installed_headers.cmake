@@ -3,9 +3,12 @@
 # installed header includes one that is not installed). The rest of include/ is internal to
 # the build (the solver's internals, the tools' and studies' plumbing).
 set(CFEAR_CORE_HEADERS
+  cfear/datasets/bag_sequence.h
+  cfear/datasets/bag_writer.h
   cfear/datasets/dataset_constants.h
   cfear/datasets/ground_truth.h
   cfear/datasets/input_spec.h
+  cfear/datasets/ros_messages.h
   cfear/datasets/scan_sequence.h
   cfear/error.h
   cfear/eval/drift_metric.h

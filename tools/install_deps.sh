@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build, tests and demo need, only those missing.
+#   tools/install_deps.sh         what the build and the demo need
+#   tools/install_deps.sh --ros   also ROS 1 (rosbag_storage, the message headers, rosbag info),
+#                                 optional: without it the build reads no .bag (tools/run_tests.sh
+#                                 installs it, tools/run_demo.sh does not)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config ccache git clang-format clang time
   libpcl-dev libeigen3-dev libflann-dev libopencv-dev libvtk9-dev zlib1g-dev libdeflate-dev
+  libsqlite3-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev doxygen
   slurm-wlm munge parallel
   xvfb xauth libx11-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
+ros_packages=(
+  librosbag-storage-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
+  python3-rosmaster python3-rosbag
+)
+case "${1:-}" in
+  "") ;;
+  --ros) packages+=("${ros_packages[@]}") ;;
+  *) echo "install_deps: unknown option '$1' (--ros or nothing)" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

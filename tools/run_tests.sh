@@ -3,7 +3,7 @@
 # through ctest. CFEAR_SANITIZE=1 tools/run_tests.sh runs the same suite under ASan + UBSan.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/tools/install_deps.sh"
+"$root/tools/install_deps.sh" --ros  # the tests read and write ROS 1 bags too
 "$root/tools/check_format.sh"
 build=$("$root/tools/build.sh" | tail -n 1)
 cd "$build"
