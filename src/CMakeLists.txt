@@ -114,8 +114,12 @@ target_link_libraries(cfear_core PRIVATE SQLite::SQLite3)
 set(CFEAR_ROS1_HEADERS rosbag/bag.h sensor_msgs/Image.h nav_msgs/Odometry.h tf2_msgs/TFMessage.h
     pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
     rcutils/types.h ament_index_cpp/get_resource.hpp)
+option(CFEAR_ROS1_BAGS "Read and write ROS 1 bags when Debian's rosbag_storage is found" ON)
 set(CFEAR_ROS1_INCLUDES "")
 set(CFEAR_ROS1_MISSING "")
+if(NOT CFEAR_ROS1_BAGS)
+  set(CFEAR_ROS1_MISSING "CFEAR_ROS1_BAGS=OFF")
+endif()
 foreach(header IN LISTS CFEAR_ROS1_HEADERS)
   string(MAKE_C_IDENTIFIER "CFEAR_ROS1_${header}" var)
   get_filename_component(suffix ${header} DIRECTORY)
@@ -133,8 +137,8 @@ foreach(lib rosbag_storage roscpp_serialization rostime console_bridge)
   endif()
 endforeach()
 if(CFEAR_ROS1_MISSING)
-  message(STATUS "cfear: no ROS 1 bag support: librosbag-storage-dev and the message headers "
-                 "were not found (${CFEAR_ROS1_MISSING}; tools/install_deps.sh --ros)")
+  message(STATUS "cfear: no ROS 1 bag support (not found or off: ${CFEAR_ROS1_MISSING}; "
+                 "tools/install_deps.sh --ros installs librosbag-storage-dev and the messages)")
   target_sources(cfear_core PRIVATE datasets/ros1_bag_missing.cpp)
 else()
   list(REMOVE_DUPLICATES CFEAR_ROS1_INCLUDES)

@@ -11,6 +11,7 @@
 
 #include "cfear/datasets/bag_sequence.h"
 #include "cfear/datasets/bag_writer.h"
+#include "cfear/datasets/scan_prefetcher.h"
 #include "cfear/error.h"
 #include "ros_bag_test_util.h"
 #include "test_data.h"
@@ -104,6 +105,14 @@ TEST_P(BagFormat, OxfordFolderReadsBackIdentical) {
   EXPECT_FALSE(cfear::openBag(p, no_gt)->groundTruth().has_value());
 }
 
+// The odometry decodes ahead on several threads (ScanPrefetcher): a bag's reads share one file.
+TEST_P(BagFormat, ConcurrentReadsGiveTheSameScans) {
+  const auto seq = cfear::openBag(smallBag("threads", 12));
+  cfear::ScanPrefetcher prefetcher(*seq, seq->size(), 4);
+  for (std::size_t i = 0; i < seq->size(); ++i)
+    cfear::test::expectSameScan(prefetcher.next(), seq->read(i), "scan " + std::to_string(i));
+}
+
 TEST_P(BagFormat, TruncatedBagsAreRefusedInOneLine) {
   const std::string p = smallBag("whole");
   std::ifstream in(p, std::ios::binary);
@@ -117,6 +126,12 @@ TEST_P(BagFormat, TruncatedBagsAreRefusedInOneLine) {
     EXPECT_TRUE(isOneLineErrorWith(message, {cut + ": "})) << length << " bytes";
     std::printf("%zu of %zu bytes: %s\n", length, bytes.size(), message.c_str());
   }
+  // A damaged file header (SQLite's "SQLite format 3", rosbag's "#ROSBAG V2.0").
+  std::string damaged = bytes;
+  damaged[3] ^= 0x20;
+  const std::string bad = path("damaged");
+  std::ofstream(bad, std::ios::binary) << damaged;
+  EXPECT_TRUE(isOneLineErrorWith(openError(bad), {bad + ": not a readable ROS"}));
 }
 
 TEST_P(BagFormat, MissingTopicListsTheTopicsTheBagHas) {
