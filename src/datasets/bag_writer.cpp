@@ -1,7 +1,5 @@
 #include "cfear/datasets/bag_writer.h"
 
-#include <filesystem>
-
 #include "cfear/error.h"
 #include "cfear/io/atomic_file.h"
 #include "datasets/bag_io.h"

@@ -82,10 +82,8 @@ class Ros2Messages : public BagMessages {
     if (!ec && static_cast<std::uintmax_t>(pages * page_size) > size)
       throw Error(path, "truncated: the database has " + std::to_string(pages * page_size) +
                             " bytes but the file " + std::to_string(size));
-    Statement s(db_.db, "SELECT id, name, type, serialization_format FROM topics ORDER BY id",
-                path);
-    while (s.step(path) == SQLITE_ROW)
-      topics_.push_back({sqlite3_column_int64(s.get(), 0), s.text(1), s.text(2), s.text(3)});
+    Statement s(db_.db, "SELECT name, type, serialization_format FROM topics ORDER BY id", path);
+    while (s.step(path) == SQLITE_ROW) topics_.push_back({s.text(0), s.text(1), s.text(2)});
   }
 
   std::vector<BagTopic> topics() const override {
@@ -134,7 +132,6 @@ class Ros2Messages : public BagMessages {
 
  private:
   struct Topic {
-    std::int64_t id;
     std::string name, type, format;
   };
 
