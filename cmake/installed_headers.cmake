@@ -5,8 +5,11 @@
 set(CFEAR_CORE_HEADERS
   cfear/angles.h
   cfear/dataset_kind.h
+  cfear/datasets/bag_sequence.h
+  cfear/datasets/bag_writer.h
   cfear/datasets/dataset_constants.h
   cfear/datasets/ground_truth.h
+  cfear/datasets/ros_messages.h
   cfear/run/input_spec.h
   cfear/datasets/scan_sequence.h
   cfear/error.h

@@ -5,11 +5,12 @@
 
 namespace cfear {
 namespace {
-constexpr EnumNames<DatasetKind, 5> kDatasetNames{{{DatasetKind::kAuto, "auto"},
+constexpr EnumNames<DatasetKind, 6> kDatasetNames{{{DatasetKind::kAuto, "auto"},
                                                    {DatasetKind::kOxford, "oxford"},
                                                    {DatasetKind::kBoreas, "boreas"},
                                                    {DatasetKind::kMulran, "mulran"},
-                                                   {DatasetKind::kRadiate, "radiate"}}};
+                                                   {DatasetKind::kRadiate, "radiate"},
+                                                   {DatasetKind::kBag, "bag"}}};
 }  // namespace
 
 DatasetKind datasetKindFromName(const std::string& name) {

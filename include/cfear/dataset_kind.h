@@ -5,9 +5,9 @@
 
 namespace cfear {
 
-enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate };
+enum class DatasetKind { kAuto, kOxford, kBoreas, kMulran, kRadiate, kBag };  // kBag: a ROS bag
 
-// "auto", "oxford", "boreas", "mulran", "radiate"; throws cfear::Error for another name.
+// "auto", "oxford", "boreas", "mulran", "radiate", "bag"; throws cfear::Error for another name.
 DatasetKind datasetKindFromName(const std::string& name);
 std::string datasetKindName(DatasetKind kind);
 

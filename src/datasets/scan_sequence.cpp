@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cfear/datasets/bag_sequence.h"
 #include "cfear/error.h"
 #include "cfear/timestamp.h"
 #include "datasets/sequence_detail.h"
@@ -72,6 +73,7 @@ std::vector<ScanEntry> listStampedFiles(const std::string& folder, const std::st
 DatasetKind detectDatasetKind(const std::string& folder) {
   using detail::isDirectory;
   using detail::isFile;
+  if (isBagPath(folder)) return DatasetKind::kBag;
   if (!isDirectory(folder)) throw Error(folder, "not a folder (or it does not exist)");
   if (isDirectory(folder + "/radar") && isFile(folder + "/radar.timestamps"))
     return DatasetKind::kOxford;
@@ -111,6 +113,13 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, Datase
     case DatasetKind::kRadiate:
       sequence = openRadiateSequence(folder, options);
       break;
+    case DatasetKind::kBag: {
+      BagOptions bag;
+      bag.load_ground_truth = options.load_ground_truth;
+      if (options.range_resolution_m > 0) bag.scan.range_resolution_m = options.range_resolution_m;
+      sequence = openBag(folder, bag);
+      break;
+    }
     case DatasetKind::kAuto:
       break;
   }

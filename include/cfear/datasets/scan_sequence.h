@@ -6,6 +6,8 @@
 //   MulRan : sensor_data/radar/polar/ or a folder of <ns>.csv ray files
 //            (ground truth: global_pose.csv at the sequence root)
 //   RADIATE: Navtech_Polar/ + Navtech_Polar.txt   (no ground truth is read)
+//   Bag    : a ROS 1 .bag or ROS 2 .db3 file, or a ROS 2 bag folder (bag_sequence.h; opened
+//            with the default topics of BagOptions)
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -18,7 +20,8 @@
 
 namespace cfear {
 
-// Throws cfear::Error naming the folder if it matches no known layout.
+// Throws cfear::Error naming the folder if it matches no known layout (a bag, isBagPath, is
+// kBag).
 DatasetKind detectDatasetKind(const std::string& folder);
 // The name a sequence folder is known by: its last meaningful component ("a/b/", "a/b/." and
 // "a/b" give "b"; "sequence" if there is none).
