@@ -1,5 +1,5 @@
 # The command-line tools: each parses its arguments, calls the libraries and reports.
-add_library(cfear_cli STATIC cli_args.cpp progress.cpp)
+add_library(cfear_cli STATIC cli_args.cpp progress.cpp bag_flags.cpp)
 target_link_libraries(cfear_cli PUBLIC cfear_core)
 target_include_directories(cfear_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cfear_cli PRIVATE ${CFEAR_WARNINGS})

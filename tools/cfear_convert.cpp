@@ -3,7 +3,10 @@
 // into place only when every scan converted, so a failure leaves no partial output.
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 
+#include "bag_flags.h"
+#include "cfear/datasets/bag_writer.h"
 #include "cfear/error.h"
 #include "cfear/io/staged_folder.h"
 #include "cfear/odometry/config_text.h"
@@ -19,14 +22,21 @@ void onSignal(int) { g_interrupted = 1; }
 
 const char* kUsage = R"(usage: cfear_convert <dataset folder> <output folder> [options]
        cfear_convert --simulate SCENE <output folder> [--length-m M] [--seed N] [options]
+       cfear_convert <dataset folder | bag> --bag <recording.bag | recording.db3> [options]
 
 Writes <output folder>/<scan stamp>.pcd for every scan (binary PCD, PointRadar fields
 x y z intensity time_offset_s), named as the dataset names its scans (RADIATE, whose files
 are frame numbers: by the frame's time in microseconds) and, when the dataset has ground truth,
 ground_truth.tum (TUM) and ground_truth_kitti.txt (KITTI), one pose per scan.
 
+With --bag, the scans go into a ROS bag instead (ROS 1 .bag or ROS 2 .db3, by the extension):
+sensor_msgs/Image on /Navtech/Polar in the Oxford layout and the ground truth as
+nav_msgs/Odometry on /gt, the topics the original CFEAR reads, so both can run on one bag.
+
 options:
-  --dataset NAME       auto (default), oxford, boreas, mulran or radiate
+  --bag FILE           write a ROS bag (written whole and renamed into place)
+  --dataset NAME       auto (default), oxford, boreas, mulran, radiate or bag
+)" CFEAR_BAG_FLAGS R"(
   --simulate SCENE     convert a simulated Oxford drive instead (urban, suburban, highway,
                        forest, corridor, motorway), rendered in memory
   --length-m M         length of the simulated drive (default 200)
@@ -56,22 +66,50 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
     sim.seed = args.seed();
     return cfear::simulatedInput(sim);
   }
-  if (pos.size() != 2)
-    throw cfear::Error("", "expected a dataset folder and an output folder (see --help)");
+  if (pos.size() != (args.has("--bag") ? 1u : 2u))
+    throw cfear::Error("",
+                       args.has("--bag")
+                           ? "--bag takes the bag's path; expected one dataset folder (see --help)"
+                           : "expected a dataset folder and an output folder (see --help)");
   cfear::SequenceOptions options;
   options.load_ground_truth = !args.has("--no-gt");
   options.range_resolution_m = args.number("--resolution", 0.0);
   if (args.has("--resolution") && options.range_resolution_m <= 0)
     throw cfear::Error("", "--resolution must be positive");
-  return cfear::folderInput(pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")),
-                            options);
+  cfear::InputSpec spec = cfear::folderInput(
+      pos[0], cfear::datasetKindFromName(args.text("--dataset", "auto")), options);
+  cfear::cli::applyBagFlags(args, spec);
+  return spec;
+}
+
+// The input as a ROS bag: every scan, the ground truth if it has one.
+int writeBag(const cfear::cli::Args& args, const cfear::InputSpec& spec) {
+  for (const char* flag : {"--dense", "--ascii", "--k", "--z-min", "--min-distance", "--limit"})
+    if (args.has(flag)) throw cfear::Error("", std::string(flag) + " is for PCD output, not --bag");
+  const std::string bag = args.text("--bag", "");
+  const std::string extension = std::filesystem::path(bag).extension().string();
+  if (extension != ".bag" && extension != ".db3")
+    throw cfear::Error(bag, "--bag: the bag's name must end in .bag (ROS 1) or .db3 (ROS 2)");
+  std::error_code ec;
+  if (std::filesystem::exists(bag, ec) && !args.has("--force"))
+    throw cfear::Error(bag, "exists (--force replaces it)");
+  const cfear::OpenedInput input = cfear::openInput(spec);
+  if (extension == ".bag")
+    cfear::writeRos1Bag(bag, *input.sequence);
+  else
+    cfear::writeRos2Bag(bag, *input.sequence);
+  std::printf("cfear_convert: %zu %s scans -> %s (%s)\n", input.sequence->size(),
+              cfear::datasetKindName(input.sequence->kind()).c_str(), bag.c_str(),
+              input.sequence->groundTruth() ? "with ground truth on /gt" : "no ground truth");
+  return 0;
 }
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(argc, argv, kUsage,
-                              {"--dataset", "--k", "--z-min", "--min-distance", "--resolution",
-                               "--limit", "--simulate", "--length-m", "--seed"},
-                              {"--dense", "--ascii", "--no-gt", "--force", "--quiet"});
+  const cfear::cli::Args args(
+      argc, argv, kUsage,
+      {"--dataset", "--k", "--z-min", "--min-distance", "--resolution", "--limit", "--simulate",
+       "--length-m", "--seed", "--bag", "--topic", "--gt-topic"},
+      {"--dense", "--ascii", "--no-gt", "--force", "--quiet"});
   if (args.helpShown()) return 0;
   cfear::PcdConversion conversion;
   {  // the odometry's own parameter checks: the same ranges and messages
@@ -91,6 +129,7 @@ int run(int argc, char** argv) {
   conversion.encoding =
       args.has("--ascii") ? cfear::PcdEncoding::kAscii : cfear::PcdEncoding::kBinary;
   const cfear::InputSpec spec = inputOf(args);
+  if (args.has("--bag")) return writeBag(args, spec);
   cfear::StagedFolder output(args.positional().back(), args.has("--force"));
   cfear::cli::noteLeftovers(output);
   const cfear::OpenedInput input = cfear::openInput(spec);

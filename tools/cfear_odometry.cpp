@@ -1,5 +1,5 @@
-// cfear_odometry: CFEAR radar odometry on a dataset folder (Oxford, Boreas, MulRan, RADIATE) or a
-// simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
+// cfear_odometry: CFEAR radar odometry on a dataset folder (Oxford, Boreas, MulRan, RADIATE), a ROS
+// bag or a simulated drive. Writes the trajectory (KITTI, TUM, Boreas benchmark), a per-scan CSV,
 // the configuration used and, with ground truth, the drift. Scans are decoded ahead on worker
 // threads while the current one is registered; Ctrl-C stops cleanly and keeps every pose
 // computed so far.
@@ -10,6 +10,8 @@
 #include <functional>
 #include <iostream>
 
+#include "bag_flags.h"
+#include "cfear/datasets/bag_writer.h"
 #include "cfear/error.h"
 #include "cfear/eval/statistics.h"
 #include "cfear/io/config_file.h"
@@ -31,7 +33,9 @@ namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
-const char* kUsage = R"(usage: cfear_odometry <dataset folder> [options]
+const char* kUsage =
+    R"(usage: cfear_odometry <dataset folder> [options]
+       cfear_odometry <recording.bag | recording.db3> [--topic T] [--gt-topic T] [options]
        cfear_odometry --simulate SCENE [--length-m M | --trajectory FILE[@NAME]] [options]
 
 options:
@@ -39,7 +43,10 @@ options:
   --preset NAME       cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf, cfear-ctf-s10 (default)
   --config FILE       'key = value' lines (as written to config.txt) applied over the preset
   --set K=V[,K=V]     parameters applied last, e.g. --set max_keyframes=4,z_min=70
-  --dataset NAME      auto (default), oxford, boreas, mulran, radiate
+  --dataset NAME      auto (default), oxford, boreas, mulran, radiate, bag
+)" CFEAR_BAG_FLAGS
+    R"(  --out-bag NAME      also write the estimate as a ROS bag NAME (odometry.bag or .db3) in the
+                      results folder: nav_msgs/Odometry on /cfear/odometry and /tf
   --simulate SCENE    urban, suburban, highway (the stress test), forest, corridor, motorway
                       (a realistic one) (an Oxford CTS350-X drive)
   --length-m M        simulated drive length (default 2000)
@@ -82,9 +89,13 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
   if (!args.has("--simulate")) {
     if (args.positional().size() != 1)
       throw cfear::Error("", "expected one dataset folder (see --help)");
-    return cfear::folderInput(args.positional()[0],
-                              cfear::datasetKindFromName(args.text("--dataset", "auto")));
+    cfear::InputSpec spec = cfear::folderInput(
+        args.positional()[0], cfear::datasetKindFromName(args.text("--dataset", "auto")));
+    cfear::cli::applyBagFlags(args, spec);
+    return spec;
   }
+  for (const char* flag : {"--topic", "--gt-topic"})
+    if (args.has(flag)) throw cfear::Error("", std::string(flag) + " is for a ROS bag input");
   if (!args.positional().empty()) throw cfear::Error("", "--simulate takes no dataset folder");
   cfear::sim::SimulationParams sim;
   sim.scene = cfear::sim::sceneFromName(args.text("--simulate", "urban"));
@@ -142,11 +153,11 @@ void printSummary(const std::string& name, const cfear::OdometryConfig& config,
 }
 
 int run(int argc, char** argv) {
-  const cfear::cli::Args args(
-      argc, argv, kUsage,
-      {"--out", "--preset", "--config", "--set", "--dataset", "--simulate", "--length-m",
-       "--trajectory", "--seed", "--max-scans", "--decode-threads"},
-      {"--force", "--quiet", "--render"});
+  const cfear::cli::Args args(argc, argv, kUsage,
+                              {"--out", "--preset", "--config", "--set", "--dataset", "--simulate",
+                               "--length-m", "--trajectory", "--seed", "--max-scans",
+                               "--decode-threads", "--topic", "--gt-topic", "--out-bag"},
+                              {"--force", "--quiet", "--render"});
   if (args.helpShown()) return 0;
 #ifndef CFEAR_WITH_RENDER
   if (args.has("--render")) throw cfear::Error("", "--render: this build has no VTK rendering");
@@ -172,6 +183,17 @@ int run(int argc, char** argv) {
   const int decode_threads = args.integer("--decode-threads", 0);
   if (args.has("--decode-threads") && decode_threads < 1)
     throw cfear::Error("", "--decode-threads must be at least 1");
+
+  const std::string out_bag = args.text("--out-bag", "");
+  const std::string out_bag_extension = std::filesystem::path(out_bag).extension().string();
+  if (args.has("--out-bag") && (out_bag.find('/') != std::string::npos || out_bag[0] == '.' ||
+                                (out_bag_extension != ".bag" && out_bag_extension != ".db3")))
+    throw cfear::Error("",
+                       "--out-bag takes a file name in the results folder ending in .bag or "
+                       ".db3, not '" +
+                           out_bag + "'");
+  if (out_bag_extension == ".bag" && !cfear::haveRos1Bags())
+    throw cfear::Error("", "--out-bag " + out_bag + ": this build has no ROS 1 bags (write .db3)");
 
   cfear::StagedFolder output(args.text("--out", "results/" + input.label), args.has("--force"));
   cfear::cli::noteLeftovers(output);
@@ -209,6 +231,7 @@ int run(int argc, char** argv) {
       cfear::runResultsOf(input.label, odometry.trajectory(), sequence, config, n);
   results.interrupted = g_interrupted != 0;
   const auto drift = cfear::writeRunResults(stage, results);
+  if (!out_bag.empty()) cfear::writeEstimateBag((stage / out_bag).string(), results.estimate);
   keyframe_map.close();
 #ifdef CFEAR_WITH_RENDER
   if (args.has("--render")) {

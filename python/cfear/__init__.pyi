@@ -93,6 +93,8 @@ def open_dataset(
     *,
     load_ground_truth: bool = True,
     range_resolution_m: float = 0.0,
+    topic: str = "/Navtech/Polar",
+    gt_topic: str = "/gt",
 ) -> Sequence: ...
 def simulate(
     scene: str = "urban",

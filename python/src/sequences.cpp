@@ -150,18 +150,24 @@ void bindSequences(py::module_& m) {
   m.def(
       "open_dataset",
       [](const std::string& path, const std::string& dataset, bool load_ground_truth,
-         double range_resolution_m) {
+         double range_resolution_m, const std::string& topic, const std::string& gt_topic) {
         SequenceOptions options;
         options.load_ground_truth = load_ground_truth;
         options.range_resolution_m = range_resolution_m;
+        InputSpec spec = folderInput(path, datasetKindFromName(dataset), options);
+        spec.bag.scan_topic = topic;
+        spec.bag.gt_topic = gt_topic;
         py::gil_scoped_release nogil;  // listing a folder of thousands of scans
-        return sequenceOf(openInput(folderInput(path, datasetKindFromName(dataset), options)));
+        return sequenceOf(openInput(spec));
       },
       // noconvert: pybind11 would read None, 0 or 2.5 as a bool (by its truth), not refuse it.
       py::arg("path"), py::arg("dataset") = "auto", py::kw_only(),
       py::arg("load_ground_truth").noconvert() = true, py::arg("range_resolution_m") = 0.0,
-      "A dataset folder as a Sequence, its scans read on demand. dataset: 'auto' (the layout "
-      "detected as the tools do), 'oxford', 'boreas', 'mulran' or 'radiate'; "
+      py::arg("topic") = "/Navtech/Polar", py::arg("gt_topic") = "/gt",
+      "A dataset folder or a ROS bag (.bag, .db3) as a Sequence, its scans read on demand. "
+      "dataset: 'auto' (the layout detected as the tools do), 'oxford', 'boreas', 'mulran', "
+      "'radiate' or 'bag'; topic and gt_topic: a bag's scan (sensor_msgs/Image) and "
+      "ground-truth (nav_msgs/Odometry) topics; "
       "load_ground_truth=False ignores the ground-truth files; range_resolution_m > 0 "
       "replaces the dataset's metres per bin (0: the dataset's). Raises cfear.Error naming the "
       "folder or file for a missing folder, an unknown layout or a bad ground-truth file.");

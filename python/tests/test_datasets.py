@@ -25,6 +25,25 @@ def test_oxford_tiny_as_a_sequence():
     assert scans.ground_truth_path.endswith("gt/radar_odometry.csv")
 
 
+def test_a_ros_bag_reads_as_the_folder(tmp_path):
+    # cfear_convert --bag writes the folder's scans on /Navtech/Polar and its ground truth on
+    # /gt; the bag then reads back the very scans, and a wrong topic is cfear.Error naming it.
+    folder = data_path("oxford_tiny")
+    bag = tmp_path / "tiny.db3"
+    run_tool("cfear_convert", folder, "--bag", bag)
+    from_bag = cfear.open_dataset(str(bag))
+    from_folder = cfear.open_dataset(str(folder))
+    assert from_bag.kind == "bag" and len(from_bag) == 11
+    for a, b in zip(from_bag, from_folder):
+        assert a.timestamp_us == b.timestamp_us
+        assert np.array_equal(a.intensity, b.intensity)
+        assert np.array_equal(a.azimuth_rad, b.azimuth_rad)
+    assert np.allclose(from_bag.ground_truth, from_folder.ground_truth, atol=1e-9)
+    with pytest.raises(cfear.Error) as error:
+        cfear.open_dataset(str(bag), topic="/radar/polar")
+    assert "/radar/polar" in str(error.value)
+
+
 def test_without_ground_truth():
     scans = cfear.open_dataset(str(data_path("oxford_tiny")), load_ground_truth=False)
     assert scans.ground_truth is None and not scans.has_ground_truth

@@ -106,7 +106,11 @@ InputSpec parseInputSpec(const std::string& text, std::uint32_t seed) {
 }
 
 std::string inputLabel(const InputSpec& spec) {
-  if (!spec.simulation) return sequenceName(spec.folder);
+  if (!spec.simulation) {
+    const fs::path path(spec.folder);
+    if (isBagPath(spec.folder) && !fs::is_directory(path)) return path.stem().string();
+    return sequenceName(spec.folder);
+  }
   const sim::SimulationParams& sim = *spec.simulation;
   std::string label;
   if (!sim.trajectory_file.empty()) {
@@ -137,6 +141,15 @@ OpenedInput openInput(const InputSpec& spec) {
       in.description = "simulated drive along " + file.filename().string();
       if (name != file.stem().string()) in.description += " (" + name + ")";
     }
+  } else if (isBagPath(spec.folder)) {
+    if (spec.dataset != DatasetKind::kAuto && spec.dataset != DatasetKind::kBag)
+      throw Error(spec.folder, "a ROS bag, not a " + datasetKindName(spec.dataset) + " folder");
+    BagOptions bag = spec.bag;
+    bag.load_ground_truth = spec.options.load_ground_truth;
+    if (spec.options.range_resolution_m > 0)
+      bag.scan.range_resolution_m = spec.options.range_resolution_m;
+    in.sequence = openBag(spec.folder, bag);
+    in.description = "ROS bag scans on " + bag.scan_topic;
   } else {
     in.sequence = openScanSequence(spec.folder, spec.dataset, spec.options);
     in.description = "real " + datasetKindName(in.sequence->kind()) + " scans";

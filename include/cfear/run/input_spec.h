@@ -1,7 +1,8 @@
 #pragma once
 // What a run is asked to read: a dataset folder (Oxford, Boreas, MulRan, RADIATE, detected from the
-// layout) or a simulated drive, written the way the tools take it on the command line:
+// layout), a ROS bag or a simulated drive, written the way the tools take it on the command line:
 //   FOLDER              a dataset folder
+//   FILE.bag, FILE.db3  a ROS 1 or ROS 2 bag (or a ROS 2 bag folder), cfear/datasets/bag_sequence.h
 //   sim:SCENE[:METRES]  a simulated drive of that scene (default 2000 m)
 //   sim-along:FILE[@NAME]  a simulated urban drive along a real route: an Oxford
 //                          radar_odometry.csv, a Boreas radar_poses.csv, KITTI poses (one
@@ -13,15 +14,17 @@
 #include <optional>
 #include <string>
 
+#include "cfear/datasets/bag_sequence.h"
 #include "cfear/datasets/scan_sequence.h"
 #include "cfear/sim/simulated_sequence.h"
 
 namespace cfear {
 
 struct InputSpec {
-  std::string folder;  // the dataset folder; empty for a simulated drive
+  std::string folder;  // the dataset folder or bag; empty for a simulated drive
   DatasetKind dataset = DatasetKind::kAuto;
-  SequenceOptions options;
+  SequenceOptions options;  // also for a bag: ground truth or not, the range resolution
+  BagOptions bag;           // a bag's topics and what its images do not say
   std::optional<sim::SimulationParams> simulation;
 };
 
@@ -39,9 +42,9 @@ void setSimulationRoute(sim::SimulationParams& sim, const std::string& text,
                         const std::string& where);
 
 // The name results are filed under: a dataset folder's own name (also for paths ending in
-// "/" or "/."), sim_<scene>_<metres>m, sim_along_<route name> (another scene than urban:
-// sim_<scene>_along_<route name>); a seed other than the default 7 adds _seed<N>. The route
-// name is the NAME of FILE@NAME, else routeName(FILE).
+// "/" or "/."), a bag file's stem, sim_<scene>_<metres>m, sim_along_<route name> (another scene
+// than urban: sim_<scene>_along_<route name>); a seed other than the default 7 adds _seed<N>. The
+// route name is the NAME of FILE@NAME, else routeName(FILE).
 std::string inputLabel(const InputSpec& spec);
 // A route file's name, from its path: the file's stem (2019-01-10-11-46-21_radar_odometry,
 // boreas-2020-11-26-13-5801), except for stems that say nothing alone.
