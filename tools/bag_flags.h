@@ -1,6 +1,7 @@
 #pragma once
 // The flags that read a ROS bag (cfear_odometry, cfear_convert): --topic and --gt-topic name its
-// scan and ground-truth topics, as the original CFEAR's /Navtech/Polar and /gt by default. Given
+// scan and ground-truth topics, as the original CFEAR's /Navtech/Polar and /gt by default
+// (--dataset, which names the bag's radar, is the tools' own flag). Given
 // for an input that is no bag, they are refused: the run would not be the one asked for.
 #include "cfear/run/input_spec.h"
 #include "cli_args.h"

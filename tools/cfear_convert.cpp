@@ -35,7 +35,8 @@ nav_msgs/Odometry on /gt, the topics the original CFEAR reads, so both can run o
 
 options:
   --bag FILE           write a ROS bag (written whole and renamed into place)
-  --dataset NAME       auto (default), oxford, boreas, mulran, radiate or bag
+  --dataset NAME       auto (default), oxford, boreas, mulran, radiate or bag; for a bag, the
+                       dataset whose radar recorded it
 )" CFEAR_BAG_FLAGS R"(
   --simulate SCENE     convert a simulated Oxford drive instead (urban, suburban, highway,
                        forest, corridor, motorway), rendered in memory

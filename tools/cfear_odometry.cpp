@@ -43,7 +43,9 @@ options:
   --preset NAME       cfear-1, cfear-2, cfear-3, cfear-3-p2d, cfear-ctf, cfear-ctf-s10 (default)
   --config FILE       'key = value' lines (as written to config.txt) applied over the preset
   --set K=V[,K=V]     parameters applied last, e.g. --set max_keyframes=4,z_min=70
-  --dataset NAME      auto (default), oxford, boreas, mulran, radiate, bag
+  --dataset NAME      auto (default), oxford, boreas, mulran, radiate, bag; for a bag, the
+                      dataset whose radar recorded it (its resolution, spin and presets; the
+                      default reads a bag as an Oxford CTS350-X)
 )" CFEAR_BAG_FLAGS
     R"(  --out-bag NAME      also write the estimate as a ROS bag NAME (odometry.bag or .db3) in the
                       results folder: nav_msgs/Odometry on /cfear/odometry and /tf

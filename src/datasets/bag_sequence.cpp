@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "cfear/datasets/dataset_constants.h"
 #include "cfear/error.h"
 #include "datasets/bag_io.h"
 
@@ -52,11 +53,21 @@ class BagSequence : public ScanSequence {
                             " (its topics: " + detail::listTopics(messages_->topics()) + ")");
     const std::size_t count = messages_->select(topic, detail::RosType::kImage);
     if (count == 0) throw Error(file, "topic " + topic + " has no messages");
+    if (options.sensor != DatasetKind::kAuto && options.sensor != DatasetKind::kBag) {
+      // The first scan as the defaults read it says how wide the scans are and when they start.
+      const PolarScan first = polarScanFromImage(messages_->image(topic, 0, whereIs(topic, 0)),
+                                                 options_.scan, whereIs(topic, 0));
+      options_.scan = sensorScanOptions(options.sensor, first.num_bins,
+                                        first.azimuth_time_us.front(), options_.scan);
+      kind_ = options.sensor;
+    }
+    if (options.range_resolution_m > 0)
+      options_.scan.range_resolution_m = options.range_resolution_m;
     std::vector<std::int64_t> scan_times_us;
     for (std::size_t i = 0; i < count; ++i) {
       const std::string where = whereIs(topic, i);
       const ImageMessage image = messages_->image(topic, i, where);
-      const PolarScan scan = polarScanFromImage(image, options.scan, where);
+      const PolarScan scan = polarScanFromImage(image, options_.scan, where);
       const std::int64_t stamp_us = floorDiv1000(image.stamp_ns);
       if (!entries_.empty() && stamp_us <= entries_.back().name_stamp_us)
         throw Error(where, "header stamp " + scan.name + " us is not after the previous " +
@@ -102,6 +113,45 @@ class BagSequence : public ScanSequence {
 };
 
 }  // namespace
+
+BagScanOptions sensorScanOptions(DatasetKind dataset, int bins, std::int64_t first_stamp_us,
+                                 BagScanOptions base) {
+  switch (dataset) {
+    case DatasetKind::kOxford:
+      base.range_resolution_m = kOxfordResolution_m;
+      base.range_offset_m = 0;
+      base.spin = SpinDirection::kClockwise;
+      base.sensor = "CTS350-X";
+      base.flag_is_valid = true;
+      break;
+    case DatasetKind::kBoreas:  // as boreas_sequence.cpp: the sensor by width, then the date
+      base.sensor = bins == kBoreasRas6Bins ? "RAS6" : "CIR304-H";
+      base.range_resolution_m =
+          bins == kBoreasRas6Bins || first_stamp_us >= kBoreasResolutionSwitch_us
+              ? kBoreasNewResolution_m
+              : kBoreasOldResolution_m;
+      base.range_offset_m = kBoreasRangeOffset_m;
+      base.spin = SpinDirection::kClockwise;
+      base.flag_is_valid = false;
+      break;
+    case DatasetKind::kMulran:
+      base.range_resolution_m = kMulranResolution_m;
+      base.range_offset_m = 0;
+      base.spin = SpinDirection::kCounterClockwise;
+      base.sensor = "CIR204-H";
+      break;
+    case DatasetKind::kRadiate:
+      base.range_resolution_m = kRadiateResolution_m;
+      base.range_offset_m = 0;
+      base.spin = SpinDirection::kClockwise;
+      base.sensor = "CTS350-X";
+      break;
+    case DatasetKind::kAuto:
+    case DatasetKind::kBag:
+      break;
+  }
+  return base;
+}
 
 bool isBagPath(const std::string& path) {
   std::error_code ec;

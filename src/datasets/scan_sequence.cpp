@@ -116,7 +116,7 @@ std::unique_ptr<ScanSequence> openScanSequence(const std::string& folder, Datase
     case DatasetKind::kBag: {
       BagOptions bag;
       bag.load_ground_truth = options.load_ground_truth;
-      if (options.range_resolution_m > 0) bag.scan.range_resolution_m = options.range_resolution_m;
+      bag.range_resolution_m = options.range_resolution_m;
       sequence = openBag(folder, bag);
       break;
     }

@@ -142,12 +142,10 @@ OpenedInput openInput(const InputSpec& spec) {
       if (name != file.stem().string()) in.description += " (" + name + ")";
     }
   } else if (isBagPath(spec.folder)) {
-    if (spec.dataset != DatasetKind::kAuto && spec.dataset != DatasetKind::kBag)
-      throw Error(spec.folder, "a ROS bag, not a " + datasetKindName(spec.dataset) + " folder");
     BagOptions bag = spec.bag;
+    bag.sensor = spec.dataset;  // a dataset named for a bag: whose radar recorded it
     bag.load_ground_truth = spec.options.load_ground_truth;
-    if (spec.options.range_resolution_m > 0)
-      bag.scan.range_resolution_m = spec.options.range_resolution_m;
+    bag.range_resolution_m = spec.options.range_resolution_m;
     in.sequence = openBag(spec.folder, bag);
     in.description = "ROS bag scans on " + bag.scan_topic;
   } else {

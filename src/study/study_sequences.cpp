@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "cfear/datasets/bag_sequence.h"
 #include "cfear/error.h"
 
 namespace fs = std::filesystem;
@@ -48,10 +49,13 @@ bool isKind(const fs::path& folder, DatasetKind kind) {
 }
 
 // The sequence folders of a group: the root itself if it is one, else its subfolders that
-// are, filtered by `take`.
+// are, filtered by `take`. For `dataset: bag` the sequences are bags: .bag and .db3 files and
+// ROS 2 bag folders (the root may be one bag).
 std::vector<std::string> folders(const SequenceGroup& g, DatasetKind kind) {
   std::error_code ec;
-  if (!fs::is_directory(g.root, ec)) throw Error(g.where, g.root + ": no such folder");
+  const bool bags = kind == DatasetKind::kBag;
+  if (!fs::is_directory(g.root, ec) && !(bags && isBagPath(g.root)))
+    throw Error(g.where, g.root + (bags ? ": no such folder or bag" : ": no such folder"));
   if (isKind(g.root, kind)) {
     if (g.take != std::vector<std::string>{"all"})
       throw Error(g.where, g.root + " is one sequence; 'take' applies to a dataset root");
@@ -59,7 +63,7 @@ std::vector<std::string> folders(const SequenceGroup& g, DatasetKind kind) {
   }
   std::vector<fs::path> found;
   for (const auto& item : fs::directory_iterator(g.root, ec))
-    if (item.is_directory() && isKind(item.path(), kind)) found.push_back(item.path());
+    if ((item.is_directory() || bags) && isKind(item.path(), kind)) found.push_back(item.path());
   std::sort(found.begin(), found.end());
   if (found.empty()) throw Error(g.where, g.root + " holds no " + g.dataset + " sequence folder");
   std::vector<std::string> patterns = g.take;
@@ -71,7 +75,8 @@ std::vector<std::string> folders(const SequenceGroup& g, DatasetKind kind) {
   for (const auto& pattern : patterns) {
     std::size_t matched = 0;
     for (const auto& f : found)
-      if (pattern == "all" || fnmatch(pattern.c_str(), f.filename().c_str(), 0) == 0) {
+      if (pattern == "all" || fnmatch(pattern.c_str(), f.filename().c_str(), 0) == 0 ||
+          (bags && fnmatch(pattern.c_str(), f.stem().c_str(), 0) == 0)) {
         if (std::find(out.begin(), out.end(), f.string()) == out.end()) out.push_back(f.string());
         ++matched;
       }

@@ -53,7 +53,7 @@ if(SANITIZE)
   set(flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined
             -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
 endif()
-set(consumers core)
+set(consumers odometry core)
 if(WITH_PCL)
   list(APPEND consumers pcl)
 endif()

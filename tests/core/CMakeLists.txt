@@ -13,7 +13,7 @@ foreach(test test_png_decoder test_timestamps)  # tests/png_builder.h deflates
 endforeach()
 # ROS bags (cfear/datasets/bag_sequence.h, bag_writer.h, ros_messages.h); the CDR test builds
 # its own .db3 contents with SQLite.
-foreach(test test_ros_bag_messages test_ros_bag_formats test_ros_bag_cdr)
+foreach(test test_ros_bag_messages test_ros_bag_formats test_ros_bag_cdr test_ros_bag_sensors)
   cfear_test(${test} cfear_core)
 endforeach()
 find_package(SQLite3 REQUIRED)

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "cfear/datasets/bag_writer.h"
+#include "cfear/datasets/scan_sequence.h"
 #include "cfear/error.h"
 #include "cfear/study/cluster_submit.h"
 #include "cfear/study/study_plan.h"
@@ -273,4 +275,30 @@ TEST(StudyFile, FindsSequencesInADatasetRootByNamePatternAndSplit) {
   EXPECT_EQ(one.sequences[0].label, "oxford_tiny");
   EXPECT_EQ(cfear::study::trainingSequences("boreas").size(), 23u);
   EXPECT_EQ(cfear::study::trainingSequences("mulran").size(), 8u);
+}
+
+TEST(StudyFile, FindsBagsInARootAsSequences) {
+  if (!cfear::test::haveData("oxford_tiny")) GTEST_SKIP() << "../shared/data/oxford_tiny is absent";
+  // A root of two ROS 2 bags of the real scans and a file that is none; each bag is a sequence
+  // named by its stem, and a root that is one bag is that sequence.
+  cfear::test::TempFolder root("study_bags");
+  const auto scans = cfear::openScanSequence(cfear::test::dataPath("oxford_tiny"));
+  for (const char* name : {"drive_a.db3", "drive_b.db3"})
+    cfear::writeRos2Bag((root.path / name).string(), *scans);
+  std::ofstream(root.path / "notes.txt") << "not a bag\n";
+  const auto plan = [&](const std::string& at, const std::string& take) {
+    return cfear::study::planStudy(
+        parseStudyText("study: b\nsequences:\n  - dataset: bag\n    root: " + at + take + "\n",
+                       (root.path / "b.yaml").string()));
+  };
+  const auto all = plan(root.str(), "").sequences;
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].label, "drive_a");
+  EXPECT_EQ(all[1].label, "drive_b");
+  EXPECT_EQ(plan(root.str(), "\n    take: drive_b").sequences.size(), 1u);
+  const auto one = plan((root.path / "drive_a.db3").string(), "").sequences;
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].label, "drive_a");
+  EXPECT_NE(errorOf([&] { plan(root.str(), "\n    take: drive_c"); }).find("matches no bag"),
+            std::string::npos);
 }

@@ -27,7 +27,19 @@ struct BagOptions {
   std::string gt_topic = "/gt";               // nav_msgs/Odometry; absent: no ground truth
   BagScanOptions scan;                        // what the images do not say
   bool load_ground_truth = true;              // false: ignore the ground-truth topic
+  // Whose radar recorded the bag: kOxford, kBoreas, kMulran or kRadiate set `scan`'s range
+  // resolution, offset, spin, sensor and validity flag as that dataset's reader does (Boreas:
+  // by the image width and the first scan's date), and the sequence's kind() is then that
+  // dataset, so presets follow it as for its folders. kAuto (or kBag): `scan` as given, kind()
+  // kBag.
+  DatasetKind sensor = DatasetKind::kAuto;
+  double range_resolution_m = 0;  // > 0 replaces the resolution, after `sensor`
 };
+
+// What a dataset's reader sets for a scan of `bins` range bins whose first azimuth is at
+// `first_stamp_us` (the Boreas resolution changed on 2021-09-21), for BagOptions::sensor.
+BagScanOptions sensorScanOptions(DatasetKind dataset, int bins, std::int64_t first_stamp_us,
+                                 BagScanOptions base = {});
 
 // A .bag or .db3 file, or a folder holding exactly one .db3 file (a ROS 2 bag folder).
 bool isBagPath(const std::string& path);
