@@ -33,3 +33,44 @@ if(CFEAR_BUILD_RENDER)
     target_compile_definitions(${tool} PRIVATE CFEAR_WITH_RENDER)
   endforeach()
 endif()
+
+# ---- The ROS 1 node (cfear_ros_node.cpp): built when Debian's roscpp and the message headers
+# are found, else one STATUS line says why. Its own block, as the ROS bags block of
+# src/CMakeLists.txt. ----
+option(CFEAR_ROS_NODE "Build cfear_ros_node when Debian's roscpp is found" ON)
+set(CFEAR_ROS_NODE_HEADERS ros/ros.h sensor_msgs/Image.h sensor_msgs/PointCloud2.h
+    nav_msgs/Odometry.h tf2_msgs/TFMessage.h std_msgs/Float64.h)
+set(CFEAR_ROS_NODE_LIBS roscpp rosconsole roscpp_serialization rostime cpp_common)
+set(CFEAR_ROS_NODE_INCLUDES "")
+set(CFEAR_ROS_NODE_MISSING "")
+if(NOT CFEAR_ROS_NODE)
+  set(CFEAR_ROS_NODE_MISSING "CFEAR_ROS_NODE=OFF")
+endif()
+foreach(header IN LISTS CFEAR_ROS_NODE_HEADERS)
+  string(MAKE_C_IDENTIFIER "CFEAR_ROS_NODE_${header}" var)
+  find_path(${var} ${header})
+  if(${var})
+    list(APPEND CFEAR_ROS_NODE_INCLUDES ${${var}})
+  else()
+    list(APPEND CFEAR_ROS_NODE_MISSING ${header})
+  endif()
+endforeach()
+foreach(lib IN LISTS CFEAR_ROS_NODE_LIBS)
+  find_library(CFEAR_ROS_NODE_LIB_${lib} ${lib})
+  if(NOT CFEAR_ROS_NODE_LIB_${lib})
+    list(APPEND CFEAR_ROS_NODE_MISSING lib${lib})
+  endif()
+endforeach()
+if(CFEAR_ROS_NODE_MISSING)
+  message(STATUS "cfear: no cfear_ros_node (not found or off: ${CFEAR_ROS_NODE_MISSING}; "
+                 "Debian's libroscpp-dev and the message packages provide them)")
+else()
+  list(REMOVE_DUPLICATES CFEAR_ROS_NODE_INCLUDES)
+  # roscpp for the node and its test (tests/tools/test_ros_node.cpp); not installed. Target
+  # include folders are filtered of the compiler's own, so /usr/include stays implicit.
+  add_library(cfear_roscpp INTERFACE)
+  target_include_directories(cfear_roscpp SYSTEM INTERFACE ${CFEAR_ROS_NODE_INCLUDES})
+  target_link_libraries(cfear_roscpp INTERFACE ${CFEAR_ROS_NODE_LIBS})
+  cfear_tool(cfear_ros_node cfear_roscpp)
+endif()
+# ---- end of the ROS 1 node block ----

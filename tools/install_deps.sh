@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build, tests and demo need, only those missing.
 #   tools/install_deps.sh         what the build and the demo need
-#   tools/install_deps.sh --ros   also ROS 1 (rosbag_storage, the message headers, rosbag info),
-#                                 optional: without it the build reads no .bag (tools/run_tests.sh
+#   tools/install_deps.sh --ros   also ROS 1 (rosbag_storage, roscpp, the message headers, rosbag
+#                                 info, rosmaster), optional: without it the build reads no .bag
+#                                 and has no cfear_ros_node (tools/run_tests.sh
 #                                 installs it, tools/run_demo.sh does not)
 set -euo pipefail
 packages=(
@@ -16,7 +17,7 @@ packages=(
 )
 ros_packages=(
   librosbag-storage-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
-  python3-rosmaster python3-rosbag
+  libstd-msgs-dev python3-rosmaster python3-rosbag
 )
 case "${1:-}" in
   "") ;;
