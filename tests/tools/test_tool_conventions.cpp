@@ -10,10 +10,14 @@
 
 namespace {
 
-const char* const kTools[] = {"cfear_convert",  "cfear_simulate", "cfear_realism", "cfear_eval",
-                              "cfear_odometry", "cfear_compare",  "cfear_study",   "cfear_diagnose",
+const char* const kTools[] = {
+    "cfear_convert",  "cfear_simulate", "cfear_realism", "cfear_eval",
+    "cfear_odometry", "cfear_compare",  "cfear_study",   "cfear_diagnose",
 #ifdef CFEAR_WITH_RENDER
-                              "cfear_render"
+    "cfear_render",
+#endif
+#ifdef CFEAR_WITH_ROS_NODE  // answers without a rosmaster: it reads its flags first
+    "cfear_ros_node",
 #endif
 };
 
