@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -210,7 +211,8 @@ struct Received {
   std::condition_variable changed;
   std::vector<nav_msgs::Odometry> odometry;
   std::vector<double> confidence;
-  std::size_t transforms = 0, clouds = 0, cloud_points = 0;
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  std::vector<sensor_msgs::PointCloud2> clouds;
 
   template <typename F>
   void add(F&& f) {
@@ -239,6 +241,7 @@ TEST(RosNode, PublishesTheOfflinePosesScanByScan) {
   sources.preset = "cfear-3";
   sources.overrides = "max_keyframes=4,keyframe_distance_m=2";
   cfear::RadarOdometry offline(cfear::layeredConfig(sources));
+  offline.keepKeyframeMap(true);
   std::vector<cfear::PolarScan> scans;
   std::vector<cfear::ScanReport> reports;
   std::size_t keyframes = 0;
@@ -270,14 +273,14 @@ TEST(RosNode, PublishesTheOfflinePosesScanByScan) {
         });
     const auto tf_sub =
         handle.subscribe<tf2_msgs::TFMessage>("/tf", 64, [&](const tf2_msgs::TFMessageConstPtr& m) {
-          received.add([&] { received.transforms += m->transforms.size(); });
+          received.add([&] {
+            received.transforms.insert(received.transforms.end(), m->transforms.begin(),
+                                       m->transforms.end());
+          });
         });
     const auto map_sub = handle.subscribe<sensor_msgs::PointCloud2>(
         "/cfear/keyframe_map", 64, [&](const sensor_msgs::PointCloud2ConstPtr& m) {
-          received.add([&] {
-            ++received.clouds;
-            received.cloud_points += m->width;
-          });
+          received.add([&] { received.clouds.push_back(*m); });
         });
     // Connected both ways before the first scan: roscpp drops what it publishes before that.
     const auto until = Clock::now() + std::chrono::seconds(20);
@@ -302,8 +305,17 @@ TEST(RosNode, PublishesTheOfflinePosesScanByScan) {
           << node->err();
     }
     EXPECT_TRUE(received.waitFor(
-        [&] { return received.transforms == scans.size() && received.clouds == keyframes; }, 5))
-        << received.transforms << " transforms, " << received.clouds << " keyframe clouds";
+        [&] {
+          return received.transforms.size() == scans.size() && received.clouds.size() == keyframes;
+        },
+        5))
+        << received.transforms.size() << " transforms, " << received.clouds.size()
+        << " keyframe clouds";
+    // A scan again (message 12): its stamp does not increase, so it is refused and skipped.
+    scan_pub.publish(rosImage(cfear::imageFromPolarScan(scans[3])));
+    const auto refused = Clock::now() + std::chrono::seconds(20);
+    while (node->err().find("message 12") == std::string::npos && Clock::now() < refused)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     spinner.stop();
   }
   ros::shutdown();
@@ -328,18 +340,58 @@ TEST(RosNode, PublishesTheOfflinePosesScanByScan) {
     EXPECT_EQ(got.pose.covariance[0], reports[i].covariance(0, 0));
     EXPECT_EQ(got.pose.covariance[35], reports[i].covariance(2, 2));
     EXPECT_EQ(received.confidence[i], reports[i].confidence);
+    const geometry_msgs::TransformStamped& tf = received.transforms[i];
+    EXPECT_EQ(tf.header.stamp, got.header.stamp);
+    EXPECT_EQ(tf.header.frame_id, "world");
+    EXPECT_EQ(tf.child_frame_id, "navtech");
+    EXPECT_EQ(tf.transform.translation.x, expected.position[0]);
+    EXPECT_EQ(tf.transform.translation.y, expected.position[1]);
+    EXPECT_EQ(tf.transform.rotation.z, expected.orientation[2]);
+    EXPECT_EQ(tf.transform.rotation.w, expected.orientation[3]);
   }
+  // Each keyframe's surface points in the world frame: x, y, z float32, packed; together,
+  // the offline keyframe map.
+  std::size_t point = 0;
+  const std::vector<cfear::SurfaceFeature>& map = offline.keyframeMap();
+  for (const sensor_msgs::PointCloud2& cloud : received.clouds) {
+    EXPECT_EQ(cloud.header.frame_id, "world");
+    ASSERT_EQ(cloud.fields.size(), 3u);
+    for (std::size_t f = 0; f < 3; ++f) {
+      EXPECT_EQ(cloud.fields[f].name, std::string(1, "xyz"[f]));
+      EXPECT_EQ(cloud.fields[f].offset, 4 * f);
+      EXPECT_EQ(cloud.fields[f].datatype, sensor_msgs::PointField::FLOAT32);
+    }
+    EXPECT_EQ(cloud.point_step, 12u);
+    EXPECT_GT(cloud.width, 0u);
+    ASSERT_EQ(cloud.data.size(), 12u * cloud.width);
+    for (std::size_t j = 0; j < cloud.width; ++j, ++point) {
+      float xyz[3];
+      std::memcpy(xyz, cloud.data.data() + 12 * j, sizeof xyz);
+      ASSERT_LT(point, map.size());
+      EXPECT_EQ(xyz[0], static_cast<float>(map[point].mean.x()));
+      EXPECT_EQ(xyz[1], static_cast<float>(map[point].mean.y()));
+      EXPECT_EQ(xyz[2], 0.0f);
+    }
+  }
+  EXPECT_EQ(point, map.size());
   EXPECT_GT(received.odometry.back().pose.pose.position.x, 15.0);  // 19.4 m driven
-  EXPECT_GT(received.cloud_points, 0u);
 
-  // The bad scan: one line naming the topic and the message (the first, 0), skipped.
+  EXPECT_EQ(received.odometry.size(), scans.size());  // none for the refused scan
+  // The two bad scans: a line each, naming the topic and the message, skipped.
   const std::string err = node->err();
   std::size_t lines = 0;
   for (std::size_t p = 0; (p = err.find('\n', p)) != std::string::npos; ++p) ++lines;
-  EXPECT_EQ(lines, 1u) << err;
-  EXPECT_NE(err.find("[ERROR] /Navtech/Polar message 0: "), std::string::npos) << err;
-  EXPECT_NE(err.find("rgb8"), std::string::npos) << err;
-  EXPECT_NE(err.find("(skipped)"), std::string::npos) << err;
+  EXPECT_EQ(lines, 2u) << err;
+  EXPECT_NE(err.find("[ERROR] /Navtech/Polar message 0: image encoding is 'rgb8'"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("[ERROR] /Navtech/Polar message 12: " + scans[3].name + ": scan timestamp " +
+                     std::to_string(scans[3].timestamp_us) + " does not increase"),
+            std::string::npos)
+      << err;
+  std::size_t skipped = 0;
+  for (std::size_t p = 0; (p = err.find("(skipped)", p)) != std::string::npos; ++p) ++skipped;
+  EXPECT_EQ(skipped, 2u) << err;
   std::printf("node test: %.1f s (%zu scans, %zu keyframes)\n",
               std::chrono::duration<double>(Clock::now() - t0).count(), scans.size(), keyframes);
 }
