@@ -102,6 +102,9 @@ class ChildProcess {
     pid_ = ::fork();
     if (pid_ == 0) {
       ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      // A ctest started in the background of a script ignores SIGINT, and so would its
+      // children: rosmaster (Python) would then not stop on it.
+      ::signal(SIGINT, SIG_DFL);
       ::dup2(out, 1);
       ::dup2(err, 2);
       ::execve(args[0], args.data(), envp.data());
