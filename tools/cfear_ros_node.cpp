@@ -250,9 +250,9 @@ class OdometryNode {
     } catch (const cfear::Error& e) {
       // polarScanFromImage names `where`, RadarOdometry the scan: say which message it was.
       const std::string text = e.what();
-      ROS_ERROR("%s (skipped)", text.compare(0, where.size(), where) == 0
-                                    ? text.c_str()
-                                    : (where + ": " + text).c_str());
+      const std::string line =
+          text.compare(0, where.size(), where) == 0 ? text : where + ": " + text;
+      ROS_ERROR("%s (skipped)", line.c_str());
       return;
     }
     const cfear::OdometryMessage pose = cfear::odometryFromPose(
