@@ -17,6 +17,7 @@ cfear_tool(cfear_simulate)
 cfear_tool(cfear_realism)
 cfear_tool(cfear_eval)
 cfear_tool(cfear_odometry)
+target_sources(cfear_odometry PRIVATE run_summary.cpp)
 cfear_tool(cfear_compare cfear_baselines)
 # cfear_compare's engine: CFEAR's presets against the PCL baselines, in lockstep.
 target_sources(cfear_compare PRIVATE comparison.cpp)

@@ -3,17 +3,13 @@
 // the configuration used and, with ground truth, the drift. Scans are decoded ahead on worker
 // threads while the current one is registered; Ctrl-C stops cleanly and keeps every pose
 // computed so far.
-#include <sys/resource.h>
-
 #include <csignal>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 
 #include "bag_flags.h"
 #include "cfear/datasets/bag_writer.h"
 #include "cfear/error.h"
-#include "cfear/eval/statistics.h"
 #include "cfear/io/config_file.h"
 #include "cfear/io/scan_report_csv.h"
 #include "cfear/io/staged_folder.h"
@@ -24,6 +20,7 @@
 #include "cfear/run/run_results.h"
 #include "cli_args.h"
 #include "progress.h"
+#include "run_summary.h"
 #ifdef CFEAR_WITH_RENDER
 #include "cfear/render/figures.h"
 #endif
@@ -107,51 +104,6 @@ cfear::InputSpec inputOf(const cfear::cli::Args& args) {
     cfear::setSimulationRoute(sim, args.text("--trajectory", ""), "--trajectory");
   sim.seed = args.seed();
   return cfear::simulatedInput(sim);
-}
-
-void printSummary(const std::string& name, const cfear::OdometryConfig& config,
-                  const cfear::LockstepRun& run, std::size_t n, double wall_s) {
-  // Zero, not NaN, before the first scan.
-  const auto column = [&](const std::function<double(const cfear::ScanReport&)>& time) {
-    std::vector<double> v;
-    for (const auto& r : run.reports) v.push_back(time(r));
-    return v;
-  };
-  const auto row = [&](const char* stage, const std::vector<double>& v) {
-    if (v.empty()) return std::printf("| %s | 0.000 | 0.000 |\n", stage);
-    return std::printf("| %s | %.3f | %.3f |\n", stage, cfear::medianOf(v),
-                       cfear::percentileOf(v, 99));
-  };
-  const auto stage = [&](double cfear::ScanReport::*ms) {
-    return column([ms](const cfear::ScanReport& r) { return r.*ms; });
-  };
-  std::size_t fallbacks = 0, degenerate = 0, keyframes = 0;
-  for (const auto& r : run.reports) {
-    fallbacks += r.fallback;
-    degenerate += r.reason == cfear::StopReason::kDegenerate;
-    keyframes += r.keyframe;
-  }
-  const auto total = column([](const cfear::ScanReport& r) { return r.totalMs(); });
-  const double total_ms = total.empty() ? 0.0 : cfear::medianOf(total);
-  std::printf("\ncfear_odometry: %s, %s, %zu of %zu scans%s\n", name.c_str(), config.preset.c_str(),
-              run.reports.size(), n, g_interrupted ? " (interrupted)" : "");
-  std::printf("| stage | median ms per scan | p99 ms |\n| --- | --- | --- |\n");
-  row("decoding (reader threads)", stage(&cfear::ScanReport::decode_ms));
-  row("k-strongest filter", stage(&cfear::ScanReport::filter_ms));
-  row("motion compensation", stage(&cfear::ScanReport::compensation_ms));
-  row("surface points", stage(&cfear::ScanReport::features_ms));
-  row("registration", stage(&cfear::ScanReport::registration_ms));
-  row("keyframe update", stage(&cfear::ScanReport::keyframe_ms));
-  std::printf("| total (decoding excluded) | %.3f (%.0f Hz) | %.3f |\n", total_ms,
-              total_ms > 0 ? 1000.0 / total_ms : 0.0,
-              total.empty() ? 0.0 : cfear::percentileOf(total, 99));
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);  // ru_maxrss is in KiB on Linux
-  std::printf(
-      "keyframes %zu, fallbacks to the guess %zu (degenerate %zu), wall time %.1f s, peak memory "
-      "%.0f MB\n",
-      keyframes, fallbacks, degenerate, wall_s, usage.ru_maxrss / 1024.0);
-  std::printf("confidence: %s\n", cfear::confidenceSummary(run.reports).c_str());
 }
 
 int run(int argc, char** argv) {
@@ -254,7 +206,8 @@ int run(int argc, char** argv) {
   }
 #endif
   output.commit();
-  printSummary(input.label, config, run, n, progress.elapsed_s());
+  cfear::cli::printRunSummary(input.label, config, run, n, progress.elapsed_s(),
+                              g_interrupted != 0);
   std::printf("%s\nresults in %s\n", cfear::driftLine(drift, results).c_str(),
               output.destination().string().c_str());
   if (g_interrupted)
