@@ -156,7 +156,11 @@ void writeTrajectory(const std::string& path, const Trajectory& trajectory,
     if (!T.allFinite()) throw Error(path, what + " holds a NaN or infinite entry: not written");
     if (!(T.topRightCorner<3, 1>().norm() <= kMaxPoseTranslation_m))
       throw Error(path, what + " lies over 1e8 m from the origin: not written");
-    requireRigid(T, path + ": " + what);
+    // What the file will hold: a Boreas file holds the inverse. A rounded rotation the reader
+    // took (within the tolerance) can have an inverse just outside it, and the reader reads the
+    // file's matrix, so that is the one to check (a fuzz finding).
+    requireRigid(format == TrajectoryFormat::kBoreas ? Eigen::Matrix4d(T.inverse()) : T,
+                 path + ": " + what);
     if (format == TrajectoryFormat::kKitti) continue;  // no stamps
     const std::int64_t t = trajectory[i].timestamp_us;
     if (!isPlausibleTimestamp_us(t) || (format == TrajectoryFormat::kBoreas && t < 0))

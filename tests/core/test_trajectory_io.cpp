@@ -145,6 +145,29 @@ TEST_F(TrajectoryIo, BoreasRoundTripIsExactUpToTheDoubleInversion) {
   }
 }
 
+// A Boreas file with a rounded rotation near the reader's limit: R = 0.99502 x a rotation has
+// R^T R - I = -0.00995 (accepted, the limit is 1e-2) while the inverse, which the pose holds, is
+// 0.01005 off. The writer must check what it writes (the file's matrix, again the one read), not
+// the pose: it refused this file once (a fuzz finding).
+TEST_F(TrajectoryIo, BoreasFileNearTheRigidityLimitWritesBack) {
+  const double s = std::sqrt(0.99005), c = std::cos(0.2) * s, n = std::sin(0.2) * s;
+  {
+    std::ofstream f(path("limit.txt"));
+    f << "1606417103278861 " << c << ' ' << -n << " 0 1.5 " << n << ' ' << c << " 0 -2 0 0 " << s
+      << " 0\n";
+  }
+  const auto in = cfear::readTrajectory(path("limit.txt"), TrajectoryFormat::kBoreas);
+  ASSERT_EQ(in.size(), 1u);
+  ASSERT_NO_THROW(cfear::writeTrajectory(path("limit_out.txt"), in, TrajectoryFormat::kBoreas));
+  const auto out = cfear::readTrajectory(path("limit_out.txt"), TrajectoryFormat::kBoreas);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_LE((out[0].pose - in[0].pose).cwiseAbs().maxCoeff(), 1e-12);
+  // Written as KITTI the pose itself is the file's matrix, 0.01005 off: refused, as the reader
+  // would refuse that file.
+  EXPECT_THROW(cfear::writeTrajectory(path("limit.kitti"), in, TrajectoryFormat::kKitti),
+               cfear::Error);
+}
+
 // pyboreas stores T_rk_r0 (world -> scan); the file must hold the inverse of our pose.
 TEST_F(TrajectoryIo, BoreasFileHoldsTheInversePose) {
   const auto in = sampleTrajectory();
