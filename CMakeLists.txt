@@ -59,6 +59,8 @@ include(GNUInstallDirs)
 include(cmake/installed_headers.cmake)
 # The layers as data (cfear_layer), for the include check of tests/layers.
 include(cmake/layers.cmake)
+# Debian's ROS 1, optional (the bags of cfear::data, cfear_ros_node).
+include(cmake/find_ros1.cmake)
 function(cfear_install_headers root)
   foreach(header IN LISTS ARGN)
     get_filename_component(folder ${header} DIRECTORY)

@@ -347,7 +347,7 @@ void cdrSeeds() {
   scan.num_azimuths = 8;
   scan.num_bins = 4;
   for (int a = 0; a < 8; ++a) {
-    scan.azimuth_rad.push_back(2 * M_PI * (700 * a + 13) / 5600);
+    scan.azimuth_rad.push_back(cfear::kTwoPi * (700 * a + 13) / 5600);
     scan.azimuth_time_us.push_back(1'547'131'046'000'000 + 31'250 * a);
     scan.valid.push_back(1);
     for (int b = 0; b < 4; ++b) scan.intensity.push_back(static_cast<std::uint8_t>(a * 4 + b));

@@ -159,33 +159,13 @@ set(CFEAR_ROS1_HEADERS rosbag/bag.h sensor_msgs/Image.h nav_msgs/Odometry.h tf2_
     pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
     rcutils/types.h ament_index_cpp/get_resource.hpp)
 option(CFEAR_ROS1_BAGS "Read and write ROS 1 bags when Debian's rosbag_storage is found" ON)
-set(CFEAR_ROS1_INCLUDES "")
-set(CFEAR_ROS1_MISSING "")
-if(NOT CFEAR_ROS1_BAGS)
-  set(CFEAR_ROS1_MISSING "CFEAR_ROS1_BAGS=OFF")
-endif()
-foreach(header IN LISTS CFEAR_ROS1_HEADERS)
-  string(MAKE_C_IDENTIFIER "CFEAR_ROS1_${header}" var)
-  get_filename_component(suffix ${header} DIRECTORY)
-  find_path(${var} ${header} PATH_SUFFIXES ${suffix})
-  if(${var})
-    list(APPEND CFEAR_ROS1_INCLUDES ${${var}})
-  else()
-    list(APPEND CFEAR_ROS1_MISSING ${header})
-  endif()
-endforeach()
-foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
-  find_library(CFEAR_ROS1_LIB_${lib} ${lib})
-  if(NOT CFEAR_ROS1_LIB_${lib})
-    list(APPEND CFEAR_ROS1_MISSING lib${lib})
-  endif()
-endforeach()
+set(CFEAR_ROS1_LIBS rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+cfear_find_ros1(CFEAR_ROS1 CFEAR_ROS1_BAGS HEADERS ${CFEAR_ROS1_HEADERS} LIBS ${CFEAR_ROS1_LIBS})
 if(CFEAR_ROS1_MISSING)
   message(STATUS "cfear: no ROS 1 bag support (not found or off: ${CFEAR_ROS1_MISSING}; "
                  "tools/install_deps.sh --ros installs librosbag-storage-dev and the messages)")
   target_sources(cfear_data PRIVATE datasets/ros1_bag_missing.cpp)
 else()
-  list(REMOVE_DUPLICATES CFEAR_ROS1_INCLUDES)
   # A source property is not filtered like target include folders: -I/usr/include would break
   # the C++ library's #include_next <stdlib.h>.
   list(REMOVE_ITEM CFEAR_ROS1_INCLUDES ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES})
@@ -194,8 +174,7 @@ else()
   set_source_files_properties(datasets/ros1_bag.cpp PROPERTIES
     INCLUDE_DIRECTORIES "${CFEAR_ROS1_INCLUDES}")
   # By name, as libdeflate: a static build's exported link line then names no path here.
-  target_link_libraries(cfear_data PRIVATE rosbag_storage roscpp_serialization rostime cpp_common
-                                           console_bridge)
+  target_link_libraries(cfear_data PRIVATE ${CFEAR_ROS1_LIBS})
 endif()
 # ---- end of the ROS bags block ----
 

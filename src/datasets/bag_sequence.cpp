@@ -124,12 +124,9 @@ BagScanOptions sensorScanOptions(DatasetKind dataset, int bins, std::int64_t fir
       base.sensor = "CTS350-X";
       base.flag_is_valid = true;
       break;
-    case DatasetKind::kBoreas:  // as boreas_sequence.cpp: the sensor by width, then the date
-      base.sensor = bins == kBoreasRas6Bins ? "RAS6" : "CIR304-H";
-      base.range_resolution_m =
-          bins == kBoreasRas6Bins || first_stamp_us >= kBoreasResolutionSwitch_us
-              ? kBoreasNewResolution_m
-              : kBoreasOldResolution_m;
+    case DatasetKind::kBoreas:  // the folder reader's rule (dataset_constants.h)
+      base.sensor = boreasSensorName(bins);
+      base.range_resolution_m = boreasRangeResolution_m(bins, first_stamp_us);
       base.range_offset_m = kBoreasRangeOffset_m;
       base.spin = SpinDirection::kClockwise;
       base.flag_is_valid = false;

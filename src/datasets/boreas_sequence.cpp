@@ -39,15 +39,8 @@ class BoreasSequence : public ScanSequence {
 PolarScan decodeBoreasScan(const std::string& path, double resolution_override_m) {
   PolarScan scan = decodeNavtechPng(path, {kBoreasCir304Bins, kBoreasRas6Bins},
                                     /*flag_is_valid=*/false);
-  if (scan.num_bins == kBoreasRas6Bins) {
-    scan.sensor = "RAS6";
-    scan.range_resolution_m = kBoreasNewResolution_m;
-  } else {
-    scan.sensor = "CIR304-H";
-    scan.range_resolution_m = scan.azimuth_time_us.front() < kBoreasResolutionSwitch_us
-                                  ? kBoreasOldResolution_m
-                                  : kBoreasNewResolution_m;
-  }
+  scan.sensor = boreasSensorName(scan.num_bins);
+  scan.range_resolution_m = boreasRangeResolution_m(scan.num_bins, scan.azimuth_time_us.front());
   if (resolution_override_m > 0) scan.range_resolution_m = resolution_override_m;
   scan.range_offset_m = kBoreasRangeOffset_m;
   scan.spin = SpinDirection::kClockwise;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/error.h"
 
@@ -31,7 +32,7 @@ PolarScan plainScan(const ImageMessage& image, const BagScanOptions& options) {
   std::vector<std::int64_t> offset_us(image.height);
   for (std::uint32_t a = 0; a < image.height; ++a) {
     offset_us[a] = std::llround(sweep_us * a / image.height);
-    scan.azimuth_rad.push_back(2 * M_PI * a / image.height);
+    scan.azimuth_rad.push_back(kTwoPi * a / image.height);
   }
   // Shifting every row by a whole number of microseconds shifts the mid-sweep by as much, so
   // the header stamp becomes exactly the scan's timestamp.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "cfear/angles.h"
 #include "cfear/datasets/navtech_png.h"
 #include "cfear/datasets/ros_messages.h"
 #include "cfear/datasets/scan_files.h"
@@ -73,7 +74,7 @@ TEST(RosImage, PlainLayoutSpreadsAzimuthsAndTimesOverOneSweep) {
     EXPECT_EQ(scan.num_azimuths, 400);
     EXPECT_EQ(scan.num_bins, 100);  // every column is a range bin
     EXPECT_EQ(scan.row(3)[20], image.data[3 * 100 + 20]);
-    EXPECT_DOUBLE_EQ(scan.azimuth_rad[100], M_PI / 2);
+    EXPECT_DOUBLE_EQ(scan.azimuth_rad[100], cfear::kPi / 2);
     EXPECT_EQ(scan.timestamp_us, 1600000000123456);  // the header stamp is mid-sweep
     EXPECT_EQ(scan.name, "1600000000123456");
     EXPECT_NEAR(scan.sweepDuration_s(), 0.25, 1e-5);  // 4 Hz by default

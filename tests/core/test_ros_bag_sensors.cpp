@@ -5,11 +5,9 @@
 // read as an Oxford CTS350-X, which the test shows is another scan.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "cfear/angles.h"
 #include "cfear/datasets/bag_sequence.h"
 #include "cfear/datasets/bag_writer.h"
 #include "cfear/datasets/dataset_constants.h"
@@ -22,23 +20,11 @@ namespace {
 
 using cfear::test::dataPath;
 
-// Every field the bag carries, as the folder's reader gave it (the name aside: a bag names a
-// scan by its first azimuth, as Oxford does); azimuths modulo a turn, to the encoder's rounding.
+// Every field the bag carries, as the folder's reader gave it, but the name (a bag names a scan
+// by its first azimuth, as Oxford does) and the azimuths, which agree modulo a turn to the
+// encoder's rounding.
 void expectReadAsTheFolder(const cfear::PolarScan& bag, const cfear::PolarScan& folder) {
-  EXPECT_EQ(bag.num_azimuths, folder.num_azimuths);
-  EXPECT_EQ(bag.num_bins, folder.num_bins);
-  EXPECT_TRUE(bag.intensity == folder.intensity);
-  ASSERT_EQ(bag.azimuth_rad.size(), folder.azimuth_rad.size());
-  for (std::size_t a = 0; a < bag.azimuth_rad.size(); ++a)
-    EXPECT_NEAR(std::remainder(bag.azimuth_rad[a] - folder.azimuth_rad[a], cfear::kTwoPi), 0, 1e-12)
-        << a;
-  EXPECT_EQ(bag.azimuth_time_us, folder.azimuth_time_us);
-  EXPECT_EQ(bag.valid, folder.valid);
-  EXPECT_EQ(bag.range_resolution_m, folder.range_resolution_m);
-  EXPECT_EQ(bag.range_offset_m, folder.range_offset_m);
-  EXPECT_EQ(bag.spin, folder.spin);
-  EXPECT_EQ(bag.timestamp_us, folder.timestamp_us);
-  EXPECT_EQ(bag.sensor, folder.sensor);
+  cfear::test::expectSameScan(bag, folder, "bag against folder", 1e-12, /*with_name=*/false);
 }
 
 TEST(BagSensor, BoreasRas6ScanReadsAsTheBoreasReader) {
